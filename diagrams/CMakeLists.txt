@@ -1,0 +1,1 @@
+# diagrams: sources are listed here as they land.

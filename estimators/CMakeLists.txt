@@ -1,0 +1,1 @@
+# estimators: sources are listed here as they land.

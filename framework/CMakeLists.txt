@@ -1,0 +1,1 @@
+# framework: sources are listed here as they land.

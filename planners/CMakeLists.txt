@@ -1,0 +1,1 @@
+# planners: sources are listed here as they land.

@@ -1,0 +1,1 @@
+# systems: sources are listed here as they land.
