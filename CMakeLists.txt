@@ -85,6 +85,7 @@ if(HPOMDP_BUILD_BENCH)
 endif()
 
 # ---- the exported CMake package: find_package(hpomdp) ----
+if(TARGET hpomdp_framework)
 install(EXPORT hpomdpTargets NAMESPACE hpomdp::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hpomdp)
 configure_package_config_file(cmake/hpomdpConfig.cmake.in
@@ -95,3 +96,4 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hpomdpConfigVersion
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hpomdpConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/hpomdpConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hpomdp)
+endif()
