@@ -1,0 +1,72 @@
+#include "framework/input_port.h"
+
+#include <stdexcept>
+
+#include "framework/context.h"
+#include "framework/system.h"
+
+namespace hpomdp {
+
+InputPort::InputPort(const System* system, int index, std::string name, PortDataType type,
+                     int size, std::unique_ptr<AbstractValue> model)
+    : system_(system), index_(index), name_(std::move(name)), data_type_(type), size_(size),
+      model_(std::move(model)) {}
+
+std::string InputPort::GetFullDescription() const {
+  return "input port '" + name_ + "' of system " + system_->GetSystemPathname();
+}
+
+const AbstractValue& InputPort::EvalAbstract(const Context& context) const {
+  system_->ValidateContext(context);
+  const AbstractValue* value = system_->EvalInputValue(context, index_);
+  if (value == nullptr) {
+    throw std::logic_error(GetFullDescription() +
+                           " is not connected and has no fixed value");
+  }
+  return *value;
+}
+
+const Eigen::VectorXd& InputPort::Eval(const Context& context) const {
+  if (data_type_ != PortDataType::kVector) {
+    throw std::logic_error(GetFullDescription() + " is abstract (" + model_->type_name() +
+                           "); use Eval<T>()");
+  }
+  // Connections and fixed values are type-checked when made.
+  return static_cast<const Value<Eigen::VectorXd>&>(EvalAbstract(context)).get();
+}
+
+bool InputPort::HasValue(const Context& context) const {
+  system_->ValidateContext(context);
+  return system_->EvalInputValue(context, index_) != nullptr;
+}
+
+void InputPort::FixValue(Context* context, const Eigen::VectorXd& value) const {
+  if (data_type_ == PortDataType::kVector && value.size() != size_) {
+    throw std::logic_error(GetFullDescription() + " has size " + std::to_string(size_) +
+                           " but the fixed value has size " + std::to_string(value.size()));
+  }
+  FixAbstractValue(context, Value<Eigen::VectorXd>(value));
+}
+
+void InputPort::FixAbstractValue(Context* context, const AbstractValue& value) const {
+  system_->ValidateContext(*context);
+  if (value.type_info() != model_->type_info()) {
+    throw std::logic_error(GetFullDescription() + " holds " + model_->type_name() +
+                           " but the fixed value is " + value.type_name());
+  }
+  if (data_type_ == PortDataType::kVector &&
+      value.get_value<Eigen::VectorXd>().size() != size_) {
+    throw std::logic_error(GetFullDescription() + " has size " + std::to_string(size_) +
+                           " but the fixed value has size " +
+                           std::to_string(value.get_value<Eigen::VectorXd>().size()));
+  }
+  auto& slot = context->fixed_inputs_[index_];
+  if (slot) {
+    slot->SetFrom(value);
+  } else {
+    slot = value.Clone();
+  }
+  context->MarkChanged(kNothingTicket);
+}
+
+}  // namespace hpomdp
