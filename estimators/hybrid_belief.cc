@@ -1,0 +1,120 @@
+#include "estimators/hybrid_belief.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hpomdp {
+
+HybridBelief::HybridBelief(int num_components, int num_states, int num_modes) {
+  if (num_components < 1 || num_states < 1 || num_modes < 1) {
+    throw std::invalid_argument("HybridBelief: sizes must be >= 1 (components " +
+                                std::to_string(num_components) + ", states " +
+                                std::to_string(num_states) + ", modes " +
+                                std::to_string(num_modes) + ")");
+  }
+  weights_ = Eigen::VectorXd::Constant(num_components, 1.0 / num_components);
+  means_.assign(num_components, Eigen::VectorXd::Zero(num_states));
+  covariances_.assign(num_components, Eigen::MatrixXd::Zero(num_states, num_states));
+  mode_probabilities_ = Eigen::VectorXd::Constant(num_modes, 1.0 / num_modes);
+}
+
+HybridBelief::HybridBelief(Eigen::VectorXd weights, std::vector<Eigen::VectorXd> means,
+                           std::vector<Eigen::MatrixXd> covariances,
+                           Eigen::VectorXd mode_probabilities)
+    : weights_(std::move(weights)),
+      means_(std::move(means)),
+      covariances_(std::move(covariances)),
+      mode_probabilities_(std::move(mode_probabilities)) {
+  Validate();
+}
+
+HybridBelief HybridBelief::Gaussian(Eigen::VectorXd mean, Eigen::MatrixXd covariance,
+                                    Eigen::VectorXd mode_probabilities) {
+  return HybridBelief(Eigen::VectorXd::Ones(1), {std::move(mean)}, {std::move(covariance)},
+                      std::move(mode_probabilities));
+}
+
+Eigen::VectorXd HybridBelief::MixtureMean() const {
+  Eigen::VectorXd mu = Eigen::VectorXd::Zero(num_states());
+  for (int l = 0; l < num_components(); ++l) mu += weights_(l) * means_[l];
+  return mu;
+}
+
+Eigen::MatrixXd HybridBelief::MixtureCovariance() const {
+  const Eigen::VectorXd mu = MixtureMean();
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(num_states(), num_states());
+  for (int l = 0; l < num_components(); ++l) {
+    const Eigen::VectorXd d = means_[l] - mu;
+    P += weights_(l) * (covariances_[l] + d * d.transpose());
+  }
+  return P;
+}
+
+int HybridBelief::MostLikelyMode() const {
+  if (mode_probabilities_.size() == 0) throw std::logic_error("HybridBelief: no modes");
+  Eigen::Index i;
+  mode_probabilities_.maxCoeff(&i);
+  return static_cast<int>(i);
+}
+
+int HybridBelief::MostLikelyComponent() const {
+  if (weights_.size() == 0) throw std::logic_error("HybridBelief: no components");
+  Eigen::Index i;
+  weights_.maxCoeff(&i);
+  return static_cast<int>(i);
+}
+
+void HybridBelief::Validate(double tol) const {
+  const int L = static_cast<int>(weights_.size());
+  if (L < 1) throw std::invalid_argument("HybridBelief: no mixture components");
+  if (static_cast<int>(means_.size()) != L || static_cast<int>(covariances_.size()) != L) {
+    throw std::invalid_argument("HybridBelief: " + std::to_string(L) + " weights but " +
+                                std::to_string(means_.size()) + " means and " +
+                                std::to_string(covariances_.size()) + " covariances");
+  }
+  if (!weights_.allFinite() || (weights_.array() < 0.0).any() ||
+      std::abs(weights_.sum() - 1.0) > tol * L + 1e-12) {
+    throw std::invalid_argument("HybridBelief: weights must be finite, >= 0 and sum to 1 (sum " +
+                                std::to_string(weights_.sum()) + ")");
+  }
+  if (mode_probabilities_.size() < 1 || !mode_probabilities_.allFinite() ||
+      (mode_probabilities_.array() < 0.0).any() ||
+      std::abs(mode_probabilities_.sum() - 1.0) > tol * mode_probabilities_.size() + 1e-12) {
+    throw std::invalid_argument(
+        "HybridBelief: mode probabilities must be non-empty, finite, >= 0 and sum to 1 (sum " +
+        std::to_string(mode_probabilities_.sum()) + ")");
+  }
+  const Eigen::Index n = means_[0].size();
+  if (n < 1) throw std::invalid_argument("HybridBelief: mean 0 is empty");
+  for (int l = 0; l < L; ++l) {
+    const std::string id = std::to_string(l);
+    if (means_[l].size() != n) {
+      throw std::invalid_argument("HybridBelief: mean " + id + " has " +
+                                  std::to_string(means_[l].size()) + " entries, expected " +
+                                  std::to_string(n));
+    }
+    const Eigen::MatrixXd& P = covariances_[l];
+    if (P.rows() != n || P.cols() != n) {
+      throw std::invalid_argument("HybridBelief: covariance " + id + " is " +
+                                  std::to_string(P.rows()) + "x" + std::to_string(P.cols()) +
+                                  ", expected " + std::to_string(n) + "x" + std::to_string(n));
+    }
+    if (!means_[l].allFinite() || !P.allFinite()) {
+      throw std::invalid_argument("HybridBelief: component " + id + " has a non-finite entry");
+    }
+    const double scale = std::max(1.0, P.cwiseAbs().maxCoeff());
+    if ((P - P.transpose()).cwiseAbs().maxCoeff() > tol * scale) {
+      throw std::invalid_argument("HybridBelief: covariance " + id + " is not symmetric");
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(P, Eigen::EigenvaluesOnly);
+    if (eig.eigenvalues()(0) < -tol * scale) {
+      throw std::invalid_argument("HybridBelief: covariance " + id +
+                                  " is not positive semi-definite (smallest eigenvalue " +
+                                  std::to_string(eig.eigenvalues()(0)) + ")");
+    }
+  }
+}
+
+}  // namespace hpomdp

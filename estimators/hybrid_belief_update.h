@@ -1,0 +1,103 @@
+#pragma once
+
+/// @file
+/// One hybrid belief update: prior (eq. (5)), transition matrix (eq. (4)), mode prior, EKF-bank posterior
+/// (eq. (6)), mode posterior (eq. (7)) and mixture-weight update. Double precision, model/workspace split.
+
+#include <random>
+
+#include <Eigen/Core>
+#include <Eigen/Cholesky>
+
+#include "estimators/hybrid_belief.h"
+#include "estimators/hybrid_model.h"
+#include "estimators/mode_transition.h"
+
+namespace hpomdp {
+
+/// Options of HybridBeliefUpdate.
+struct BeliefUpdateOptions {
+  TransitionOptions transition;
+};
+
+/// Buffers and diagnostics of one update; made once by HybridBeliefUpdate::MakeWorkspace(L). After
+/// Update() the public diagnostics describe the last update.
+struct BeliefUpdateWorkspace {
+  // ---- diagnostics of the last update ----
+  HybridBelief prior;                  ///< prior (eq. (5)); its mode probabilities are b_q_hat
+  Eigen::VectorXd mode_masses;         ///< Q: mass of the prior mixture in each region
+  Eigen::MatrixXd transition_matrix;   ///< Q x Q: eq. (4)
+  Eigen::MatrixXd log_likelihoods;     ///< L x Q: log N(z; H_q(mu_l), C_q Sigma_l C_q' + W_q)
+  int transition_fallback_rows = 0;    ///< rows of eq. (4) that used the self-loop fallback
+
+  // ---- internal buffers ----
+  RegionMassWorkspace<double> mass_ws;
+  Eigen::VectorXd masses_l;            // Q
+  Eigen::VectorXd x_q, mean_acc, z_hat, innov, tmp_n, tmp_k, log_joint;  // n, n, k, k, n, k, Q
+  Eigen::MatrixXd F_x, F_u, H, P_q, cov_acc, S, K, IKH, tmp_nn, tmp_kn, tmp_nk;
+  std::vector<Eigen::VectorXd> post_means;  // Q
+  std::vector<Eigen::MatrixXd> post_covs;   // Q
+  Eigen::LLT<Eigen::MatrixXd> S_llt;
+  Eigen::VectorXd log_alpha;           // L
+};
+
+/// The hybrid belief update of paper section 4.1, as a pure function of (belief, u, z).
+///
+/// - Prior, eq. (5): each component l goes through each mode q by the EKF prediction (mean F_q(mu_l, u),
+///   covariance F_x Sigma_l F_x' + V_q); the Q results are combined with the weights b_q and moment-matched
+///   into one Gaussian per component, so L stays L.
+/// - Transition matrix, eq. (4): mode masses of the prior mixture (sum_l alpha_l m_q(l)), see
+///   ModeTransition. Mode prior b_q_hat = Pi' b_q.
+/// - Posterior, eq. (6): per component and mode an EKF update with gain K = P C' S^{-1},
+///   S = C P C' + W (Joseph form covariance, symmetric by construction); the per-mode posteriors are
+///   combined with the weights b_q_hat (the mean is exactly eq. (6)) and moment-matched (covariance =
+///   sum_q b_q_hat[q] (P_q + (mu_q - mu)(mu_q - mu)')).
+/// - Mode posterior, eq. (7), and mixture weights: from the L x Q table of log-likelihoods
+///   log N(z; H_q(mu_l), S_lq) (innovation covariance, not the posterior covariance), the joint
+///   alpha_l b_q_hat[q] N_lq is normalized in log space (log-sum-exp); b_q = its marginal over l and
+///   alpha = its marginal over q. Far-away observations therefore never give 0/0; with L = 1 this is
+///   exactly eq. (7).
+/// Positive semi-definite covariances (V = 0, a coordinate pinned at a wall) are fine: only S (PD because
+/// W is PD) is factored.
+class HybridBeliefUpdate {
+ public:
+  /// Copies the model. Throws std::invalid_argument for bad options.
+  explicit HybridBeliefUpdate(HybridModel model, BeliefUpdateOptions options = {});
+
+  const HybridModel& model() const { return model_; }
+  const BeliefUpdateOptions& options() const { return options_; }
+  const ModeTransition& transition() const { return transition_; }
+
+  /// Workspace for beliefs with num_components Gaussians.
+  BeliefUpdateWorkspace MakeWorkspace(int num_components = 1) const;
+
+  /// Prior, eq. (5), into *prior (same sizes as belief; its mode probabilities are copied from belief).
+  void CalcPrior(const HybridBelief& belief, const Eigen::VectorXd& u, BeliefUpdateWorkspace* ws,
+                 HybridBelief* prior) const;
+
+  /// Mode masses of the prior mixture and eq. (4) into ws->mode_masses and ws->transition_matrix;
+  /// rng is required (non-null) for the Monte-Carlo estimator and ignored otherwise.
+  void CalcTransitionMatrix(const HybridBelief& prior, BeliefUpdateWorkspace* ws,
+                            std::mt19937_64* rng = nullptr) const;
+
+  /// Posterior, eqs. (6), (7) and the weights update. `prior`'s mode probabilities are b_q_hat. Throws
+  /// std::invalid_argument if z has the wrong size or is not finite.
+  void CalcPosterior(const HybridBelief& prior, const Eigen::VectorXd& z, BeliefUpdateWorkspace* ws,
+                     HybridBelief* posterior) const;
+
+  /// The whole update: prior, transition matrix, b_q_hat = Pi' b_q, posterior. next may be &belief
+  /// (the input is fully read into the workspace before *next is written).
+  /// Throws std::invalid_argument on size mismatches (naming the field and sizes) and if the
+  /// Monte-Carlo estimator is selected without rng.
+  void Update(const HybridBelief& belief, const Eigen::VectorXd& u, const Eigen::VectorXd& z,
+              BeliefUpdateWorkspace* ws, HybridBelief* next, std::mt19937_64* rng = nullptr) const;
+
+ private:
+  void CheckBelief(const HybridBelief& belief, const char* what) const;
+
+  HybridModel model_;
+  BeliefUpdateOptions options_;
+  ModeTransition transition_;
+};
+
+}  // namespace hpomdp
