@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "framework/abstract_value.h"
 
@@ -45,6 +46,7 @@ class InputPort {
   /// system), overriding any connection.
   void FixValue(Context* context, const Eigen::VectorXd& value) const;
   template <typename T>
+    requires(!std::is_base_of_v<Eigen::EigenBase<T>, T>)
   void FixValue(Context* context, const T& value) const {
     FixAbstractValue(context, Value<T>(value));
   }

@@ -1,0 +1,3 @@
+set(framework_test_libs hpomdp::framework GTest::gmock)
+hpomdp_add_test(simulator_test SOURCES simulator_test.cc LIBS ${framework_test_libs})
+hpomdp_add_test(diagram_builder_test SOURCES diagram_builder_test.cc LIBS ${framework_test_libs})
