@@ -6,4 +6,8 @@ hpomdp_add_library(estimators
     guard_set.cc
     hybrid_model.cc
     hybrid_belief.cc
+    gaussian_region_mass.cc
+    mode_transition.cc
+    hybrid_belief_update.cc
+    mlo_belief_step.cc
   PUBLIC_DEPS Eigen3::Eigen)

@@ -29,6 +29,7 @@
 /// RegionMassWorkspace<Scalar> made once holds every buffer, so Mass() does not allocate.
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -63,7 +64,7 @@ struct RegionMassWorkspace {
   MatrixX<Scalar> cov;       // capacity x capacity: sub-covariance of the active coordinates
   MatrixX<Scalar> chol;      // its semidefinite Cholesky factor
   VectorX<Scalar> mean;      // capacity
-  VectorX<Scalar> lo, hi;    // capacity: limits (infinite allowed)
+  Eigen::VectorXd lo, hi;    // capacity: limits (infinite allowed)
   VectorX<Scalar> y;         // capacity: SOV conditional samples
   VectorX<Scalar> tmp;       // capacity
   Eigen::VectorXd x_double;  // n: a sample point for predicates
@@ -103,17 +104,26 @@ class GaussianRegionMass {
                       RegionMassWorkspace<Scalar>* ws) const;
 
   /// Monte-Carlo estimator (c): draws num_samples points mean + L xi from *rng once and returns in
-  /// (*masses)(i) the fraction inside regions[i] (the same samples for all regions, as in the paper).
-  void MonteCarloMasses(const std::vector<const GuardSet*>& regions, const Eigen::VectorXd& mean,
+  /// (*masses)(i) the fraction inside regions[i] (the same samples for all regions, as in the paper);
+  /// an empty optional gets 0. *masses must have regions.size() entries.
+  void MonteCarloMasses(const std::vector<std::optional<GuardSet>>& regions, const Eigen::VectorXd& mean,
                         const Eigen::MatrixXd& cov, std::mt19937_64* rng,
                         RegionMassWorkspace<double>* ws, Eigen::VectorXd* masses) const;
 
-  /// The fixed base uniforms of (b): n x num_samples, in (0, 1).
+  /// The fixed base uniforms of (b): max(n, max_rows) x num_samples, in (0, 1).
   const Eigen::MatrixXd& base_uniforms() const { return base_uniforms_; }
   /// The fixed base standard normals of (b): n x num_samples (Phi^{-1} of base_uniforms).
   const Eigen::MatrixXd& base_normals() const { return base_normals_; }
 
  private:
+  template <class Scalar>
+  Scalar SovMass(int r, const Eigen::MatrixXd& points, RegionMassWorkspace<Scalar>* ws) const;
+  template <class Scalar>
+  Scalar LimitsMass(MassEstimator estimator, int r, RegionMassWorkspace<Scalar>* ws) const;
+  template <class Scalar>
+  Scalar FixedSampleIndicatorMass(const GuardSet& region, const VectorX<Scalar>& mean,
+                                  const MatrixX<Scalar>& cov, RegionMassWorkspace<Scalar>* ws) const;
+
   int n_{0};
   int capacity_{0};
   RegionMassOptions options_;

@@ -38,7 +38,8 @@ struct BeliefUpdateWorkspace {
   std::vector<Eigen::VectorXd> post_means;  // Q
   std::vector<Eigen::MatrixXd> post_covs;   // Q
   Eigen::LLT<Eigen::MatrixXd> S_llt;
-  Eigen::VectorXd log_alpha;           // L
+  Eigen::VectorXd tmp_q;               // Q
+  Eigen::MatrixXd joint;               // L x Q
 };
 
 /// The hybrid belief update of paper section 4.1, as a pure function of (belief, u, z).
@@ -94,6 +95,7 @@ class HybridBeliefUpdate {
 
  private:
   void CheckBelief(const HybridBelief& belief, const char* what) const;
+  static void EnsureShape(const HybridBelief& like, HybridBelief* out);
 
   HybridModel model_;
   BeliefUpdateOptions options_;

@@ -1,0 +1,425 @@
+#include "estimators/gaussian_region_mass.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "estimators/normal_distribution.h"
+
+namespace hpomdp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Relative pivot threshold of the semidefinite Cholesky factor.
+constexpr double kPivotTol = 1e-14;
+
+// A uniform in (0, 1) from 53 random bits (deterministic across standard libraries).
+double Uniform01(std::mt19937_64* rng) {
+  return (static_cast<double>((*rng)() >> 11) + 0.5) * 0x1.0p-53;
+}
+
+// Clamps a probability away from {0, 1} before the inverse CDF (constant outside).
+template <class Scalar>
+Scalar ClampOpenUnit(const Scalar& p) {
+  constexpr double lo = 1e-300;
+  constexpr double hi = 1.0 - 1e-16;
+  if (ValueOf(p) < lo) return Scalar(lo);
+  if (ValueOf(p) > hi) return Scalar(hi);
+  return p;
+}
+
+// P(lo <= X <= hi) for X ~ N(m, var); var may be 0 (indicator of m in [lo, hi]).
+template <class Scalar>
+Scalar IntervalMass(const Scalar& m, const Scalar& var, double lo, double hi) {
+  using std::sqrt;
+  if (!(ValueOf(var) > 0.0)) {
+    const double mv = ValueOf(m);
+    return Scalar(mv >= lo && mv <= hi ? 1.0 : 0.0);
+  }
+  const Scalar s = sqrt(var);
+  if (lo > ValueOf(m)) {
+    // Both limits above the mean: use the upper tail to avoid cancellation.
+    const Scalar a = NormalCdf(Scalar((m - lo) / s));
+    const Scalar b = hi == kInf ? Scalar(0.0) : NormalCdf(Scalar((m - hi) / s));
+    return a - b;
+  }
+  const Scalar e = hi == kInf ? Scalar(1.0) : NormalCdf(Scalar((hi - m) / s));
+  const Scalar d = lo == -kInf ? Scalar(0.0) : NormalCdf(Scalar((lo - m) / s));
+  return e - d;
+}
+
+template <class Scalar>
+Scalar ClampUnit(const Scalar& p) {
+  if (ValueOf(p) < 0.0) return Scalar(0.0);
+  if (ValueOf(p) > 1.0) return Scalar(1.0);
+  return p;
+}
+
+// Bivariate rectangle probability for (X1, X2) ~ N(m, [v1 c; c v2]), v1, v2 > 0.
+template <class Scalar>
+Scalar RectangleMass2(const Scalar& m1, const Scalar& m2, const Scalar& v1, const Scalar& v2,
+                      const Scalar& c, double lo1, double hi1, double lo2, double hi2) {
+  using std::sqrt;
+  const Scalar s1 = sqrt(v1), s2 = sqrt(v2);
+  Scalar rho = c / (s1 * s2);
+  if (ValueOf(rho) > 1.0) rho = Scalar(1.0);
+  if (ValueOf(rho) < -1.0) rho = Scalar(-1.0);
+  // Standardized limits; a coordinate with an infinite upper limit is flipped (x -> -x) so that every
+  // upper limit is finite and only finite lower limits add inclusion-exclusion terms.
+  bool a1_finite = lo1 != -kInf, a2_finite = lo2 != -kInf;
+  Scalar a1, b1, a2, b2;
+  if (hi1 == kInf) {
+    b1 = (m1 - lo1) / s1;  // -(lo - m)/s
+    a1_finite = false;
+    rho = -rho;
+  } else {
+    b1 = (hi1 - m1) / s1;
+    if (a1_finite) a1 = (lo1 - m1) / s1;
+  }
+  if (hi2 == kInf) {
+    b2 = (m2 - lo2) / s2;
+    a2_finite = false;
+    rho = -rho;
+  } else {
+    b2 = (hi2 - m2) / s2;
+    if (a2_finite) a2 = (lo2 - m2) / s2;
+  }
+  Scalar p = BivariateNormalCdf(b1, b2, rho);
+  if (a1_finite) p -= BivariateNormalCdf(a1, b2, rho);
+  if (a2_finite) p -= BivariateNormalCdf(b1, a2, rho);
+  if (a1_finite && a2_finite) p += BivariateNormalCdf(a1, a2, rho);
+  return ClampUnit(p);
+}
+
+// Richtmyer lattice point i (1-based k) in dimension j: frac(k sqrt(prime_j)), then the baker's
+// (tent) transform, which makes the SOV integrand periodic-like and improves lattice accuracy.
+Eigen::MatrixXd RichtmyerLattice(int dims, int points) {
+  std::vector<int> primes;
+  for (int c = 2; static_cast<int>(primes.size()) < dims; ++c) {
+    bool prime = true;
+    for (int p : primes) {
+      if (p * p > c) break;
+      if (c % p == 0) {
+        prime = false;
+        break;
+      }
+    }
+    if (prime) primes.push_back(c);
+  }
+  Eigen::MatrixXd L(dims, points);
+  for (int j = 0; j < dims; ++j) {
+    const double alpha = std::sqrt(static_cast<double>(primes[j]));
+    for (int k = 0; k < points; ++k) {
+      const double v = std::fmod((k + 1) * alpha, 1.0);
+      L(j, k) = 1.0 - std::abs(2.0 * v - 1.0);
+    }
+  }
+  return L;
+}
+
+}  // namespace
+
+template <class Scalar>
+void SemidefiniteCholesky(const MatrixX<Scalar>& S, int r, MatrixX<Scalar>* L) {
+  using std::sqrt;
+  double max_diag = 0.0;
+  for (int i = 0; i < r; ++i) max_diag = std::max(max_diag, ValueOf(S(i, i)));
+  const double tol = kPivotTol * max_diag;
+  for (int j = 0; j < r; ++j) {
+    for (int i = 0; i < j; ++i) (*L)(i, j) = Scalar(0.0);
+    Scalar d = S(j, j);
+    for (int k = 0; k < j; ++k) d -= (*L)(j, k) * (*L)(j, k);
+    if (!(ValueOf(d) > tol)) {
+      for (int i = j; i < r; ++i) (*L)(i, j) = Scalar(0.0);
+      continue;
+    }
+    const Scalar ljj = sqrt(d);
+    (*L)(j, j) = ljj;
+    for (int i = j + 1; i < r; ++i) {
+      Scalar v = S(i, j);
+      for (int k = 0; k < j; ++k) v -= (*L)(i, k) * (*L)(j, k);
+      (*L)(i, j) = v / ljj;
+    }
+  }
+}
+
+GaussianRegionMass::GaussianRegionMass(int num_states, RegionMassOptions options, int max_rows)
+    : n_(num_states), options_(options) {
+  if (n_ < 1) throw std::invalid_argument("GaussianRegionMass: num_states must be >= 1");
+  if (options_.num_samples < 1) {
+    throw std::invalid_argument("GaussianRegionMass: num_samples must be >= 1, got " +
+                                std::to_string(options_.num_samples));
+  }
+  if (options_.lattice_points < 1) {
+    throw std::invalid_argument("GaussianRegionMass: lattice_points must be >= 1, got " +
+                                std::to_string(options_.lattice_points));
+  }
+  if (max_rows < 0) throw std::invalid_argument("GaussianRegionMass: max_rows < 0");
+  capacity_ = std::max(n_, max_rows);
+  std::mt19937_64 rng(options_.base_seed);
+  base_uniforms_.resize(capacity_, options_.num_samples);
+  for (int s = 0; s < options_.num_samples; ++s) {
+    for (int i = 0; i < capacity_; ++i) base_uniforms_(i, s) = Uniform01(&rng);
+  }
+  base_normals_.resize(n_, options_.num_samples);
+  for (int s = 0; s < options_.num_samples; ++s) {
+    for (int i = 0; i < n_; ++i) base_normals_(i, s) = NormalQuantile(base_uniforms_(i, s));
+  }
+  lattice_ = RichtmyerLattice(std::max(1, capacity_ - 1), options_.lattice_points);
+}
+
+template <class Scalar>
+RegionMassWorkspace<Scalar> GaussianRegionMass::MakeWorkspace() const {
+  RegionMassWorkspace<Scalar> ws;
+  const int c = capacity_;
+  ws.cov = MatrixX<Scalar>::Zero(c, c);
+  ws.chol = MatrixX<Scalar>::Zero(c, c);
+  ws.mean = VectorX<Scalar>::Zero(c);
+  ws.lo = Eigen::VectorXd::Zero(c);
+  ws.hi = Eigen::VectorXd::Zero(c);
+  ws.y = VectorX<Scalar>::Zero(c);
+  ws.tmp = VectorX<Scalar>::Zero(c);
+  ws.x_double = Eigen::VectorXd::Zero(n_);
+  ws.index = Eigen::VectorXi::Zero(c);
+  ws.capacity = c;
+  return ws;
+}
+
+// Genz's separation of variables: P(lo <= x <= hi), x ~ N(ws->mean, ws->cov) (leading r entries),
+// averaged over the columns of points (each a point in (0,1)^(r-1)).
+template <class Scalar>
+Scalar GaussianRegionMass::SovMass(int r, const Eigen::MatrixXd& points,
+                                   RegionMassWorkspace<Scalar>* ws) const {
+  SemidefiniteCholesky(ws->cov, r, &ws->chol);
+  const auto& L = ws->chol;
+  Scalar total(0.0);
+  const Eigen::Index N = points.cols();
+  for (Eigen::Index s = 0; s < N; ++s) {
+    Scalar f(1.0);
+    for (int i = 0; i < r; ++i) {
+      Scalar shift = ws->mean(i);
+      for (int j = 0; j < i; ++j) {
+        if (ValueOf(L(j, j)) > 0.0) shift += L(i, j) * ws->y(j);
+      }
+      const double lo = ws->lo(i), hi = ws->hi(i);
+      const Scalar& lii = L(i, i);
+      Scalar d(0.0), e(1.0);
+      if (ValueOf(lii) > 0.0) {
+        if (lo != -kInf) d = NormalCdf(Scalar((lo - shift) / lii));
+        if (hi != kInf) e = NormalCdf(Scalar((hi - shift) / lii));
+      } else {
+        // Degenerate coordinate: deterministic given the previous ones.
+        const double v = ValueOf(shift);
+        if (!(v >= lo && v <= hi)) e = Scalar(0.0);
+      }
+      const Scalar diff = e - d;
+      f *= diff;
+      if (!(ValueOf(f) > 0.0)) break;
+      if (i + 1 < r) {
+        if (ValueOf(lii) > 0.0) {
+          ws->y(i) = NormalQuantile(ClampOpenUnit(Scalar(d + points(i, s) * diff)));
+        } else {
+          ws->y(i) = Scalar(0.0);
+        }
+      }
+    }
+    if (ValueOf(f) > 0.0) total += f;
+  }
+  return ClampUnit(Scalar(total / static_cast<double>(N)));
+}
+
+// Mass of lo <= x <= hi for the reduced problem already in ws (r active coordinates).
+template <class Scalar>
+Scalar GaussianRegionMass::LimitsMass(MassEstimator estimator, int r,
+                                      RegionMassWorkspace<Scalar>* ws) const {
+  if (r == 0) return Scalar(1.0);
+  if (r == 1) return ClampUnit(IntervalMass(ws->mean(0), ws->cov(0, 0), ws->lo(0), ws->hi(0)));
+  if (estimator == MassEstimator::kExact) {
+    bool diagonal = true;
+    for (int i = 0; i < r && diagonal; ++i) {
+      for (int j = 0; j < i; ++j) {
+        if (!IsExactlyZero(ws->cov(i, j))) {
+          diagonal = false;
+          break;
+        }
+      }
+    }
+    // A zero variance forces zero covariances (PSD): treat that pair as independent too.
+    if (!diagonal && r == 2 &&
+        (!(ValueOf(ws->cov(0, 0)) > 0.0) || !(ValueOf(ws->cov(1, 1)) > 0.0))) {
+      diagonal = true;
+    }
+    if (diagonal) {
+      Scalar p(1.0);
+      for (int i = 0; i < r; ++i) {
+        p *= IntervalMass(ws->mean(i), ws->cov(i, i), ws->lo(i), ws->hi(i));
+        if (!(ValueOf(p) > 0.0)) return Scalar(0.0);
+      }
+      return ClampUnit(p);
+    }
+    if (r == 2) {
+      return RectangleMass2(ws->mean(0), ws->mean(1), ws->cov(0, 0), ws->cov(1, 1), ws->cov(1, 0),
+                            ws->lo(0), ws->hi(0), ws->lo(1), ws->hi(1));
+    }
+    return SovMass(r, lattice_, ws);
+  }
+  return SovMass(r, base_uniforms_, ws);
+}
+
+template <class Scalar>
+Scalar GaussianRegionMass::ExactBoxMass(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                                        const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
+                                        RegionMassWorkspace<Scalar>* ws) const {
+  const GuardSet box = GuardSet::Box(lower, upper);
+  return Mass(MassEstimator::kExact, box, mean, cov, ws);
+}
+
+template <class Scalar>
+Scalar GaussianRegionMass::FixedSampleIndicatorMass(const GuardSet& region,
+                                                    const VectorX<Scalar>& mean,
+                                                    const MatrixX<Scalar>& cov,
+                                                    RegionMassWorkspace<Scalar>* ws) const {
+  for (int i = 0; i < n_; ++i)
+    for (int j = 0; j < n_; ++j) ws->cov(i, j) = cov(i, j);
+  SemidefiniteCholesky(ws->cov, n_, &ws->chol);
+  int inside = 0;
+  const int N = options_.num_samples;
+  for (int s = 0; s < N; ++s) {
+    for (int i = 0; i < n_; ++i) {
+      double v = ValueOf(mean(i));
+      for (int j = 0; j <= i; ++j) v += ValueOf(ws->chol(i, j)) * base_normals_(j, s);
+      ws->x_double(i) = v;
+    }
+    if (region.Contains(ws->x_double)) ++inside;
+  }
+  return Scalar(static_cast<double>(inside) / N);
+}
+
+template <class Scalar>
+Scalar GaussianRegionMass::Mass(const GuardSet& region, const VectorX<Scalar>& mean,
+                                const MatrixX<Scalar>& cov, RegionMassWorkspace<Scalar>* ws) const {
+  if (options_.estimator == MassEstimator::kMonteCarlo) {
+    throw std::logic_error("GaussianRegionMass::Mass: the Monte-Carlo estimator needs a generator; "
+                           "call MonteCarloMasses");
+  }
+  return Mass(options_.estimator, region, mean, cov, ws);
+}
+
+template <class Scalar>
+Scalar GaussianRegionMass::Mass(MassEstimator estimator, const GuardSet& region,
+                                const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
+                                RegionMassWorkspace<Scalar>* ws) const {
+  if (estimator == MassEstimator::kMonteCarlo) {
+    throw std::logic_error("GaussianRegionMass::Mass: kMonteCarlo is not deterministic; call "
+                           "MonteCarloMasses");
+  }
+  if (region.dimension() != n_ || mean.size() != n_ || cov.rows() != n_ || cov.cols() != n_) {
+    throw std::invalid_argument("GaussianRegionMass::Mass: region dimension " +
+                                std::to_string(region.dimension()) + ", mean size " +
+                                std::to_string(mean.size()) + ", covariance " +
+                                std::to_string(cov.rows()) + "x" + std::to_string(cov.cols()) +
+                                ", expected " + std::to_string(n_));
+  }
+  if (ws->capacity < capacity_) {
+    throw std::logic_error("GaussianRegionMass::Mass: workspace made by another object");
+  }
+  switch (region.kind()) {
+    case GuardKind::kBox: {
+      // Coordinates unbounded on both sides are marginalized out (exact).
+      int r = 0;
+      for (int i = 0; i < n_; ++i) {
+        if (region.lower()(i) != -kInf || region.upper()(i) != kInf) ws->index(r++) = i;
+      }
+      for (int a = 0; a < r; ++a) {
+        const int i = ws->index(a);
+        ws->mean(a) = mean(i);
+        ws->lo(a) = region.lower()(i);
+        ws->hi(a) = region.upper()(i);
+        for (int b = 0; b < r; ++b) ws->cov(a, b) = cov(i, ws->index(b));
+      }
+      return LimitsMass(estimator, r, ws);
+    }
+    case GuardKind::kPolytope: {
+      const Eigen::MatrixXd& A = region.A();
+      const int r = static_cast<int>(A.rows());
+      if (r > capacity_) {
+        throw std::invalid_argument("GaussianRegionMass::Mass: polytope has " + std::to_string(r) +
+                                    " rows, more than max_rows " + std::to_string(capacity_));
+      }
+      // y = A x ~ N(A mean, A cov A'), limits -inf <= y <= b.
+      for (int a = 0; a < r; ++a) {
+        Scalar v(0.0);
+        for (int j = 0; j < n_; ++j) v += A(a, j) * mean(j);
+        ws->mean(a) = v;
+        ws->lo(a) = -kInf;
+        ws->hi(a) = region.b()(a);
+        for (int j = 0; j < n_; ++j) {
+          Scalar t(0.0);
+          for (int l = 0; l < n_; ++l) t += A(a, l) * cov(l, j);
+          ws->tmp(j) = t;  // row a of A cov (n <= capacity)
+        }
+        for (int b = 0; b <= a; ++b) {
+          Scalar t(0.0);
+          for (int j = 0; j < n_; ++j) t += ws->tmp(j) * A(b, j);
+          ws->cov(a, b) = t;
+          ws->cov(b, a) = t;
+        }
+      }
+      return LimitsMass(estimator, r, ws);
+    }
+    case GuardKind::kPredicate:
+      return FixedSampleIndicatorMass(region, mean, cov, ws);
+  }
+  return Scalar(0.0);
+}
+
+void GaussianRegionMass::MonteCarloMasses(const std::vector<std::optional<GuardSet>>& regions,
+                                          const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                                          std::mt19937_64* rng, RegionMassWorkspace<double>* ws,
+                                          Eigen::VectorXd* masses) const {
+  if (rng == nullptr) {
+    throw std::invalid_argument("GaussianRegionMass::MonteCarloMasses: the Monte-Carlo estimator "
+                                "needs a seeded generator (rng is null)");
+  }
+  if (mean.size() != n_ || cov.rows() != n_ || cov.cols() != n_ ||
+      masses->size() != static_cast<Eigen::Index>(regions.size())) {
+    throw std::invalid_argument("GaussianRegionMass::MonteCarloMasses: size mismatch");
+  }
+  for (int i = 0; i < n_; ++i)
+    for (int j = 0; j < n_; ++j) ws->cov(i, j) = cov(i, j);
+  SemidefiniteCholesky(ws->cov, n_, &ws->chol);
+  masses->setZero();
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int N = options_.num_samples;
+  for (int s = 0; s < N; ++s) {
+    for (int i = 0; i < n_; ++i) ws->tmp(i) = normal(*rng);
+    for (int i = 0; i < n_; ++i) {
+      double v = mean(i);
+      for (int j = 0; j <= i; ++j) v += ws->chol(i, j) * ws->tmp(j);
+      ws->x_double(i) = v;
+    }
+    for (size_t r = 0; r < regions.size(); ++r) {
+      if (regions[r] && regions[r]->Contains(ws->x_double)) (*masses)(r) += 1.0;
+    }
+  }
+  *masses /= static_cast<double>(N);
+}
+
+#define HPOMDP_INSTANTIATE(S)                                                                     \
+  template void SemidefiniteCholesky<S>(const MatrixX<S>&, int, MatrixX<S>*);                     \
+  template RegionMassWorkspace<S> GaussianRegionMass::MakeWorkspace<S>() const;                   \
+  template S GaussianRegionMass::Mass<S>(const GuardSet&, const VectorX<S>&, const MatrixX<S>&,   \
+                                         RegionMassWorkspace<S>*) const;                          \
+  template S GaussianRegionMass::Mass<S>(MassEstimator, const GuardSet&, const VectorX<S>&,       \
+                                         const MatrixX<S>&, RegionMassWorkspace<S>*) const;       \
+  template S GaussianRegionMass::ExactBoxMass<S>(const Eigen::VectorXd&, const Eigen::VectorXd&,  \
+                                                 const VectorX<S>&, const MatrixX<S>&,            \
+                                                 RegionMassWorkspace<S>*) const;
+
+HPOMDP_INSTANTIATE(double)
+HPOMDP_INSTANTIATE(AutoDiff)
+#undef HPOMDP_INSTANTIATE
+
+}  // namespace hpomdp
