@@ -1,0 +1,90 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+
+#include "planners/belief_vector.h"
+
+namespace hpomdp {
+
+/// Scratch and results of one belief-dynamics step (Crocoddyl's "data"): made
+/// once by BeliefDynamics::MakeWorkspace(), written in place by every call.
+/// A model's own scratch lives in a derived struct. One workspace per thread.
+struct BeliefDynamicsWorkspace {
+  virtual ~BeliefDynamicsWorkspace() = default;
+
+  /// b_{t+1}, size belief_size().
+  Eigen::VectorXd next;
+  /// d b_{t+1} / d b_t, belief_size() x belief_size().
+  Eigen::MatrixXd Fb;
+  /// d b_{t+1} / d u_t, belief_size() x control_size().
+  Eigen::MatrixXd Fu;
+  /// Mode weights b^q_{t+1} of the next belief, size num_modes(); sums to 1.
+  Eigen::VectorXd mode_weights;
+};
+
+/// One step of belief dynamics b_{t+1} = f(b_t, u_t) under the maximum-likely
+/// observation assumption (Crocoddyl's "model"): immutable, so one model serves
+/// many workspaces on many threads.
+///
+/// Belief vector layout (planners/belief_vector.h): the mean (state_size())
+/// followed by the covariance's lower triangle column by column.
+class BeliefDynamics {
+ public:
+  BeliefDynamics(const BeliefDynamics&) = delete;
+  BeliefDynamics& operator=(const BeliefDynamics&) = delete;
+  virtual ~BeliefDynamics() = default;
+
+  /// Dimension n of the continuous state.
+  int state_size() const { return n_; }
+  /// Dimension m of the control.
+  int control_size() const { return m_; }
+  /// Size of the belief vector, n + n(n+1)/2.
+  int belief_size() const { return nb_; }
+  /// Number of discrete modes (1 for a single-mode model).
+  int num_modes() const { return num_modes_; }
+  /// Name of mode q (0 <= q < num_modes()).
+  virtual std::string mode_name(int q) const;
+
+  /// Makes a workspace with every member sized; nothing is allocated later.
+  std::unique_ptr<BeliefDynamicsWorkspace> MakeWorkspace() const;
+
+  /// Writes ws->next and ws->mode_weights for belief b and control u.
+  /// Throws std::invalid_argument when b or u has the wrong size.
+  void Calc(const Eigen::Ref<const Eigen::VectorXd>& b, const Eigen::Ref<const Eigen::VectorXd>& u,
+            BeliefDynamicsWorkspace* ws) const;
+
+  /// Writes ws->Fb and ws->Fu, and also ws->next and ws->mode_weights (same
+  /// values as Calc), so a derivative pass needs no separate Calc.
+  void CalcDiff(const Eigen::Ref<const Eigen::VectorXd>& b,
+                const Eigen::Ref<const Eigen::VectorXd>& u, BeliefDynamicsWorkspace* ws) const;
+
+  /// Writes the mode weights of belief b itself (before any step) into *w.
+  void CalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd* w) const;
+
+ protected:
+  BeliefDynamics(int state_size, int control_size, int num_modes);
+
+  /// Makes the model's (possibly derived) workspace; the base sizes its members.
+  virtual std::unique_ptr<BeliefDynamicsWorkspace> DoMakeWorkspace() const;
+  virtual void DoCalc(const Eigen::Ref<const Eigen::VectorXd>& b,
+                      const Eigen::Ref<const Eigen::VectorXd>& u,
+                      BeliefDynamicsWorkspace* ws) const = 0;
+  virtual void DoCalcDiff(const Eigen::Ref<const Eigen::VectorXd>& b,
+                          const Eigen::Ref<const Eigen::VectorXd>& u,
+                          BeliefDynamicsWorkspace* ws) const = 0;
+  virtual void DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                 Eigen::VectorXd* w) const = 0;
+
+ private:
+  void CheckSizes(const char* what, const Eigen::Ref<const Eigen::VectorXd>& b,
+                  const Eigen::Ref<const Eigen::VectorXd>& u, const void* ws) const;
+
+  int n_;
+  int m_;
+  int nb_;
+  int num_modes_;
+};
+
+}  // namespace hpomdp

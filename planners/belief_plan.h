@@ -1,0 +1,68 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+namespace hpomdp {
+
+/// Solver statistics of one direct plan.
+struct BeliefPlanStats {
+  /// Ipopt's return status by name, e.g. "Solve_Succeeded".
+  std::string status;
+  /// Ipopt iterations.
+  int iterations = 0;
+  /// Evaluations of the objective, the constraints (belief dynamics), the
+  /// objective gradient and the constraint Jacobian (belief derivatives).
+  int objective_evaluations = 0;
+  int constraint_evaluations = 0;
+  int gradient_evaluations = 0;
+  int jacobian_evaluations = 0;
+  /// Wall time of the whole plan, seconds (steady clock).
+  double wall_time_s = 0.0;
+  /// Part of the wall time spent in the belief dynamics (values only).
+  double dynamics_time_s = 0.0;
+  /// Part spent in the belief dynamics' derivatives (CalcDiff, chained).
+  double derivatives_time_s = 0.0;
+  /// The rest: Ipopt itself (linear algebra, line search), cost, setup.
+  double solver_time_s = 0.0;
+  /// Largest |constraint| at the solution (segment defect, infinity norm).
+  double max_constraint_violation = 0.0;
+};
+
+/// A nominal belief-space plan: beliefs at every step t = 0..T under the
+/// maximum-likely observation, and the control applied at every step.
+struct BeliefPlan {
+  /// Step indices 0..T (the plan's time unit is one step of the dynamics).
+  std::vector<int> times;
+  /// Nominal belief means mu_t, t = 0..T.
+  std::vector<Eigen::VectorXd> means;
+  /// Nominal belief covariances Sigma_t, t = 0..T.
+  std::vector<Eigen::MatrixXd> covariances;
+  /// Mode weights b^q_t, t = 0..T (entry q is mode q's weight).
+  std::vector<Eigen::VectorXd> mode_weights;
+  /// Mode names, index q as in mode_weights.
+  std::vector<std::string> mode_names;
+  /// Control applied at step t (from t to t+1), t = 0..T-1.
+  std::vector<Eigen::VectorXd> controls;
+  /// Knot beliefs (belief vectors) at segment ends, i = 0..M, and the control
+  /// held over each segment, i = 0..M-1, as returned by the solver.
+  std::vector<Eigen::VectorXd> knot_beliefs;
+  std::vector<Eigen::VectorXd> segment_controls;
+  /// Goal mean the plan was made for.
+  Eigen::VectorXd goal;
+  /// Optimal objective value (the transcription's cost at the solution).
+  double cost = 0.0;
+  BeliefPlanStats stats;
+
+  /// Horizon T in steps.
+  int horizon() const { return static_cast<int>(controls.size()); }
+  /// Index of the most likely mode at step t.
+  int MostLikelyMode(int t) const {
+    Eigen::Index q = 0;
+    mode_weights.at(t).maxCoeff(&q);
+    return static_cast<int>(q);
+  }
+};
+
+}  // namespace hpomdp

@@ -1,0 +1,356 @@
+#include "planners/direct_planner.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace hpomdp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// MUMPS (the linear solver of Debian's Ipopt 3.11) keeps global state and is not
+// thread-safe, and Ipopt 3.11 has no lock of its own around it.
+std::mutex& IpoptMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+const char* StatusName(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Ipopt_Status";
+}
+
+// Ipopt's view of the DirectTranscription: caches the segment values and
+// Jacobians per point (Ipopt's new_x), turns exceptions of the belief dynamics
+// (e.g. a trial point with an indefinite covariance) into evaluation errors,
+// which make Ipopt shorten its step.
+class IpoptAdapter final : public Ipopt::TNLP {
+ public:
+  IpoptAdapter(const DirectTranscription& problem, DirectTranscription::Workspace* ws,
+               Eigen::VectorXd x_init)
+      : problem_(problem), ws_(*ws), x_init_(std::move(x_init)), x_(x_init_) {}
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = problem_.num_variables();
+    m = problem_.num_constraints();
+    nnz_jac_g = problem_.jacobian_nonzeros();
+    nnz_h_lag = gauss_newton() ? problem_.hessian_nonzeros() : 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
+    Eigen::VectorXd lo, hi;
+    problem_.CalcBounds(&lo, &hi);
+    Eigen::Map<Eigen::VectorXd>(x_l, n) = lo;
+    Eigen::Map<Eigen::VectorXd>(x_u, n) = hi;
+    Eigen::Map<Eigen::VectorXd>(g_l, m).setZero();
+    Eigen::Map<Eigen::VectorXd>(g_u, m).setZero();
+    return true;
+  }
+
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
+                          Ipopt::Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    Eigen::Map<Eigen::VectorXd>(x, n) = x_init_;
+    return true;
+  }
+
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
+    obj_value = problem_.CalcObjective(x, &ws_);
+    return std::isfinite(obj_value);
+  }
+
+  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
+    problem_.CalcObjectiveGradient(x, &ws_, grad_f);
+    return true;
+  }
+
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
+              Ipopt::Number* g) override {
+    if (new_x) values_valid_ = derivatives_valid_ = false;
+    if (!values_valid_ && !Evaluate(x, /*derivatives=*/false)) return false;
+    problem_.FillConstraints(x, ws_, g);
+    return true;
+  }
+
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index, Ipopt::Index,
+                  Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      problem_.JacobianStructure(iRow, jCol);
+      return true;
+    }
+    if (new_x) values_valid_ = derivatives_valid_ = false;
+    if (!derivatives_valid_ && !Evaluate(x, /*derivatives=*/true)) return false;
+    problem_.FillJacobian(ws_, values);
+    return true;
+  }
+
+  // Gauss-Newton: the objective's exact Hessian; the multipliers (constraint
+  // curvature) are left out. Not called with the limited-memory option.
+  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+              Ipopt::Number* values) override {
+    if (!gauss_newton()) return false;
+    if (values == nullptr) {
+      problem_.HessianStructure(iRow, jCol);
+    } else {
+      problem_.FillObjectiveHessian(obj_factor, values);
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
+                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number obj_value,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    cost_ = obj_value;
+  }
+
+  bool gauss_newton() const {
+    return problem_.options().hessian == DirectPlannerHessian::kGaussNewton;
+  }
+  const Eigen::VectorXd& solution() const { return x_; }
+  double cost() const { return cost_; }
+  const std::string& first_error() const { return first_error_; }
+
+ private:
+  bool Evaluate(const double* x, bool derivatives) {
+    bool ok = true;
+    try {
+      problem_.CalcSegments(x, derivatives, &ws_);
+      for (int i = 0; i < problem_.num_segments() && ok; ++i) {
+        ok = ws_.phi[i].allFinite() &&
+             (!derivatives || (ws_.phi_b[i].allFinite() && ws_.phi_u[i].allFinite()));
+      }
+      if (!ok && first_error_.empty()) first_error_ = "belief dynamics returned a non-finite value";
+    } catch (const std::exception& e) {
+      if (first_error_.empty()) first_error_ = e.what();
+      ok = false;
+    }
+    values_valid_ = ok;
+    derivatives_valid_ = ok && derivatives;
+    return ok;
+  }
+
+  const DirectTranscription& problem_;
+  DirectTranscription::Workspace& ws_;
+  Eigen::VectorXd x_init_, x_;
+  bool values_valid_ = false;
+  bool derivatives_valid_ = false;
+  double cost_ = 0.0;
+  std::string first_error_;
+};
+
+void Clamp(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, Eigen::Ref<Eigen::VectorXd> v) {
+  for (int j = 0; j < v.size(); ++j) {
+    if (lo.size()) v(j) = std::max(v(j), lo(j));
+    if (hi.size()) v(j) = std::min(v(j), hi(j));
+  }
+}
+
+}  // namespace
+
+DirectPlanner::DirectPlanner(std::shared_ptr<const BeliefDynamics> dynamics,
+                             DirectPlannerOptions options)
+    : problem_(std::move(dynamics), std::move(options)) {}
+
+BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal) const {
+  DirectTranscription::Workspace ws = problem_.MakeWorkspace(b0, goal);
+  const DirectPlannerOptions& o = problem_.options();
+  const int n = problem_.dynamics().state_size(), m = problem_.dynamics().control_size();
+  const int M = problem_.num_segments();
+  std::vector<Eigen::VectorXd> controls(M);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m);
+  Eigen::VectorXd b = b0;
+  for (int i = 0; i < M; ++i) {
+    // One Gauss-Newton step of the segment's mean map toward the line's knot.
+    const Eigen::VectorXd target = b0.head(n) + (goal - b0.head(n)) * (i + 1.0) / M;
+    problem_.CalcSegment(b, zero, /*derivatives=*/true, &ws);
+    Eigen::VectorXd u =
+        ws.Ju.topRows(n).completeOrthogonalDecomposition().solve(target - ws.cur.head(n));
+    Clamp(o.u_lower, o.u_upper, u);
+    controls[i] = u;
+    problem_.CalcSegment(b, u, /*derivatives=*/false, &ws);
+    b = ws.cur;
+  }
+  return Solve(b0, goal, std::move(controls));
+}
+
+BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                               const Eigen::VectorXd& goal) const {
+  return Plan(MakeBeliefVector(mean, cov), goal);
+}
+
+BeliefPlan DirectPlanner::PlanFromControls(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
+                                           const std::vector<Eigen::VectorXd>& guess) const {
+  const int m = problem_.dynamics().control_size();
+  const int M = problem_.num_segments(), delta = problem_.segment_length();
+  std::vector<Eigen::VectorXd> controls(M, Eigen::VectorXd::Zero(m));
+  for (int i = 0; i < M; ++i) {
+    for (int k = 0; k < delta; ++k) {
+      const std::size_t t = static_cast<std::size_t>(i * delta + k);
+      if (t >= guess.size()) break;
+      if (guess[t].size() != m) {
+        throw std::invalid_argument("DirectPlanner: control guess at step " + std::to_string(t) +
+                                    " has size " + std::to_string(guess[t].size()) +
+                                    ", expected " + std::to_string(m));
+      }
+      controls[i] += guess[t] / delta;
+    }
+  }
+  return Solve(b0, goal, std::move(controls));
+}
+
+BeliefPlan DirectPlanner::WarmStart(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
+                                    const BeliefPlan& previous, int steps_elapsed) const {
+  if (steps_elapsed < 0) {
+    throw std::invalid_argument("DirectPlanner::WarmStart: steps_elapsed is negative");
+  }
+  std::vector<Eigen::VectorXd> guess;
+  for (std::size_t t = static_cast<std::size_t>(steps_elapsed); t < previous.controls.size();
+       ++t) {
+    guess.push_back(previous.controls[t]);
+  }
+  return PlanFromControls(b0, goal, guess);
+}
+
+BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
+                                std::vector<Eigen::VectorXd> controls) const {
+  const Clock::time_point start = Clock::now();
+  const DirectPlannerOptions& o = problem_.options();
+  const BeliefDynamics& dyn = problem_.dynamics();
+  const int n = dyn.state_size(), m = dyn.control_size(), nb = dyn.belief_size();
+  const int M = problem_.num_segments(), delta = problem_.segment_length();
+  DirectTranscription::Workspace ws = problem_.MakeWorkspace(b0, goal);
+
+  // Initial point: controls clamped to their bounds, knot beliefs rolled out
+  // from b0, knot means clamped into the domain.
+  Eigen::VectorXd x0(problem_.num_variables());
+  Eigen::VectorXd b = b0;
+  for (int i = 0; i < M; ++i) {
+    Clamp(o.u_lower, o.u_upper, controls[i]);
+    problem_.CalcSegment(b, controls[i], /*derivatives=*/false, &ws);
+    b = ws.cur;
+    x0.segment(problem_.control_index(i), m) = controls[i];
+    x0.segment(problem_.knot_index(i + 1), nb) = b;
+    Clamp(o.x_lower, o.x_upper, x0.segment(problem_.knot_index(i + 1), n));
+  }
+
+  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(problem_, &ws, x0);
+  Ipopt::ApplicationReturnStatus status;
+  BeliefPlanStats stats;
+  {
+    std::lock_guard<std::mutex> lock(IpoptMutex());
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    app->RethrowNonIpoptException(false);
+    Ipopt::OptionsList& opts = *app->Options();
+    opts.SetIntegerValue("print_level", o.print_level);
+    opts.SetStringValue("sb", "yes");
+    if (o.hessian == DirectPlannerHessian::kLimitedMemory) {
+      opts.SetStringValue("hessian_approximation", "limited-memory");
+    }
+    opts.SetNumericValue("tol", o.tolerance);
+    opts.SetNumericValue("constr_viol_tol", o.constraint_tolerance);
+    opts.SetIntegerValue("max_iter", o.max_iterations);
+    if (o.derivative_test) {
+      opts.SetStringValue("derivative_test", "first-order");
+      opts.SetNumericValue("derivative_test_tol", 1e-5);
+    }
+    std::istringstream extra_options(o.ipopt_options);
+    status = app->Initialize(extra_options);
+    if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(nlp);
+    Ipopt::SmartPtr<Ipopt::SolveStatistics> s = app->Statistics();
+    if (Ipopt::IsValid(s)) {
+      stats.iterations = s->IterationCount();
+      int hessian_evaluations = 0;
+      s->NumberOfEvaluations(stats.objective_evaluations, stats.constraint_evaluations,
+                             stats.gradient_evaluations, stats.jacobian_evaluations,
+                             hessian_evaluations);
+    }
+  }
+  stats.status = StatusName(status);
+  if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {
+    std::string message = "DirectPlanner: Ipopt failed with status " + stats.status + " after " +
+                          std::to_string(stats.iterations) + " iterations";
+    if (!nlp->first_error().empty()) message += " (belief dynamics: " + nlp->first_error() + ")";
+    throw std::runtime_error(message);
+  }
+  const Eigen::VectorXd x = nlp->solution();
+  stats.dynamics_time_s = ws.dynamics_time_s;
+  stats.derivatives_time_s = ws.derivatives_time_s;
+
+  BeliefPlan plan;
+  plan.goal = goal;
+  plan.cost = nlp->cost();
+  for (int q = 0; q < dyn.num_modes(); ++q) plan.mode_names.push_back(dyn.mode_name(q));
+  plan.knot_beliefs.push_back(b0);
+  for (int i = 0; i < M; ++i) {
+    plan.segment_controls.push_back(x.segment(problem_.control_index(i), m));
+    plan.knot_beliefs.push_back(x.segment(problem_.knot_index(i + 1), nb));
+  }
+  problem_.CalcSegments(x.data(), /*derivatives=*/false, &ws);
+  Eigen::VectorXd g(problem_.num_constraints());
+  problem_.FillConstraints(x.data(), ws, g.data());
+  stats.max_constraint_violation = g.lpNorm<Eigen::Infinity>();
+
+  // The per-step nominal: the solved controls rolled out from b0.
+  b = b0;
+  Eigen::VectorXd mean(n), weights;
+  Eigen::MatrixXd cov(n, n);
+  dyn.CalcModeWeights(b, &weights);
+  for (int t = 0; t <= o.horizon; ++t) {
+    UnpackBelief<double>(b, n, &mean, &cov);
+    plan.times.push_back(t);
+    plan.means.push_back(mean);
+    plan.covariances.push_back(cov);
+    plan.mode_weights.push_back(weights);
+    if (t == o.horizon) break;
+    const Eigen::VectorXd& u = plan.segment_controls[t / delta];
+    plan.controls.push_back(u);
+    dyn.Calc(b, u, ws.step.get());
+    b = ws.step->next;
+    weights = ws.step->mode_weights;
+  }
+  stats.wall_time_s = Seconds(Clock::now() - start);
+  stats.solver_time_s = stats.wall_time_s - stats.dynamics_time_s - stats.derivatives_time_s;
+  plan.stats = stats;
+  return plan;
+}
+
+}  // namespace hpomdp

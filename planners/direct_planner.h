@@ -1,0 +1,63 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+#include <vector>
+
+#include "planners/belief_dynamics.h"
+#include "planners/belief_plan.h"
+#include "planners/direct_transcription.h"
+
+namespace hpomdp {
+
+/// Direct transcription of the belief-space planning problem over M segments,
+/// solved with Ipopt (C++ TNLP interface, exact first derivatives, sparse
+/// Jacobian, limited-memory quasi-Newton Hessian). Decision variables: the
+/// control u_i of each segment and the knot beliefs b_1..b_M; constraints
+/// b_{i+1} = Phi(b_i, u_i), Phi = delta steps of the belief dynamics.
+/// Cost: sum_{i=1..M} e_i' Q e_i + sum_{i=0..M-1} u_i' R u_i + e_M' Q_T e_M
+/// + s_M' Lambda s_M, e_i = mu_i - goal.
+///
+/// The planner holds no mutable state: one object may plan on several threads
+/// at once. (Ipopt 3.11's only linear solver here, MUMPS, is not thread-safe, so
+/// the Ipopt solves themselves are serialized by a process-wide lock.)
+class DirectPlanner {
+ public:
+  /// Throws std::invalid_argument naming the option when a size or value is bad.
+  DirectPlanner(std::shared_ptr<const BeliefDynamics> dynamics, DirectPlannerOptions options);
+
+  const BeliefDynamics& dynamics() const { return problem_.dynamics(); }
+  const DirectPlannerOptions& options() const { return problem_.options(); }
+  /// The nonlinear program being solved.
+  const DirectTranscription& transcription() const { return problem_; }
+
+  /// Plans from belief vector b0 to the goal mean, starting from the straight
+  /// line to the goal: knot means on the line, each segment's control one
+  /// Gauss-Newton step of the segment map toward the next knot mean (exact for
+  /// affine mean dynamics), clamped to the bounds, knot beliefs rolled out.
+  /// Throws std::runtime_error naming Ipopt's status when the solve fails.
+  BeliefPlan Plan(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal) const;
+
+  /// Same from N(mean, cov).
+  BeliefPlan Plan(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                  const Eigen::VectorXd& goal) const;
+
+  /// Plans starting from a given per-step control sequence (any length; a
+  /// segment's initial control is the mean of the guess over its steps, zero
+  /// past the guess's end), knot beliefs rolled out from b0.
+  BeliefPlan PlanFromControls(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
+                              const std::vector<Eigen::VectorXd>& control_guess) const;
+
+  /// Warm start from a previous plan after steps_elapsed of its steps have
+  /// been executed: its remaining controls are the initial guess.
+  BeliefPlan WarmStart(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
+                       const BeliefPlan& previous, int steps_elapsed) const;
+
+ private:
+  BeliefPlan Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
+                   std::vector<Eigen::VectorXd> segment_controls) const;
+
+  DirectTranscription problem_;
+};
+
+}  // namespace hpomdp

@@ -1,0 +1,326 @@
+#include "planners/direct_transcription.h"
+
+#include <chrono>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace hpomdp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+std::string Dims(const Eigen::MatrixXd& M) {
+  return std::to_string(M.rows()) + "x" + std::to_string(M.cols());
+}
+
+void RequireSize(const Eigen::MatrixXd& M, int rows, int cols, const std::string& name) {
+  if (M.rows() != rows || M.cols() != cols) {
+    throw std::invalid_argument("DirectPlanner: option " + name + " is " + Dims(M) +
+                                ", expected " + std::to_string(rows) + "x" +
+                                std::to_string(cols));
+  }
+}
+
+void RequireSymmetric(const Eigen::MatrixXd& M, const std::string& name) {
+  if ((M - M.transpose()).norm() > 1e-12 * (1.0 + M.norm())) {
+    throw std::invalid_argument("DirectPlanner: option " + name + " is not symmetric");
+  }
+}
+
+void RequireBounds(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, int size,
+                   const std::string& name) {
+  for (const Eigen::VectorXd* v : {&lo, &hi}) {
+    if (v->size() != 0 && v->size() != size) {
+      throw std::invalid_argument("DirectPlanner: option " + name +
+                                  (v == &lo ? "_lower" : "_upper") + " has size " +
+                                  std::to_string(v->size()) + ", expected " +
+                                  std::to_string(size) + " (or empty for unbounded)");
+    }
+  }
+  if (lo.size() && hi.size()) {
+    for (int j = 0; j < size; ++j) {
+      if (lo(j) > hi(j)) {
+        throw std::invalid_argument("DirectPlanner: option " + name + "_lower(" +
+                                    std::to_string(j) + ") = " + std::to_string(lo(j)) +
+                                    " exceeds " + name + "_upper(" + std::to_string(j) +
+                                    ") = " + std::to_string(hi(j)));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+DirectTranscription::DirectTranscription(std::shared_ptr<const BeliefDynamics> dynamics,
+                                         DirectPlannerOptions options)
+    : dynamics_(std::move(dynamics)), options_(std::move(options)) {
+  if (!dynamics_) throw std::invalid_argument("DirectPlanner: null belief dynamics");
+  n_ = dynamics_->state_size();
+  m_ = dynamics_->control_size();
+  nb_ = dynamics_->belief_size();
+  const DirectPlannerOptions& o = options_;
+  if (o.horizon < 1 || o.num_segments < 1 || o.horizon % o.num_segments != 0) {
+    throw std::invalid_argument("DirectPlanner: option horizon (" + std::to_string(o.horizon) +
+                                ") must be a positive multiple of num_segments (" +
+                                std::to_string(o.num_segments) + ")");
+  }
+  M_ = o.num_segments;
+  delta_ = o.horizon / o.num_segments;
+  RequireSize(o.Q, n_, n_, "Q");
+  RequireSize(o.R, m_, m_, "R");
+  RequireSymmetric(o.Q, "Q");
+  RequireSymmetric(o.R, "R");
+  if (Eigen::LLT<Eigen::MatrixXd>(o.R).info() != Eigen::Success) {
+    throw std::invalid_argument("DirectPlanner: option R is not positive definite");
+  }
+  if (o.Q_T.rows() == 1 && o.Q_T.cols() == 1) {
+    Q_T_ = o.Q_T(0, 0) * Eigen::MatrixXd::Identity(n_, n_);
+  } else {
+    RequireSize(o.Q_T, n_, n_, "Q_T (or 1x1)");
+    Q_T_ = o.Q_T;
+  }
+  RequireSymmetric(Q_T_, "Q_T");
+  Eigen::MatrixXd Lambda;
+  if (o.Lambda.rows() == 1 && o.Lambda.cols() == 1) {
+    Lambda = o.Lambda(0, 0) * Eigen::MatrixXd::Identity(n_ * n_, n_ * n_);
+  } else {
+    RequireSize(o.Lambda, n_ * n_, n_ * n_, "Lambda (or 1x1)");
+    Lambda = o.Lambda;
+  }
+  RequireSymmetric(Lambda, "Lambda");
+  // s = vec(Sigma) = E s_tri, so s' Lambda s = s_tri' (E' Lambda E) s_tri.
+  const int nt = CovarianceEntryCount(n_);
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n_ * n_, nt);
+  for (int j = 0; j < n_; ++j) {
+    for (int i = j; i < n_; ++i) {
+      E(j * n_ + i, CovarianceEntryIndex(n_, i, j)) = 1.0;
+      E(i * n_ + j, CovarianceEntryIndex(n_, i, j)) = 1.0;
+    }
+  }
+  Lambda_tri_ = E.transpose() * Lambda * E;
+  RequireBounds(o.u_lower, o.u_upper, m_, "u");
+  RequireBounds(o.x_lower, o.x_upper, n_, "x");
+  if (o.max_iterations < 0 || !(o.tolerance > 0) || !(o.constraint_tolerance > 0)) {
+    throw std::invalid_argument(
+        "DirectPlanner: options max_iterations must be >= 0 and tolerance, "
+        "constraint_tolerance > 0");
+  }
+}
+
+DirectTranscription::Workspace DirectTranscription::MakeWorkspace(
+    const Eigen::VectorXd& b0, const Eigen::VectorXd& goal) const {
+  if (b0.size() != nb_ || goal.size() != n_) {
+    throw std::invalid_argument("DirectPlanner: initial belief has size " +
+                                std::to_string(b0.size()) + " (expected " + std::to_string(nb_) +
+                                ") and goal has size " + std::to_string(goal.size()) +
+                                " (expected " + std::to_string(n_) + ")");
+  }
+  if (!b0.allFinite() || !goal.allFinite()) {
+    throw std::invalid_argument("DirectPlanner: initial belief or goal is not finite");
+  }
+  Workspace ws;
+  ws.b0 = b0;
+  ws.goal = goal;
+  ws.phi.assign(M_, Eigen::VectorXd::Zero(nb_));
+  ws.phi_b.assign(M_, Eigen::MatrixXd::Zero(nb_, nb_));
+  ws.phi_u.assign(M_, Eigen::MatrixXd::Zero(nb_, m_));
+  ws.step = dynamics_->MakeWorkspace();
+  ws.cur = Eigen::VectorXd::Zero(nb_);
+  ws.e = Eigen::VectorXd::Zero(n_);
+  ws.Jb = Eigen::MatrixXd::Zero(nb_, nb_);
+  ws.Ju = Eigen::MatrixXd::Zero(nb_, m_);
+  ws.tmp_b = Eigen::MatrixXd::Zero(nb_, nb_);
+  ws.tmp_u = Eigen::MatrixXd::Zero(nb_, m_);
+  return ws;
+}
+
+void DirectTranscription::CalcBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
+  constexpr double kInf = 2e19;
+  lower->setConstant(num_variables(), -kInf);
+  upper->setConstant(num_variables(), kInf);
+  const DirectPlannerOptions& o = options_;
+  for (int i = 0; i < M_; ++i) {
+    if (o.u_lower.size()) lower->segment(control_index(i), m_) = o.u_lower;
+    if (o.u_upper.size()) upper->segment(control_index(i), m_) = o.u_upper;
+    if (o.x_lower.size()) lower->segment(knot_index(i + 1), n_) = o.x_lower;
+    if (o.x_upper.size()) upper->segment(knot_index(i + 1), n_) = o.x_upper;
+  }
+}
+
+double DirectTranscription::CalcObjective(const double* x, Workspace* ws) const {
+  const int nt = nb_ - n_;
+  double f = 0.0;
+  for (int i = 0; i < M_; ++i) {
+    Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
+    f += u.dot(options_.R * u);
+    ws->e = Eigen::Map<const Eigen::VectorXd>(x + knot_index(i + 1), n_) - ws->goal;
+    f += ws->e.dot(options_.Q * ws->e);
+  }
+  f += ws->e.dot(Q_T_ * ws->e);  // ws->e is the final knot's error
+  Eigen::Map<const Eigen::VectorXd> s(x + knot_index(M_) + n_, nt);
+  f += s.dot(Lambda_tri_ * s);
+  return f;
+}
+
+void DirectTranscription::CalcObjectiveGradient(const double* x, Workspace* ws,
+                                                double* grad) const {
+  const int nt = nb_ - n_;
+  Eigen::Map<Eigen::VectorXd> g(grad, num_variables());
+  g.setZero();
+  for (int i = 0; i < M_; ++i) {
+    Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
+    g.segment(control_index(i), m_).noalias() = 2.0 * options_.R * u;
+    ws->e = Eigen::Map<const Eigen::VectorXd>(x + knot_index(i + 1), n_) - ws->goal;
+    g.segment(knot_index(i + 1), n_).noalias() = 2.0 * options_.Q * ws->e;
+  }
+  g.segment(knot_index(M_), n_).noalias() += 2.0 * Q_T_ * ws->e;
+  Eigen::Map<const Eigen::VectorXd> s(x + knot_index(M_) + n_, nt);
+  g.segment(knot_index(M_) + n_, nt).noalias() = 2.0 * Lambda_tri_ * s;
+}
+
+void DirectTranscription::CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                      const Eigen::Ref<const Eigen::VectorXd>& u,
+                                      bool derivatives, Workspace* ws) const {
+  ws->cur = b;
+  if (!derivatives) {
+    for (int k = 0; k < delta_; ++k) {
+      dynamics_->Calc(ws->cur, u, ws->step.get());
+      ws->cur = ws->step->next;
+    }
+    return;
+  }
+  // Phi_b = Fb_{d-1} ... Fb_0, Phi_u = sum_k Fb_{d-1} ... Fb_{k+1} Fu_k.
+  ws->Jb.setIdentity();
+  ws->Ju.setZero();
+  for (int k = 0; k < delta_; ++k) {
+    dynamics_->CalcDiff(ws->cur, u, ws->step.get());
+    ws->tmp_b.noalias() = ws->step->Fb * ws->Jb;
+    ws->Jb = ws->tmp_b;
+    ws->tmp_u.noalias() = ws->step->Fb * ws->Ju;
+    ws->Ju = ws->tmp_u + ws->step->Fu;
+    ws->cur = ws->step->next;
+  }
+}
+
+void DirectTranscription::CalcSegments(const double* x, bool derivatives, Workspace* ws) const {
+  const Clock::time_point start = Clock::now();
+  try {
+    for (int i = 0; i < M_; ++i) {
+      Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
+      Eigen::Map<const Eigen::VectorXd> b(i == 0 ? ws->b0.data() : x + knot_index(i), nb_);
+      CalcSegment(b, u, derivatives, ws);
+      ws->phi[i] = ws->cur;
+      if (derivatives) {
+        ws->phi_b[i] = ws->Jb;
+        ws->phi_u[i] = ws->Ju;
+      }
+    }
+  } catch (...) {
+    (derivatives ? ws->derivatives_time_s : ws->dynamics_time_s) += Seconds(Clock::now() - start);
+    throw;
+  }
+  (derivatives ? ws->derivatives_time_s : ws->dynamics_time_s) += Seconds(Clock::now() - start);
+}
+
+void DirectTranscription::FillConstraints(const double* x, const Workspace& ws, double* g) const {
+  for (int i = 0; i < M_; ++i) {
+    Eigen::Map<Eigen::VectorXd>(g + i * nb_, nb_) =
+        Eigen::Map<const Eigen::VectorXd>(x + knot_index(i + 1), nb_) - ws.phi[i];
+  }
+}
+
+void DirectTranscription::JacobianStructure(int* rows, int* cols) const {
+  // Row block i: -Phi_u (dense nb x m) in u_i's columns, -Phi_b (dense nb x nb)
+  // in b_i's columns (i >= 1), identity in b_{i+1}'s columns.
+  int k = 0;
+  for (int i = 0; i < M_; ++i) {
+    for (int a = 0; a < nb_; ++a) {
+      const int row = i * nb_ + a;
+      for (int c = 0; c < m_; ++c, ++k) {
+        rows[k] = row;
+        cols[k] = control_index(i) + c;
+      }
+      if (i >= 1) {
+        for (int c = 0; c < nb_; ++c, ++k) {
+          rows[k] = row;
+          cols[k] = knot_index(i) + c;
+        }
+      }
+      rows[k] = row;
+      cols[k] = knot_index(i + 1) + a;
+      ++k;
+    }
+  }
+}
+
+void DirectTranscription::FillJacobian(const Workspace& ws, double* values) const {
+  int k = 0;
+  for (int i = 0; i < M_; ++i) {
+    for (int a = 0; a < nb_; ++a) {
+      for (int c = 0; c < m_; ++c) values[k++] = -ws.phi_u[i](a, c);
+      if (i >= 1) {
+        for (int c = 0; c < nb_; ++c) values[k++] = -ws.phi_b[i](a, c);
+      }
+      values[k++] = 1.0;
+    }
+  }
+}
+
+int DirectTranscription::hessian_nonzeros() const {
+  const int nt = nb_ - n_;
+  return M_ * (m_ * (m_ + 1) / 2 + n_ * (n_ + 1) / 2) + nt * (nt + 1) / 2;
+}
+
+namespace {
+
+// Visits the lower triangle of the objective's block-diagonal Hessian.
+template <class F>
+void ForEachHessianEntry(int n, int m, int nb, int M,
+                         const std::function<int(int)>& control_index,
+                         const std::function<int(int)>& knot_index, F&& f) {
+  const int nt = nb - n;
+  for (int i = 0; i < M; ++i) {
+    const int cu = control_index(i), cb = knot_index(i + 1);
+    for (int c = 0; c < m; ++c)
+      for (int r = c; r < m; ++r) f(cu + r, cu + c, 0, r, c, i);
+    for (int c = 0; c < n; ++c)
+      for (int r = c; r < n; ++r) f(cb + r, cb + c, 1, r, c, i);
+  }
+  const int cs = knot_index(M) + n;
+  for (int c = 0; c < nt; ++c)
+    for (int r = c; r < nt; ++r) f(cs + r, cs + c, 2, r, c, M - 1);
+}
+
+}  // namespace
+
+void DirectTranscription::HessianStructure(int* rows, int* cols) const {
+  int k = 0;
+  ForEachHessianEntry(
+      n_, m_, nb_, M_, [this](int i) { return control_index(i); },
+      [this](int i) { return knot_index(i); },
+      [&](int row, int col, int, int, int, int) {
+        rows[k] = row;
+        cols[k] = col;
+        ++k;
+      });
+}
+
+void DirectTranscription::FillObjectiveHessian(double obj_factor, double* values) const {
+  int k = 0;
+  ForEachHessianEntry(
+      n_, m_, nb_, M_, [this](int i) { return control_index(i); },
+      [this](int i) { return knot_index(i); },
+      [&](int, int, int block, int r, int c, int i) {
+        double h = 0.0;
+        if (block == 0) h = 2.0 * options_.R(r, c);
+        if (block == 1) h = 2.0 * options_.Q(r, c) + (i == M_ - 1 ? 2.0 * Q_T_(r, c) : 0.0);
+        if (block == 2) h = 2.0 * Lambda_tri_(r, c);
+        values[k++] = obj_factor * h;
+      });
+}
+
+}  // namespace hpomdp

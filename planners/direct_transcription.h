@@ -1,0 +1,143 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planners/belief_dynamics.h"
+
+namespace hpomdp {
+
+/// How Ipopt gets the Hessian of the Lagrangian.
+enum class DirectPlannerHessian {
+  /// The objective's exact (constant, block-diagonal) Hessian, the constraints'
+  /// curvature left out: a Gauss-Newton / constrained-least-squares model.
+  kGaussNewton,
+  /// Ipopt's limited-memory BFGS (hessian_approximation limited-memory).
+  kLimitedMemory,
+};
+
+/// Options of the direct belief-space planner (paper appendix A).
+struct DirectPlannerOptions {
+  /// Horizon T in steps; must be a multiple of num_segments.
+  int horizon = 20;
+  /// Number of segments M; each holds one control over delta = T / M steps.
+  int num_segments = 5;
+  /// Knot mean-error weight Q (n x n, symmetric).
+  Eigen::MatrixXd Q;
+  /// Knot control weight R (m x m, symmetric positive definite).
+  Eigen::MatrixXd R;
+  /// Terminal mean-error weight: 1x1 (scalar times identity) or n x n.
+  Eigen::MatrixXd Q_T;
+  /// Final covariance weight on s = vec(Sigma_T) (all n^2 entries, column by
+  /// column, as in the paper): 1x1 (scalar times identity) or n^2 x n^2.
+  Eigen::MatrixXd Lambda;
+  /// Control bounds (size m each); empty means unbounded.
+  Eigen::VectorXd u_lower, u_upper;
+  /// Bounds on the knot means (the state domain, size n each); empty means unbounded.
+  Eigen::VectorXd x_lower, x_upper;
+  /// Ipopt's tol (scaled NLP error) and constr_viol_tol.
+  double tolerance = 1e-6;
+  double constraint_tolerance = 1e-7;
+  /// Hessian model (see DirectPlannerHessian).
+  DirectPlannerHessian hessian = DirectPlannerHessian::kGaussNewton;
+  /// Ipopt's max_iter.
+  int max_iterations = 500;
+  /// Ipopt's print_level (0: silent).
+  int print_level = 0;
+  /// Runs Ipopt's first-order derivative checker before solving (testing aid).
+  bool derivative_test = false;
+  /// Further Ipopt options in Ipopt's options-file syntax, one "name value" per
+  /// line (read after the options above, so they override them). No options
+  /// file is ever read from the working directory.
+  std::string ipopt_options;
+};
+
+/// The nonlinear program of the direct transcription over M segments (paper
+/// appendix A), independent of the solver. Decision variables, segment by
+/// segment: x = [u_0, b_1, u_1, b_2, ..., u_{M-1}, b_M] (u_i the control held
+/// over segment i, b_{i+1} the knot belief at its end); b_0 is fixed.
+/// Constraints g_i = b_{i+1} - Phi(b_i, u_i) = 0, Phi = delta steps of the
+/// belief dynamics (Jacobians chained through the steps).
+/// Objective sum_{i=1..M} e_i' Q e_i + sum_{i=0..M-1} u_i' R u_i + e_M' Q_T e_M
+/// + s_M' Lambda s_M, with e_i = mu_i - goal and s_M = vec(Sigma_M).
+/// Immutable; all scratch lives in a Workspace.
+class DirectTranscription {
+ public:
+  /// Per-problem scratch: the initial belief, goal, segment values and
+  /// Jacobians, and the time spent in the dynamics.
+  struct Workspace {
+    Eigen::VectorXd b0, goal;
+    std::vector<Eigen::VectorXd> phi;    // Phi(b_i, u_i), i = 0..M-1
+    std::vector<Eigen::MatrixXd> phi_b;  // d Phi / d b_i
+    std::vector<Eigen::MatrixXd> phi_u;  // d Phi / d u_i
+    std::unique_ptr<BeliefDynamicsWorkspace> step;
+    Eigen::VectorXd cur, e;
+    Eigen::MatrixXd Jb, Ju, tmp_b, tmp_u;
+    double dynamics_time_s = 0.0;
+    double derivatives_time_s = 0.0;
+  };
+
+  /// Validates the options against the dynamics' sizes; throws
+  /// std::invalid_argument naming the option.
+  DirectTranscription(std::shared_ptr<const BeliefDynamics> dynamics, DirectPlannerOptions options);
+
+  const BeliefDynamics& dynamics() const { return *dynamics_; }
+  const DirectPlannerOptions& options() const { return options_; }
+  int num_segments() const { return M_; }
+  int segment_length() const { return delta_; }
+  int num_variables() const { return M_ * (m_ + nb_); }
+  int num_constraints() const { return M_ * nb_; }
+  /// Nonzeros of the constraint Jacobian: M (nb m + nb) + (M - 1) nb^2.
+  int jacobian_nonzeros() const { return M_ * (nb_ * m_ + nb_) + (M_ - 1) * nb_ * nb_; }
+  /// Index in x of u_i (i = 0..M-1) and of knot belief b_i (i = 1..M).
+  int control_index(int i) const { return i * (m_ + nb_); }
+  int knot_index(int i) const { return (i - 1) * (m_ + nb_) + m_; }
+
+  /// Makes the scratch for planning from b0 to goal (sizes checked, throws
+  /// std::invalid_argument).
+  Workspace MakeWorkspace(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal) const;
+
+  /// Variable bounds (controls and knot means; covariance entries unbounded,
+  /// given as +-2e19, beyond Ipopt's infinity).
+  void CalcBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
+
+  double CalcObjective(const double* x, Workspace* ws) const;
+  void CalcObjectiveGradient(const double* x, Workspace* ws, double* grad) const;
+
+  /// Phi(b, u) and, with derivatives, its chained Jacobians into ws->Jb, ws->Ju.
+  void CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b,
+                   const Eigen::Ref<const Eigen::VectorXd>& u, bool derivatives,
+                   Workspace* ws) const;
+
+  /// Fills ws->phi (and with derivatives ws->phi_b, ws->phi_u) for every
+  /// segment at x, adding the time spent to ws's counters. Exceptions of the
+  /// belief dynamics pass through.
+  void CalcSegments(const double* x, bool derivatives, Workspace* ws) const;
+
+  /// g from the segment values last computed by CalcSegments at the same x.
+  void FillConstraints(const double* x, const Workspace& ws, double* g) const;
+  /// Row and column of each Jacobian nonzero (C style), in FillJacobian's order.
+  void JacobianStructure(int* rows, int* cols) const;
+  /// Jacobian values from the derivatives last computed by CalcSegments.
+  void FillJacobian(const Workspace& ws, double* values) const;
+
+  /// Nonzeros of the objective's Hessian, lower triangle: per segment the R
+  /// block and the knot mean's Q block (Q + Q_T at the end), and the final
+  /// covariance's Lambda block.
+  int hessian_nonzeros() const;
+  /// Row and column (row >= column) of each Hessian nonzero.
+  void HessianStructure(int* rows, int* cols) const;
+  /// obj_factor times the objective's exact Hessian, in HessianStructure's order.
+  void FillObjectiveHessian(double obj_factor, double* values) const;
+
+ private:
+  std::shared_ptr<const BeliefDynamics> dynamics_;
+  DirectPlannerOptions options_;
+  int n_, m_, nb_, M_, delta_;
+  Eigen::MatrixXd Q_T_;         // n x n
+  Eigen::MatrixXd Lambda_tri_;  // weight on the covariance part of the belief vector
+};
+
+}  // namespace hpomdp

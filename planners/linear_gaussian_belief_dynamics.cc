@@ -1,0 +1,139 @@
+#include "planners/linear_gaussian_belief_dynamics.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace hpomdp {
+
+namespace {
+
+std::string Dims(const Eigen::MatrixXd& M) {
+  return std::to_string(M.rows()) + "x" + std::to_string(M.cols());
+}
+
+void Require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument("LinearGaussianBeliefDynamics: " + message);
+}
+
+}  // namespace
+
+struct LinearGaussianBeliefDynamics::Workspace final : BeliefDynamicsWorkspace {
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd Sigma, Sigma_prior, S, CSigma, Kt, IKC, G, Sigma_post;
+  Eigen::LLT<Eigen::MatrixXd> S_llt;
+};
+
+LinearGaussianBeliefDynamics::LinearGaussianBeliefDynamics(Eigen::MatrixXd A, Eigen::MatrixXd B,
+                                                           Eigen::VectorXd c, Eigen::MatrixXd C,
+                                                           Eigen::MatrixXd W, Eigen::MatrixXd V)
+    : BeliefDynamics(static_cast<int>(A.rows()), static_cast<int>(B.cols()), 1),
+      A_(std::move(A)),
+      B_(std::move(B)),
+      c_(std::move(c)),
+      C_(std::move(C)),
+      W_(std::move(W)),
+      V_(std::move(V)) {
+  const int n = state_size();
+  Require(A_.cols() == n, "A is " + Dims(A_) + ", must be square");
+  Require(B_.rows() == n, "B is " + Dims(B_) + ", must have " + std::to_string(n) + " rows");
+  Require(c_.size() == n, "c has size " + std::to_string(c_.size()) + ", expected " +
+                              std::to_string(n));
+  Require(C_.cols() == n && C_.rows() >= 1,
+          "C is " + Dims(C_) + ", must have " + std::to_string(n) + " columns");
+  const int k = static_cast<int>(C_.rows());
+  Require(W_.rows() == k && W_.cols() == k,
+          "W is " + Dims(W_) + ", expected " + std::to_string(k) + "x" + std::to_string(k));
+  Require(V_.rows() == n && V_.cols() == n,
+          "V is " + Dims(V_) + ", expected " + std::to_string(n) + "x" + std::to_string(n));
+  Require((W_ - W_.transpose()).norm() <= 1e-12 * (1.0 + W_.norm()), "W is not symmetric");
+  Require((V_ - V_.transpose()).norm() <= 1e-12 * (1.0 + V_.norm()), "V is not symmetric");
+  Require(Eigen::LLT<Eigen::MatrixXd>(W_).info() == Eigen::Success,
+          "W is not positive definite");
+}
+
+std::unique_ptr<BeliefDynamicsWorkspace> LinearGaussianBeliefDynamics::DoMakeWorkspace() const {
+  const int n = state_size();
+  const int k = static_cast<int>(C_.rows());
+  auto ws = std::make_unique<Workspace>();
+  ws->mean.resize(n);
+  ws->Sigma.resize(n, n);
+  ws->Sigma_prior.resize(n, n);
+  ws->S.resize(k, k);
+  ws->CSigma.resize(k, n);
+  ws->Kt.resize(k, n);
+  ws->IKC.resize(n, n);
+  ws->G.resize(n, n);
+  ws->Sigma_post.resize(n, n);
+  ws->S_llt = Eigen::LLT<Eigen::MatrixXd>(k);
+  return ws;
+}
+
+void LinearGaussianBeliefDynamics::Step(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                        const Eigen::Ref<const Eigen::VectorXd>& u,
+                                        Workspace* ws) const {
+  const int n = state_size();
+  UnpackBelief<double>(b, n, &ws->mean, &ws->Sigma);
+  ws->next.head(n).noalias() = A_ * ws->mean;
+  ws->next.head(n).noalias() += B_ * u;
+  ws->next.head(n) += c_;
+  ws->Sigma_prior.noalias() = A_ * ws->Sigma * A_.transpose();
+  ws->Sigma_prior += V_;
+  ws->CSigma.noalias() = C_ * ws->Sigma_prior;
+  ws->S.noalias() = ws->CSigma * C_.transpose();
+  ws->S += W_;
+  ws->S_llt.compute(ws->S);
+  if (ws->S_llt.info() != Eigen::Success) {
+    throw std::runtime_error(
+        "LinearGaussianBeliefDynamics: innovation covariance C Sigma C' + W is not positive "
+        "definite (the belief covariance is not positive semi-definite)");
+  }
+  ws->Kt = ws->CSigma;  // K' = S^-1 C Sigma-
+  ws->S_llt.solveInPlace(ws->Kt);
+  ws->IKC.setIdentity();
+  ws->IKC.noalias() -= ws->Kt.transpose() * C_;
+  ws->Sigma_post.noalias() = ws->IKC * ws->Sigma_prior;
+  PackBelief<double>(ws->next.head(n), 0.5 * (ws->Sigma_post + ws->Sigma_post.transpose()),
+                     ws->next);
+  ws->mode_weights(0) = 1.0;
+}
+
+void LinearGaussianBeliefDynamics::DoCalc(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                          const Eigen::Ref<const Eigen::VectorXd>& u,
+                                          BeliefDynamicsWorkspace* ws) const {
+  Step(b, u, static_cast<Workspace*>(ws));
+}
+
+void LinearGaussianBeliefDynamics::DoCalcDiff(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                              const Eigen::Ref<const Eigen::VectorXd>& u,
+                                              BeliefDynamicsWorkspace* ws_base) const {
+  auto* ws = static_cast<Workspace*>(ws_base);
+  Step(b, u, ws);
+  const int n = state_size();
+  ws->G.noalias() = ws->IKC * A_;
+  ws->Fb.setZero();
+  ws->Fu.setZero();
+  ws->Fb.topLeftCorner(n, n) = A_;
+  ws->Fu.topRows(n) = B_;
+  // Column for covariance entry (i, j): dSigma = E_ij + E_ji (i != j) or E_ii,
+  // so dSigma+ = g_i g_j' + g_j g_i' (or g_i g_i'), g_i = G's column i.
+  const Eigen::MatrixXd& G = ws->G;
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      const int col = n + CovarianceEntryIndex(n, i, j);
+      for (int s = 0; s < n; ++s) {
+        for (int r = s; r < n; ++r) {
+          double d = G(r, i) * G(s, j);
+          if (i != j) d += G(r, j) * G(s, i);
+          ws->Fb(n + CovarianceEntryIndex(n, r, s), col) = d;
+        }
+      }
+    }
+  }
+}
+
+void LinearGaussianBeliefDynamics::DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>&,
+                                                     Eigen::VectorXd* w) const {
+  (*w)(0) = 1.0;
+}
+
+}  // namespace hpomdp

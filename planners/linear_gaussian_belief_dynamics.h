@@ -1,0 +1,54 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+
+#include "planners/belief_dynamics.h"
+
+namespace hpomdp {
+
+/// Single-mode linear-Gaussian belief dynamics under the maximum-likely
+/// observation (MLO): x+ = A x + B u + c + v, v ~ N(0, V); z = C x + w,
+/// w ~ N(0, W). With the MLO the innovation is zero, so one step is
+///   mu+    = A mu + B u + c
+///   Sigma- = A Sigma A' + V,  K = Sigma- C' (C Sigma- C' + W)^-1,
+///   Sigma+ = (I - K C) Sigma-,
+/// the Kalman filter's Riccati recursion. Derivatives are analytic:
+/// dSigma+ = G dSigma G' with G = (I - K C) A.
+class LinearGaussianBeliefDynamics final : public BeliefDynamics {
+ public:
+  /// Throws std::invalid_argument naming the matrix when a size disagrees, when
+  /// W is not symmetric positive definite or V not symmetric.
+  LinearGaussianBeliefDynamics(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::VectorXd c,
+                               Eigen::MatrixXd C, Eigen::MatrixXd W, Eigen::MatrixXd V);
+
+  const Eigen::MatrixXd& A() const { return A_; }
+  const Eigen::MatrixXd& B() const { return B_; }
+  const Eigen::VectorXd& c() const { return c_; }
+  const Eigen::MatrixXd& C() const { return C_; }
+  const Eigen::MatrixXd& W() const { return W_; }
+  const Eigen::MatrixXd& V() const { return V_; }
+
+ private:
+  struct Workspace;
+
+  std::unique_ptr<BeliefDynamicsWorkspace> DoMakeWorkspace() const override;
+  void DoCalc(const Eigen::Ref<const Eigen::VectorXd>& b,
+              const Eigen::Ref<const Eigen::VectorXd>& u,
+              BeliefDynamicsWorkspace* ws) const override;
+  void DoCalcDiff(const Eigen::Ref<const Eigen::VectorXd>& b,
+                  const Eigen::Ref<const Eigen::VectorXd>& u,
+                  BeliefDynamicsWorkspace* ws) const override;
+  void DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,
+                         Eigen::VectorXd* w) const override;
+
+  // Fills ws->next and the workspace's G = (I - K C) A.
+  void Step(const Eigen::Ref<const Eigen::VectorXd>& b, const Eigen::Ref<const Eigen::VectorXd>& u,
+            Workspace* ws) const;
+
+  Eigen::MatrixXd A_, B_;
+  Eigen::VectorXd c_;
+  Eigen::MatrixXd C_, W_, V_;
+};
+
+}  // namespace hpomdp

@@ -1,0 +1,343 @@
+#include "planners/direct_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <thread>
+
+#include "planners/belief_vector.h"
+#include "planners/direct_transcription.h"
+#include "planners/linear_gaussian_belief_dynamics.h"
+
+namespace hpomdp {
+namespace {
+
+// A 2-D linear-Gaussian system (slightly rotating, coupled controls).
+std::shared_ptr<LinearGaussianBeliefDynamics> MakeLinear2d() {
+  Eigen::MatrixXd A(2, 2), B(2, 2), C = Eigen::MatrixXd::Identity(2, 2);
+  A << 1.0, 0.1, -0.05, 0.95;
+  B << 1.0, 0.2, 0.0, 0.8;
+  Eigen::VectorXd c(2);
+  c << 0.05, -0.02;
+  Eigen::MatrixXd W(2, 2), V(2, 2);
+  W << 2.0, 0.3, 0.3, 1.0;
+  V << 0.01, 0.0, 0.0, 0.02;
+  return std::make_shared<LinearGaussianBeliefDynamics>(A, B, c, C, W, V);
+}
+
+DirectPlannerOptions Options2d(int horizon, int segments) {
+  DirectPlannerOptions o;
+  o.horizon = horizon;
+  o.num_segments = segments;
+  o.Q = Eigen::Vector2d(0.5, 0.3).asDiagonal();
+  o.R = Eigen::Vector2d(1.0, 2.0).asDiagonal();
+  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 50.0);
+  o.Lambda = Eigen::MatrixXd::Constant(1, 1, 3.0);
+  o.tolerance = 1e-10;
+  o.constraint_tolerance = 1e-10;
+  return o;
+}
+
+// Independent solution of the linear-quadratic problem: the knot means are
+// affine in the stacked controls U, mu = G U + h, so the optimum solves the
+// normal equations (G' Qb G + Rb) U = G' Qb (goal - h). The covariance term is
+// a constant (the Kalman covariance does not depend on the controls).
+struct LqOptimum {
+  std::vector<Eigen::VectorXd> u;
+  double cost;
+};
+
+LqOptimum SolveLinearQuadratic(const LinearGaussianBeliefDynamics& dyn,
+                               const DirectPlannerOptions& o, const Eigen::VectorXd& mu0,
+                               const Eigen::MatrixXd& P0, const Eigen::VectorXd& goal) {
+  const int n = 2, m = 2, M = o.num_segments, d = o.horizon / o.num_segments;
+  Eigen::MatrixXd Ad = Eigen::MatrixXd::Identity(n, n), Bd = Eigen::MatrixXd::Zero(n, m);
+  Eigen::VectorXd cd = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < d; ++k) {  // segment map: mu' = Ad mu + Bd u + cd
+    Bd = dyn.A() * Bd + dyn.B();
+    cd = dyn.A() * cd + dyn.c();
+    Ad = dyn.A() * Ad;
+  }
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n * M, m * M);
+  Eigen::VectorXd h(n * M);
+  Eigen::VectorXd prev = mu0;
+  for (int i = 0; i < M; ++i) {
+    h.segment(n * i, n) = Ad * prev + cd;
+    prev = h.segment(n * i, n);
+    for (int j = 0; j <= i; ++j) {
+      Eigen::MatrixXd blk = Bd;
+      for (int l = j + 1; l <= i; ++l) blk = Ad * blk;
+      G.block(n * i, m * j, n, m) = blk;
+    }
+  }
+  Eigen::MatrixXd Qb = Eigen::MatrixXd::Zero(n * M, n * M), Rb = Eigen::MatrixXd::Zero(m * M, m * M);
+  for (int i = 0; i < M; ++i) {
+    Qb.block(n * i, n * i, n, n) = o.Q;
+    Rb.block(m * i, m * i, m, m) = o.R;
+  }
+  Qb.block(n * (M - 1), n * (M - 1), n, n) += o.Q_T(0, 0) * Eigen::MatrixXd::Identity(n, n);
+  Eigen::VectorXd gb(n * M);
+  for (int i = 0; i < M; ++i) gb.segment(n * i, n) = goal;
+  const Eigen::VectorXd U =
+      (G.transpose() * Qb * G + Rb).ldlt().solve(G.transpose() * Qb * (gb - h));
+  const Eigen::VectorXd e = G * U + h - gb;
+  double cost = e.dot(Qb * e) + U.dot(Rb * U);
+  // Final covariance by the Kalman recursion, cost Lambda * ||Sigma_T||_F^2.
+  Eigen::MatrixXd P = P0;
+  for (int t = 0; t < o.horizon; ++t) {
+    const Eigen::MatrixXd Pp = dyn.A() * P * dyn.A().transpose() + dyn.V();
+    const Eigen::MatrixXd K = Pp * dyn.C().transpose() *
+                              (dyn.C() * Pp * dyn.C().transpose() + dyn.W()).inverse();
+    P = (Eigen::MatrixXd::Identity(n, n) - K * dyn.C()) * Pp;
+  }
+  cost += o.Lambda(0, 0) * P.squaredNorm();
+  LqOptimum opt;
+  for (int i = 0; i < M; ++i) opt.u.push_back(U.segment(m * i, m));
+  opt.cost = cost;
+  return opt;
+}
+
+class DirectPlannerLq
+    : public ::testing::TestWithParam<std::tuple<int, int, DirectPlannerHessian>> {};
+
+TEST_P(DirectPlannerLq, SolvesLinearQuadraticProblemToTheNormalEquationsOptimum) {
+  const auto [T, M, hessian] = GetParam();
+  auto dyn = MakeLinear2d();
+  DirectPlannerOptions o = Options2d(T, M);
+  o.hessian = hessian;
+  const bool lbfgs = hessian == DirectPlannerHessian::kLimitedMemory;
+  if (lbfgs) o.tolerance = 1e-7;  // quasi-Newton stalls near 1e-7 here
+  DirectPlanner planner(dyn, o);
+  const Eigen::Vector2d mu0(5.0, 4.0), goal(0.0, -1.0);
+  const Eigen::Matrix2d P0 = Eigen::Vector2d(11.5, 6.0).asDiagonal();
+  const BeliefPlan plan = planner.Plan(mu0, P0, goal);
+  const LqOptimum ref = SolveLinearQuadratic(*dyn, o, mu0, P0, goal);
+  EXPECT_EQ(plan.stats.status, "Solve_Succeeded");
+  ASSERT_EQ(static_cast<int>(plan.segment_controls.size()), M);
+  for (int i = 0; i < M; ++i) {
+    EXPECT_LT((plan.segment_controls[i] - ref.u[i]).norm(), lbfgs ? 1e-4 : 1e-6)
+        << "segment " << i;
+  }
+  EXPECT_NEAR(plan.cost, ref.cost, (lbfgs ? 1e-7 : 1e-10) * ref.cost);
+  // The per-step nominal holds each segment's control and ends at the knots.
+  ASSERT_EQ(plan.horizon(), T);
+  ASSERT_EQ(static_cast<int>(plan.means.size()), T + 1);
+  for (int t = 0; t < T; ++t) EXPECT_EQ(plan.controls[t], plan.segment_controls[t / (T / M)]);
+  for (int i = 0; i <= M; ++i) {
+    EXPECT_LT((plan.means[i * (T / M)] - plan.knot_beliefs[i].head(2)).norm(), 1e-6);
+  }
+  EXPECT_LT(plan.stats.max_constraint_violation, 1e-8);
+  EXPECT_GT(plan.stats.iterations, 0);
+  EXPECT_GT(plan.stats.constraint_evaluations, 0);
+  EXPECT_GT(plan.stats.jacobian_evaluations, 0);
+  EXPECT_EQ(plan.mode_weights.back()(0), 1.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SegmentsAndHessians, DirectPlannerLq,
+    ::testing::Combine(::testing::Values(12, 24), ::testing::Values(1, 3, 4, 12),
+                       ::testing::Values(DirectPlannerHessian::kGaussNewton,
+                                         DirectPlannerHessian::kLimitedMemory)));
+
+// 1-D: x+ = x + u, one segment of one step, cost (Q + Q_T) (x1 - g)^2 + R u^2.
+// Unconstrained u* = (Q + Q_T)(g - x0) / (R + Q + Q_T); with |u| <= 0.5 below
+// that, the convex 1-D optimum is the bound.
+TEST(DirectPlanner, ActiveControlBoundIsTheOptimum) {
+  const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(1, 1);
+  auto dyn = std::make_shared<LinearGaussianBeliefDynamics>(one, one, Eigen::VectorXd::Zero(1), one,
+                                                            one, 0.0 * one);
+  DirectPlannerOptions o;
+  o.horizon = 1;
+  o.num_segments = 1;
+  o.Q = one;
+  o.R = 2.0 * one;
+  o.Q_T = 3.0 * one;
+  o.Lambda = 0.0 * one;
+  o.tolerance = 1e-10;
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(1), g = Eigen::VectorXd::Constant(1, 2.0);
+  const BeliefPlan free_plan = DirectPlanner(dyn, o).Plan(x0, one, g);
+  EXPECT_NEAR(free_plan.controls[0](0), 4.0 * 2.0 / 6.0, 1e-7);
+  o.u_lower = Eigen::VectorXd::Constant(1, -0.5);
+  o.u_upper = Eigen::VectorXd::Constant(1, 0.5);
+  const BeliefPlan bounded = DirectPlanner(dyn, o).Plan(x0, one, g);
+  EXPECT_NEAR(bounded.controls[0](0), 0.5, 1e-7);
+  EXPECT_NEAR(bounded.cost, 4.0 * 1.5 * 1.5 + 2.0 * 0.25, 1e-6);
+}
+
+// From x0 = 0 with |u| <= 0.1 no knot can reach the domain x >= 5.
+TEST(DirectPlanner, InfeasibleStateBoundThrowsNamingIpoptStatus) {
+  const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(1, 1);
+  auto dyn = std::make_shared<LinearGaussianBeliefDynamics>(one, one, Eigen::VectorXd::Zero(1), one,
+                                                            one, 0.0 * one);
+  DirectPlannerOptions o;
+  o.horizon = 4;
+  o.num_segments = 2;
+  o.Q = one;
+  o.R = one;
+  o.Q_T = one;
+  o.Lambda = one;
+  o.u_lower = Eigen::VectorXd::Constant(1, -0.1);
+  o.u_upper = Eigen::VectorXd::Constant(1, 0.1);
+  o.x_lower = Eigen::VectorXd::Constant(1, 5.0);
+  o.x_upper = Eigen::VectorXd::Constant(1, 10.0);
+  DirectPlanner planner(dyn, o);
+  try {
+    planner.Plan(Eigen::VectorXd::Zero(1), one, Eigen::VectorXd::Constant(1, 6.0));
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("Ipopt failed with status Infeasible_Problem_Detected"), std::string::npos)
+        << what;
+  }
+}
+
+TEST(DirectPlanner, BadOptionsAreRejectedWithTheirNames) {
+  auto dyn = MakeLinear2d();
+  auto expect_message = [&](DirectPlannerOptions o, const std::string& needle) {
+    try {
+      DirectPlanner planner(dyn, o);
+      FAIL() << "expected std::invalid_argument containing " << needle;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  DirectPlannerOptions o = Options2d(20, 3);
+  expect_message(o, "horizon (20) must be a positive multiple of num_segments (3)");
+  o = Options2d(20, 5);
+  o.Q = Eigen::MatrixXd::Identity(3, 3);
+  expect_message(o, "option Q is 3x3, expected 2x2");
+  o = Options2d(20, 5);
+  o.Lambda = Eigen::MatrixXd::Identity(3, 3);
+  expect_message(o, "option Lambda (or 1x1) is 3x3, expected 4x4");
+  o = Options2d(20, 5);
+  o.x_lower = Eigen::Vector2d(0, 0);
+  o.x_upper = Eigen::Vector2d(1, -1);
+  expect_message(o, "x_lower(1) = 0.000000 exceeds x_upper(1)");
+  DirectPlanner planner(dyn, Options2d(20, 5));
+  EXPECT_THROW(planner.Plan(Eigen::VectorXd::Zero(4), Eigen::Vector2d(0, 0)),
+               std::invalid_argument);
+}
+
+// The objective matches an independent evaluation, with Lambda as a scalar
+// (lambda ||Sigma_M||_F^2) and as the equivalent n^2 x n^2 matrix, and its
+// gradient and the sparse constraint Jacobian match central differences.
+TEST(DirectTranscription, ObjectiveGradientAndJacobianMatchCentralDifferences) {
+  auto dyn = MakeLinear2d();
+  DirectPlannerOptions o = Options2d(12, 3);
+  DirectTranscription problem(dyn, o);
+  o.Lambda = 3.0 * Eigen::MatrixXd::Identity(4, 4);
+  o.Lambda(1, 2) = o.Lambda(2, 1) = 0.5;  // couples Sigma(1,0) and Sigma(0,1)
+  DirectTranscription problem_matrix(dyn, o);
+  const int N = problem.num_variables(), C = problem.num_constraints();
+  EXPECT_EQ(N, 3 * 7);
+  EXPECT_EQ(C, 3 * 5);
+  EXPECT_EQ(problem.jacobian_nonzeros(), 3 * (5 * 2 + 5) + 2 * 25);
+
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> Nd(0.0, 1.0);
+  const Eigen::Vector2d goal(0.5, -0.5);
+  const Eigen::VectorXd b0 = MakeBeliefVector(Eigen::Vector2d(2.0, 1.0),
+                                              Eigen::Matrix2d(Eigen::Vector2d(3.0, 2.0).asDiagonal()));
+  auto ws = problem.MakeWorkspace(b0, goal);
+  for (int trial = 0; trial < 3; ++trial) {
+    Eigen::VectorXd x(N);
+    for (int i = 0; i < 3; ++i) {
+      x.segment(problem.control_index(i), 2) << Nd(rng), Nd(rng);
+      Eigen::Matrix2d L;
+      L << 1.0 + 0.3 * std::abs(Nd(rng)), 0.0, 0.3 * Nd(rng), 1.0 + 0.3 * std::abs(Nd(rng));
+      x.segment(problem.knot_index(i + 1), 5) =
+          MakeBeliefVector(Eigen::Vector2d(Nd(rng), Nd(rng)), Eigen::Matrix2d(L * L.transpose()));
+    }
+    // Objective, independently.
+    double f = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::VectorXd u = x.segment(problem.control_index(i), 2);
+      const Eigen::VectorXd e = x.segment(problem.knot_index(i + 1), 2) - goal;
+      f += e.dot(o.Q * e) + u.dot(o.R * u);
+    }
+    Eigen::VectorXd mu;
+    Eigen::MatrixXd S;
+    UnpackBelief<double>(x.segment(problem.knot_index(3), 5), 2, &mu, &S);
+    const Eigen::VectorXd e = mu - goal;
+    f += 50.0 * e.squaredNorm();
+    Eigen::Map<const Eigen::VectorXd> s(S.data(), 4);
+    EXPECT_NEAR(problem.CalcObjective(x.data(), &ws), f + 3.0 * S.squaredNorm(), 1e-10 * f);
+    EXPECT_NEAR(problem_matrix.CalcObjective(x.data(), &ws), f + s.dot(o.Lambda * s), 1e-10 * f);
+
+    Eigen::VectorXd grad(N);
+    problem_matrix.CalcObjectiveGradient(x.data(), &ws, grad.data());
+    const double h = 1e-6;
+    for (int k = 0; k < N; ++k) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp(k) += h;
+      xm(k) -= h;
+      const double fd = (problem_matrix.CalcObjective(xp.data(), &ws) -
+                         problem_matrix.CalcObjective(xm.data(), &ws)) /
+                        (2 * h);
+      EXPECT_NEAR(grad(k), fd, 1e-5 * (1 + std::abs(fd))) << "variable " << k;
+    }
+
+    // Sparse Jacobian assembled densely vs central differences of g.
+    std::vector<int> rows(problem.jacobian_nonzeros()), cols(problem.jacobian_nonzeros());
+    std::vector<double> vals(problem.jacobian_nonzeros());
+    problem.JacobianStructure(rows.data(), cols.data());
+    problem.CalcSegments(x.data(), true, &ws);
+    problem.FillJacobian(ws, vals.data());
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(C, N);
+    for (std::size_t k = 0; k < vals.size(); ++k) {
+      ASSERT_EQ(J(rows[k], cols[k]), 0.0) << "duplicate entry " << rows[k] << "," << cols[k];
+      J(rows[k], cols[k]) = vals[k];
+    }
+    Eigen::MatrixXd Jfd(C, N);
+    Eigen::VectorXd gp(C), gm(C);
+    for (int k = 0; k < N; ++k) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp(k) += h;
+      xm(k) -= h;
+      problem.CalcSegments(xp.data(), false, &ws);
+      problem.FillConstraints(xp.data(), ws, gp.data());
+      problem.CalcSegments(xm.data(), false, &ws);
+      problem.FillConstraints(xm.data(), ws, gm.data());
+      Jfd.col(k) = (gp - gm) / (2 * h);
+    }
+    EXPECT_LT((J - Jfd).cwiseAbs().maxCoeff(), 1e-6 * (1 + Jfd.cwiseAbs().maxCoeff()));
+  }
+}
+
+// Warm-starting from the optimum converges to it again in fewer iterations.
+TEST(DirectPlanner, WarmStartFromThePreviousPlanReconvergesFaster) {
+  auto dyn = MakeLinear2d();
+  DirectPlanner planner(dyn, Options2d(20, 5));
+  const Eigen::VectorXd b0 = MakeBeliefVector(Eigen::Vector2d(5.0, 4.0),
+                                              Eigen::Matrix2d(Eigen::Vector2d(11.5, 6.0).asDiagonal()));
+  const Eigen::Vector2d goal(0.0, -1.0);
+  const BeliefPlan cold = planner.Plan(b0, goal);
+  const BeliefPlan warm = planner.WarmStart(b0, goal, cold, 0);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_LT((warm.segment_controls[i] - cold.segment_controls[i]).norm(), 1e-5);
+  }
+  EXPECT_LT(warm.stats.iterations, cold.stats.iterations);
+}
+
+// One planner used from two threads on different problems gives the same
+// plans as serial calls.
+TEST(DirectPlanner, ConcurrentPlansOnOnePlannerMatchSerialPlans) {
+  auto dyn = MakeLinear2d();
+  const DirectPlanner planner(dyn, Options2d(20, 10));
+  const Eigen::MatrixXd P0 = Eigen::Vector2d(4.0, 9.0).asDiagonal();
+  const Eigen::Vector2d start_a(5.0, 4.0), start_b(-3.0, 2.0), goal(0.0, 0.0);
+  const BeliefPlan serial_a = planner.Plan(start_a, P0, goal);
+  const BeliefPlan serial_b = planner.Plan(start_b, P0, goal);
+  BeliefPlan par_a, par_b;
+  std::thread ta([&] { par_a = planner.Plan(start_a, P0, goal); });
+  std::thread tb([&] { par_b = planner.Plan(start_b, P0, goal); });
+  ta.join();
+  tb.join();
+  for (int t = 0; t < 20; ++t) {
+    EXPECT_EQ(par_a.controls[t], serial_a.controls[t]);
+    EXPECT_EQ(par_b.controls[t], serial_b.controls[t]);
+  }
+}
+
+}  // namespace
+}  // namespace hpomdp
