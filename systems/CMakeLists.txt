@@ -1,1 +1,13 @@
-# systems: sources are listed here as they land.
+# systems: plant and primitive blocks.
+hpomdp_add_library(systems
+  SOURCES
+    adder.cc
+    constant_vector_source.cc
+    demultiplexer.cc
+    gain.cc
+    matrix_gain.cc
+    multiplexer.cc
+    pass_through.cc
+    random_source.cc
+    zero_order_hold.cc
+  PUBLIC_DEPS hpomdp::framework)

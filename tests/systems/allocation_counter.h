@@ -1,0 +1,138 @@
+#pragma once
+
+// Counts heap allocations of the program that includes this header (include
+// it in exactly ONE translation unit per executable). Used to check that the
+// framework's steady-state simulation step allocates nothing.
+//
+// Eigen allocates with std::malloc, not operator new, so counting operator
+// new alone would miss it. On glibc (without AddressSanitizer, which owns
+// malloc itself) this header therefore replaces malloc, calloc, realloc,
+// aligned_alloc, posix_memalign and memalign, forwarding to glibc's
+// __libc_* entry points; libstdc++'s operator new calls malloc, so it is
+// counted too. Elsewhere only operator new is counted, and
+// kCountsMalloc is false so a test can say so.
+
+#include <atomic>
+#include <cerrno>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define HPOMDP_COUNT_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HPOMDP_COUNT_MALLOC 0
+#endif
+#endif
+#if !defined(HPOMDP_COUNT_MALLOC)
+#if defined(__GLIBC__)
+#define HPOMDP_COUNT_MALLOC 1
+#else
+#define HPOMDP_COUNT_MALLOC 0
+#endif
+#endif
+
+namespace hpomdp::test {
+
+inline constexpr bool kCountsMalloc = HPOMDP_COUNT_MALLOC != 0;
+inline std::atomic<bool> g_count_allocations{false};
+inline std::atomic<int64_t> g_allocations{0};
+
+inline void CountAllocation() {
+  if (g_count_allocations.load(std::memory_order_relaxed)) {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+/// Counts allocations made between construction and destruction.
+class AllocationCounter {
+ public:
+  AllocationCounter() {
+    g_allocations.store(0);
+    g_count_allocations.store(true);
+  }
+  ~AllocationCounter() { g_count_allocations.store(false); }
+  AllocationCounter(const AllocationCounter&) = delete;
+  AllocationCounter& operator=(const AllocationCounter&) = delete;
+  int64_t count() const { return g_allocations.load(); }
+};
+
+}  // namespace hpomdp::test
+
+#if HPOMDP_COUNT_MALLOC
+
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+void __libc_free(void* p);
+
+void* malloc(std::size_t size) {
+  hpomdp::test::CountAllocation();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) {
+  hpomdp::test::CountAllocation();
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) {
+  hpomdp::test::CountAllocation();
+  return __libc_realloc(p, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  hpomdp::test::CountAllocation();
+  return __libc_memalign(alignment, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) {
+  hpomdp::test::CountAllocation();
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  hpomdp::test::CountAllocation();
+  void* p = __libc_memalign(alignment, size);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+void free(void* p) { __libc_free(p); }
+}  // extern "C"
+
+#else  // count operator new only
+
+namespace hpomdp::test {
+inline void* CountedNew(std::size_t size, std::size_t alignment) {
+  CountAllocation();
+  if (size == 0) size = 1;
+  void* p = alignment <= alignof(std::max_align_t)
+                ? std::malloc(size)
+                : std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+}  // namespace hpomdp::test
+
+void* operator new(std::size_t size) {
+  return hpomdp::test::CountedNew(size, alignof(std::max_align_t));
+}
+void* operator new[](std::size_t size) {
+  return hpomdp::test::CountedNew(size, alignof(std::max_align_t));
+}
+void* operator new(std::size_t size, std::align_val_t alignment) {
+  return hpomdp::test::CountedNew(size, static_cast<std::size_t>(alignment));
+}
+void* operator new[](std::size_t size, std::align_val_t alignment) {
+  return hpomdp::test::CountedNew(size, static_cast<std::size_t>(alignment));
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+#endif
