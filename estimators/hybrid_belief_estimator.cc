@@ -1,0 +1,62 @@
+#include "estimators/hybrid_belief_estimator.h"
+
+#include <random>
+#include <stdexcept>
+
+namespace hpomdp {
+
+HybridBeliefEstimator::HybridBeliefEstimator(HybridModel model, HybridBelief initial_belief,
+                                             HybridBeliefEstimatorOptions options)
+    : update_(std::move(model), options.update), options_(options) {
+  if (!(options_.period > 0) || !(options_.offset >= 0)) {
+    throw std::invalid_argument("HybridBeliefEstimator: period must be > 0 and offset >= 0");
+  }
+  CheckBelief(initial_belief);
+  const HybridModel& m = update_.model();
+  DeclareVectorInputPort("u", m.num_inputs());
+  DeclareVectorInputPort("z", m.num_outputs());
+  DeclareAbstractState(initial_belief);
+  DeclareAbstractState(std::mt19937_64(options_.seed));
+  workspace_index_ = DeclareCacheEntry(update_.MakeWorkspace(initial_belief.num_components()));
+  DeclareAbstractOutputPort("belief", initial_belief, &HybridBeliefEstimator::CalcBelief,
+                            kAbstractStateTicket);
+  DeclarePeriodicUnrestrictedUpdateEvent(options_.period, options_.offset,
+                                         &HybridBeliefEstimator::Update);
+}
+
+void HybridBeliefEstimator::CheckBelief(const HybridBelief& belief) const {
+  const HybridModel& m = update_.model();
+  belief.Validate();
+  if (belief.num_states() != m.num_states() || belief.num_modes() != m.num_modes()) {
+    throw std::invalid_argument(
+        "HybridBeliefEstimator: the belief has " + std::to_string(belief.num_states()) +
+        " states and " + std::to_string(belief.num_modes()) + " modes; the model has " +
+        std::to_string(m.num_states()) + " and " + std::to_string(m.num_modes()));
+  }
+}
+
+const HybridBelief& HybridBeliefEstimator::GetBelief(const Context& context) const {
+  ValidateContext(context);
+  return context.get_abstract_state<HybridBelief>(0);
+}
+
+void HybridBeliefEstimator::SetBelief(Context* context, const HybridBelief& belief) const {
+  ValidateContext(*context);
+  CheckBelief(belief);
+  context->get_mutable_abstract_state<HybridBelief>(0) = belief;
+}
+
+EventStatus HybridBeliefEstimator::Update(const Context& context, State* state) const {
+  const HybridBelief& belief = context.get_abstract_state<HybridBelief>(0);
+  auto& workspace = get_mutable_cache_value<BeliefUpdateWorkspace>(context, workspace_index_);
+  auto* rng = &state->get_mutable_abstract_state<std::mt19937_64>(1);
+  update_.Update(belief, control_input().Eval(context), measurement_input().Eval(context),
+                 &workspace, &state->get_mutable_abstract_state<HybridBelief>(0), rng);
+  return EventStatus::Succeeded();
+}
+
+void HybridBeliefEstimator::CalcBelief(const Context& context, HybridBelief* belief) const {
+  *belief = context.get_abstract_state<HybridBelief>(0);
+}
+
+}  // namespace hpomdp

@@ -1,0 +1,99 @@
+#include "planners/planner_block.h"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace hpomdp {
+
+PlannerBlock::PlannerBlock(std::shared_ptr<const BeliefPlanner> planner, int num_states,
+                           int num_modes, PlannerBlockOptions options)
+    : planner_(std::move(planner)), options_(std::move(options)) {
+  if (planner_ == nullptr) throw std::invalid_argument("PlannerBlock: planner is null");
+  if (options_.goal.size() != num_states) {
+    throw std::invalid_argument("PlannerBlock: goal has size " +
+                                std::to_string(options_.goal.size()) + ", expected " +
+                                std::to_string(num_states));
+  }
+  if (!(options_.period > 0) || !(options_.offset >= 0) || !(options_.delta > 0) ||
+      !(options_.goal_radius > 0) || !(options_.max_covariance > 0)) {
+    throw std::invalid_argument(
+        "PlannerBlock: period, delta, goal_radius and max_covariance must be > 0, offset >= 0");
+  }
+  DeclareAbstractInputPort("belief", HybridBelief(1, num_states, num_modes));
+  DeclareAbstractState(PlannerStatus{});
+  DeclareAbstractOutputPort("plan", PlannerStatus{}, &PlannerBlock::CalcPlan,
+                            kAbstractStateTicket);
+  DeclarePeriodicUnrestrictedUpdateEvent(options_.period, options_.offset, &PlannerBlock::Update);
+}
+
+const PlannerStatus& PlannerBlock::GetStatus(const Context& context) const {
+  ValidateContext(context);
+  return context.get_abstract_state<PlannerStatus>(0);
+}
+
+double PlannerBlock::Deviation(const HybridBelief& belief, const BeliefPlan& plan, int step) {
+  const double mean_error = (belief.MixtureMean() - plan.means.at(step)).norm();
+  const double cov_error = (belief.MixtureCovariance() - plan.covariances.at(step)).norm();
+  return std::max(mean_error, cov_error);
+}
+
+bool PlannerBlock::GoalReached(const HybridBelief& belief) const {
+  const Eigen::VectorXd mean = belief.MixtureMean();
+  const Eigen::MatrixXd cov = belief.MixtureCovariance();
+  const double largest =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(cov, Eigen::EigenvaluesOnly)
+          .eigenvalues()
+          .maxCoeff();
+  return (mean - options_.goal).norm() <= options_.goal_radius && largest < options_.max_covariance;
+}
+
+void PlannerBlock::Replan(const HybridBelief& belief, PlannerStatus* status) const {
+  const auto start = std::chrono::steady_clock::now();
+  BeliefPlan plan = planner_->Plan(belief, options_.goal, status->has_plan ? &status->plan : nullptr,
+                                   status->step);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!status->has_plan) {
+    status->first_plan_time_s = seconds;
+  } else {
+    ++status->replans;
+  }
+  status->total_plan_time_s += seconds;
+  status->plan = std::move(plan);
+  status->has_plan = true;
+  status->step = 0;
+}
+
+EventStatus PlannerBlock::Update(const Context& context, State* state) const {
+  const auto& belief = belief_input().Eval<HybridBelief>(context);
+  auto& status = state->get_mutable_abstract_state<PlannerStatus>(0);
+  if (GoalReached(belief)) {
+    status.terminated = true;
+    return EventStatus::ReachedTermination("goal reached: belief within " +
+                                           std::to_string(options_.goal_radius) +
+                                           " of the goal with max covariance below " +
+                                           std::to_string(options_.max_covariance));
+  }
+  try {
+    if (!status.has_plan) {
+      Replan(belief, &status);
+      return EventStatus::Succeeded();
+    }
+    ++status.step;
+    if (status.step >= status.plan.horizon()) {
+      Replan(belief, &status);
+      return EventStatus::Succeeded();
+    }
+    status.last_deviation = Deviation(belief, status.plan, status.step);
+    if (status.last_deviation > options_.delta) Replan(belief, &status);
+  } catch (const std::runtime_error& e) {
+    return EventStatus::Failed(std::string("planning failed: ") + e.what());
+  }
+  return EventStatus::Succeeded();
+}
+
+void PlannerBlock::CalcPlan(const Context& context, PlannerStatus* status) const {
+  *status = context.get_abstract_state<PlannerStatus>(0);
+}
+
+}  // namespace hpomdp

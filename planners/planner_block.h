@@ -1,0 +1,84 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+
+#include "estimators/hybrid_belief.h"
+#include "framework/leaf_system.h"
+#include "planners/belief_plan.h"
+#include "planners/belief_planner.h"
+
+namespace hpomdp {
+
+/// Options of PlannerBlock.
+struct PlannerBlockOptions {
+  double period = 1.0;
+  double offset = 0.0;
+  /// Goal mean.
+  Eigen::VectorXd goal;
+  /// Replan when the belief deviates from the plan by more than delta (see
+  /// PlannerBlock for the norm).
+  double delta = 1.0;
+  /// Termination (paper): the belief's mean within goal_radius of the goal
+  /// and the largest covariance eigenvalue below max_covariance.
+  double goal_radius = 0.2;
+  double max_covariance = 1.0;
+};
+
+/// What the planner block holds and publishes: the plan being followed, the
+/// step of it that is due, and counters.
+struct PlannerStatus {
+  BeliefPlan plan;
+  bool has_plan = false;
+  /// Index t of the plan step due now (plan.means[t] is the belief expected now).
+  int step = 0;
+  int replans = 0;
+  /// Wall time of the first plan, and of all plans (seconds).
+  double first_plan_time_s = 0.0;
+  double total_plan_time_s = 0.0;
+  /// Deviation of the belief from the plan at the last update.
+  double last_deviation = 0.0;
+  bool terminated = false;
+};
+
+/// The planner as a block (paper sections 4.2-4.4). At t = offset + k T it
+/// reads the current belief and
+///   1. ends the simulation (ReachedTermination) when the paper's
+///      termination test holds: |mean - goal| <= goal_radius and
+///      max eig(covariance) < max_covariance;
+///   2. plans from the belief if it has no plan yet;
+///   3. otherwise advances one step along the plan and replans from the
+///      belief when the plan is used up or the belief deviates more than
+///      delta from the planned one, with deviation
+///        d = max(|mean - planned mean|_2, |cov - planned cov|_F)
+///      (both in the state's units: the mean error, and the covariance
+///      error as a matrix norm).
+/// The plan and counters are abstract state 0, published on "plan". The
+/// planner itself is shared and immutable.
+class PlannerBlock final : public LeafSystem {
+ public:
+  PlannerBlock(std::shared_ptr<const BeliefPlanner> planner, int num_states, int num_modes,
+               PlannerBlockOptions options);
+
+  const InputPort& belief_input() const { return get_input_port(0); }
+  const OutputPort& plan_output() const { return get_output_port(0); }
+  const PlannerStatus& GetStatus(const Context& context) const;
+  const PlannerBlockOptions& options() const { return options_; }
+  const BeliefPlanner& planner() const { return *planner_; }
+
+  /// The deviation norm above.
+  static double Deviation(const HybridBelief& belief, const BeliefPlan& plan, int step);
+  /// The paper's termination test.
+  bool GoalReached(const HybridBelief& belief) const;
+
+ private:
+  EventStatus Update(const Context& context, State* state) const;
+  void CalcPlan(const Context& context, PlannerStatus* status) const;
+  void Replan(const HybridBelief& belief, PlannerStatus* status) const;
+
+  std::shared_ptr<const BeliefPlanner> planner_;
+  PlannerBlockOptions options_;
+};
+
+}  // namespace hpomdp

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The README's test command (and CI's): installs what hpomdp needs, builds it
+# three ways and runs every test.
+#   1. Release build, warnings as errors: all tests (ctest).
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer build: all tests again.
+#   3. Install, then build and run examples/consumer against the installed
+#      CMake package (find_package(hpomdp)).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=${HPOMDP_JOBS:-2}
+build=${HPOMDP_BUILD_DIR:-$root/build}
+
+stamp() { printf '\n== %s (%ds elapsed)\n' "$1" "$SECONDS"; }
+
+stamp "install dependencies"
+bash "$root/scripts/install-deps.sh"
+
+stamp "release build"
+cmake -S "$root" -B "$build/release" -DCMAKE_BUILD_TYPE=Release -DHPOMDP_WERROR=ON
+cmake --build "$build/release" -j"$jobs"
+stamp "release tests"
+ctest --test-dir "$build/release" --output-on-failure -j"$jobs"
+release_done=$SECONDS
+
+stamp "sanitizer build (address, undefined)"
+cmake -S "$root" -B "$build/asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHPOMDP_WERROR=ON \
+  -DHPOMDP_SANITIZE=ON -DHPOMDP_BUILD_BENCH=OFF
+cmake --build "$build/asan" -j"$jobs"
+stamp "sanitizer tests"
+ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
+UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
+  ctest --test-dir "$build/asan" --output-on-failure -j"$jobs"
+asan_done=$SECONDS
+
+stamp "install and build the out-of-tree consumer"
+rm -rf "$build/install" "$build/consumer"
+cmake --install "$build/release" --prefix "$build/install"
+cmake -S "$root/examples/consumer" -B "$build/consumer" -DCMAKE_PREFIX_PATH="$build/install" \
+  -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build/consumer" -j"$jobs"
+"$build/consumer/consumer"
+
+printf '\nTimes: release build+tests %ds, sanitizer build+tests %ds, consumer %ds; total %ds\n' \
+  "$release_done" "$((asan_done - release_done))" "$((SECONDS - asan_done))" "$SECONDS"
