@@ -10,4 +10,6 @@ hpomdp_add_library(estimators
     mode_transition.cc
     hybrid_belief_update.cc
     mlo_belief_step.cc
-  PUBLIC_DEPS Eigen3::Eigen)
+    hybrid_belief_estimator.cc
+    guard_monitor.cc
+  PUBLIC_DEPS Eigen3::Eigen hpomdp::framework)

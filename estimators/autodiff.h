@@ -5,6 +5,10 @@
 /// double. The derivative vector has a fixed capacity of 32 directions and lives inline (no heap
 /// allocation per scalar).
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
@@ -45,6 +49,39 @@ inline double ApplyChainRule(double f, double /*d*/, double /*x*/) { return f; }
 /// AutoDiff version: value f, derivatives d * x.derivatives().
 inline AutoDiff ApplyChainRule(double f, double d, const AutoDiff& x) {
   return AutoDiff(f, d * x.derivatives());
+}
+
+/// Size of the derivative vector (0 for double).
+inline int DerivativeSize(double) { return 0; }
+inline int DerivativeSize(const AutoDiff& x) { return static_cast<int>(x.derivatives().size()); }
+
+/// Largest derivative size among the entries of m (0 for double matrices).
+template <class Derived>
+int MaxDerivativeSize(const Eigen::MatrixBase<Derived>& m) {
+  int d = 0;
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < m.rows(); ++i) d = std::max(d, DerivativeSize(m(i, j)));
+  return d;
+}
+
+/// Gives an entry with an empty derivative vector zeros of size D (Eigen's AutoDiff needs coherent
+/// derivative sizes inside compound expressions). No-op for double. Throws std::invalid_argument if
+/// the entry has a different non-zero size.
+inline void MakeCoherent(double*, int) {}
+inline void MakeCoherent(AutoDiff* x, int D) {
+  const auto size = x->derivatives().size();
+  if (size == D) return;
+  if (size != 0) {
+    throw std::invalid_argument("AutoDiff: derivative vectors of sizes " + std::to_string(size) +
+                                " and " + std::to_string(D) + " are mixed");
+  }
+  x->derivatives().setZero(D);
+}
+/// MakeCoherent on every entry of a matrix.
+template <class Derived>
+void MakeCoherentAll(Eigen::MatrixBase<Derived>* m, int D) {
+  for (Eigen::Index j = 0; j < m->cols(); ++j)
+    for (Eigen::Index i = 0; i < m->rows(); ++i) MakeCoherent(&m->derived().coeffRef(i, j), D);
 }
 
 /// Copies the values of a matrix of Scalar into a double matrix of the same size (no resize if sizes

@@ -181,6 +181,8 @@ RegionMassWorkspace<Scalar> GaussianRegionMass::MakeWorkspace() const {
   ws.hi = Eigen::VectorXd::Zero(c);
   ws.y = VectorX<Scalar>::Zero(c);
   ws.tmp = VectorX<Scalar>::Zero(c);
+  ws.full_mean = VectorX<Scalar>::Zero(n_);
+  ws.full_cov = MatrixX<Scalar>::Zero(n_, n_);
   ws.x_double = Eigen::VectorXd::Zero(n_);
   ws.index = Eigen::VectorXi::Zero(c);
   ws.capacity = c;
@@ -325,6 +327,22 @@ Scalar GaussianRegionMass::Mass(MassEstimator estimator, const GuardSet& region,
   if (ws->capacity < capacity_) {
     throw std::logic_error("GaussianRegionMass::Mass: workspace made by another object");
   }
+  // Coherent derivative sizes (AutoDiff): every entry gets the same number of directions.
+  const int D = std::max(MaxDerivativeSize(mean), MaxDerivativeSize(cov));
+  ws->full_mean = mean;
+  ws->full_cov = cov;
+  if (D > 0) {
+    MakeCoherentAll(&ws->full_mean, D);
+    MakeCoherentAll(&ws->full_cov, D);
+  }
+  return CoherentMass(estimator, region, ws);
+}
+
+template <class Scalar>
+Scalar GaussianRegionMass::CoherentMass(MassEstimator estimator, const GuardSet& region,
+                                        RegionMassWorkspace<Scalar>* ws) const {
+  const VectorX<Scalar>& mean = ws->full_mean;
+  const MatrixX<Scalar>& cov = ws->full_cov;
   switch (region.kind()) {
     case GuardKind::kBox: {
       // Coordinates unbounded on both sides are marginalized out (exact).

@@ -67,6 +67,8 @@ struct RegionMassWorkspace {
   Eigen::VectorXd lo, hi;    // capacity: limits (infinite allowed)
   VectorX<Scalar> y;         // capacity: SOV conditional samples
   VectorX<Scalar> tmp;       // capacity
+  VectorX<Scalar> full_mean;  // n: input mean with coherent derivative sizes
+  MatrixX<Scalar> full_cov;   // n x n: input covariance with coherent derivative sizes
   Eigen::VectorXd x_double;  // n: a sample point for predicates
   Eigen::VectorXi index;     // capacity
   int capacity = 0;
@@ -116,6 +118,9 @@ class GaussianRegionMass {
   const Eigen::MatrixXd& base_normals() const { return base_normals_; }
 
  private:
+  template <class Scalar>
+  Scalar CoherentMass(MassEstimator estimator, const GuardSet& region,
+                      RegionMassWorkspace<Scalar>* ws) const;
   template <class Scalar>
   Scalar SovMass(int r, const Eigen::MatrixXd& points, RegionMassWorkspace<Scalar>* ws) const;
   template <class Scalar>

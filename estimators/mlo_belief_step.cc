@@ -1,5 +1,6 @@
 #include "estimators/mlo_belief_step.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -35,6 +36,10 @@ void CholeskySolveInPlace(const MatrixX<Scalar>& L, int k, MatrixX<Scalar>* B) {
     }
   }
 }
+
+// Model constants carry zero derivatives of the current size (their values never change).
+inline void DropAndResize(double*, int) {}
+inline void DropAndResize(AutoDiff* x, int D) { x->derivatives().setZero(D); }
 
 TransitionOptions CheckedTransitionOptions(const MloOptions& options) {
   if (options.transition.mass.estimator == MassEstimator::kMonteCarlo) {
@@ -91,6 +96,9 @@ MloWorkspace<Scalar> MloBeliefStep::MakeWorkspace() const {
     ws.mean_q.push_back(VectorX<Scalar>::Zero(n));
     ws.cov_q.push_back(MatrixX<Scalar>::Zero(n, n));
   }
+  ws.in_mean = VectorX<Scalar>::Zero(n);
+  ws.in_u = VectorX<Scalar>::Zero(m_);
+  ws.in_cov = MatrixX<Scalar>::Zero(n, n);
   ws.mass_ws = transition_.MakeWorkspace<Scalar>();
   ws.prior_masses = VectorX<Scalar>::Zero(Q);
   ws.log_lik = VectorX<Scalar>::Zero(Q);
@@ -123,17 +131,39 @@ void MloBeliefStep::Calc(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov
     throw std::logic_error("MloBeliefStep::Calc: workspace not made by MakeWorkspace");
   }
   const int Q = num_modes_;
+  // Eigen's AutoDiff needs every operand of a compound expression to carry the same number of
+  // derivative directions: copy the inputs and give constants (model data) zero derivatives of that size.
+  const int D = std::max({MaxDerivativeSize(mean), MaxDerivativeSize(cov), MaxDerivativeSize(u)});
+  ws->in_mean = mean;
+  ws->in_cov = cov;
+  ws->in_u = u;
+  if (D > 0) {
+    MakeCoherentAll(&ws->in_mean, D);
+    MakeCoherentAll(&ws->in_cov, D);
+    MakeCoherentAll(&ws->in_u, D);
+  }
+  if (ws->derivative_size != D) {
+    for (int q = 0; q < Q; ++q) {
+      for (auto* M : {&ws->A[q], &ws->B[q], &ws->C[q], &ws->V[q], &ws->W[q]}) {
+        for (Eigen::Index i = 0; i < M->size(); ++i) DropAndResize(&M->data()[i], D);
+      }
+      for (auto* v : {&ws->c[q], &ws->d[q]}) {
+        for (Eigen::Index i = 0; i < v->size(); ++i) DropAndResize(&v->data()[i], D);
+      }
+    }
+    ws->derivative_size = D;
+  }
   // Mode weights of the current Gaussian: its mass in each region.
-  transition_.CalcModeMasses(mean, cov, &ws->mass_ws, &ws->mode_weights);
+  transition_.CalcModeMasses(ws->in_mean, ws->in_cov, &ws->mass_ws, &ws->mode_weights);
   const VectorX<Scalar>& bq = ws->mode_weights;
 
   // eq. (5): predict through every mode, moment-match with weights b_q.
   for (int q = 0; q < Q; ++q) {
     if (IsExactlyZero(bq(q))) continue;
-    ws->mean_q[q].noalias() = ws->A[q] * mean;
-    ws->mean_q[q].noalias() += ws->B[q] * u;
+    ws->mean_q[q].noalias() = ws->A[q] * ws->in_mean;
+    ws->mean_q[q].noalias() += ws->B[q] * ws->in_u;
     ws->mean_q[q] += ws->c[q];
-    ws->tmp_nn.noalias() = ws->A[q] * cov;
+    ws->tmp_nn.noalias() = ws->A[q] * ws->in_cov;
     ws->cov_q[q].noalias() = ws->tmp_nn * ws->A[q].transpose();
     ws->cov_q[q] += ws->V[q];
   }

@@ -34,6 +34,9 @@ struct MloWorkspace {
   MatrixX<Scalar> prior_covariance;      ///< n x n: eq. (5)
 
   // ---- model data cast to Scalar, and internal buffers ----
+  VectorX<Scalar> in_mean, in_u;         // inputs with coherent derivative sizes
+  MatrixX<Scalar> in_cov;
+  int derivative_size = 0;               // derivative size the model data were made coherent with
   std::vector<MatrixX<Scalar>> A, B, C, V, W;  // per mode
   std::vector<VectorX<Scalar>> c, d;
   RegionMassWorkspace<Scalar> mass_ws;

@@ -1,0 +1,267 @@
+#include "estimators/hybrid_belief_update.h"
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include "tests/estimators/walled_domain.h"
+
+namespace hpomdp {
+namespace {
+
+const double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::MatrixXd RandomSpd(int n, std::mt19937_64* rng, double floor) {
+  std::normal_distribution<double> nd;
+  Eigen::MatrixXd G(n, n);
+  for (int i = 0; i < n * n; ++i) G.data()[i] = nd(*rng);
+  return G * G.transpose() / n + floor * Eigen::MatrixXd::Identity(n, n);
+}
+
+Eigen::MatrixXd RandomMatrix(int r, int c, std::mt19937_64* rng, double scale) {
+  std::normal_distribution<double> nd;
+  Eigen::MatrixXd M(r, c);
+  for (int i = 0; i < r * c; ++i) M.data()[i] = scale * nd(*rng);
+  return M;
+}
+
+Eigen::VectorXd SampleGaussian(const Eigen::MatrixXd& cov, std::mt19937_64* rng) {
+  std::normal_distribution<double> nd;
+  Eigen::VectorXd xi(cov.rows());
+  for (Eigen::Index i = 0; i < xi.size(); ++i) xi(i) = nd(*rng);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(cov);
+  // L D^{1/2} xi, with the permutation.
+  Eigen::VectorXd y = ldlt.vectorD().cwiseMax(0.0).cwiseSqrt().asDiagonal() * xi;
+  y = ldlt.matrixL() * y;
+  return ldlt.transpositionsP().transpose() * y;
+}
+
+TEST(HybridBeliefUpdate, OneModeEqualsTextbookKalmanFilter) {
+  std::mt19937_64 rng(42);
+  const int n = 3, m = 2, k = 2;
+  // A stable A (spectral radius < 1) keeps the state O(1), so 1e-12 is an absolute and relative bound.
+  const Eigen::MatrixXd A = 0.9 * Eigen::MatrixXd::Identity(n, n) + RandomMatrix(n, n, &rng, 0.05);
+  const Eigen::MatrixXd B = RandomMatrix(n, m, &rng, 1.0);
+  const Eigen::VectorXd c = RandomMatrix(n, 1, &rng, 0.1);
+  const Eigen::MatrixXd C = RandomMatrix(k, n, &rng, 1.0);
+  const Eigen::VectorXd d = RandomMatrix(k, 1, &rng, 0.5);
+  const Eigen::MatrixXd V = RandomSpd(n, &rng, 0.01);
+  const Eigen::MatrixXd W = RandomSpd(k, &rng, 0.1);
+  const HybridModel model(n, m, k, {ModeSpec::Affine("only", A, B, c, C, d, V, W, std::nullopt)});
+  const HybridBeliefUpdate update(model);
+  auto ws = update.MakeWorkspace(1);
+  Eigen::VectorXd x_true = RandomMatrix(n, 1, &rng, 1.0);
+  Eigen::VectorXd mu = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd P = 2.0 * Eigen::MatrixXd::Identity(n, n);
+  HybridBelief belief = HybridBelief::Gaussian(mu, P, Eigen::VectorXd::Ones(1));
+  for (int t = 0; t < 100; ++t) {
+    const Eigen::VectorXd u = RandomMatrix(m, 1, &rng, 1.0);
+    x_true = A * x_true + B * u + c + SampleGaussian(V, &rng);
+    const Eigen::VectorXd z = C * x_true + d + SampleGaussian(W, &rng);
+    // Textbook Kalman filter.
+    mu = A * mu + B * u + c;
+    P = A * P * A.transpose() + V;
+    const Eigen::MatrixXd S = C * P * C.transpose() + W;
+    const Eigen::MatrixXd K = P * C.transpose() * S.inverse();
+    mu = mu + K * (z - C * mu - d);
+    P = (Eigen::MatrixXd::Identity(n, n) - K * C) * P;
+    update.Update(belief, u, z, &ws, &belief);
+    ASSERT_LT((belief.mean(0) - mu).cwiseAbs().maxCoeff(), 1e-12) << "step " << t;
+    ASSERT_LT((belief.covariance(0) - P).cwiseAbs().maxCoeff(), 1e-12) << "step " << t;
+    ASSERT_EQ(belief.mode_probabilities()(0), 1.0);
+    ASSERT_LT(mu.norm(), 50.0);
+    ASSERT_EQ(belief.covariance(0), belief.covariance(0).transpose());  // symmetric by construction
+  }
+}
+
+TEST(HybridBeliefUpdate, MixtureWeightsFollowBayes) {
+  // One mode, L = 2: alpha_l' ∝ alpha_l N(z; C mu_l^-, C P_l^- C' + W), computed by hand.
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d W = Eigen::Vector2d(0.5, 2.0).asDiagonal();
+  const HybridModel model(2, 2, 2, {ModeSpec::Affine("m", I, I, Eigen::Vector2d::Zero(), I,
+                                                     Eigen::Vector2d::Zero(), 0.1 * I, W,
+                                                     std::nullopt)});
+  const HybridBeliefUpdate update(model);
+  auto ws = update.MakeWorkspace(2);
+  const HybridBelief b(Eigen::Vector2d(0.3, 0.7), {Eigen::Vector2d(0, 0), Eigen::Vector2d(3, 1)},
+                       {I, 2.0 * I}, Eigen::VectorXd::Ones(1));
+  const Eigen::Vector2d u(0.5, -0.5), z(0.8, -0.2);
+  HybridBelief next;
+  update.Update(b, u, z, &ws, &next);
+  auto lik = [&](const Eigen::Vector2d& mu, const Eigen::Matrix2d& P) {
+    const Eigen::Matrix2d S = P + W;
+    const Eigen::Vector2d r = z - mu;
+    return std::exp(-0.5 * r.dot(S.inverse() * r)) / (2 * std::numbers::pi * std::sqrt(S.determinant()));
+  };
+  const double l0 = 0.3 * lik(Eigen::Vector2d(0.5, -0.5), I + 0.1 * I);
+  const double l1 = 0.7 * lik(Eigen::Vector2d(3.5, 0.5), 2.0 * I + 0.1 * I);
+  EXPECT_NEAR(next.weight(0), l0 / (l0 + l1), 1e-14);
+  EXPECT_NEAR(next.weight(1), l1 / (l0 + l1), 1e-14);
+  EXPECT_NO_THROW(next.Validate());
+}
+
+TEST(HybridBeliefUpdate, WalledDomainLocalizesAtTheLeftWall) {
+  const HybridModel model = testing::MakeWalledModel();
+  const int wall_left = model.FindMode("wall_left");
+  const HybridBeliefUpdate update(model);
+  auto ws = update.MakeWorkspace(1);
+  std::mt19937_64 rng(2018);
+  std::normal_distribution<double> nd;
+  Eigen::Vector2d x_true(0.0, 14.0);
+  HybridBelief belief = HybridBelief::Gaussian(Eigen::Vector2d(0.6, 13.5), Eigen::Matrix2d::Identity(),
+                                               Eigen::Vector4d(1, 0, 0, 0));
+  const Eigen::Vector2d u(-0.5, -0.012);  // push into the wall while sliding down along it
+  // Free-space Kalman filter (W = 15, V = 0, x-variance recursion independent of data).
+  double kf_var = 1.0;
+  int correct = 0;
+  double wall_left_prob_sum = 0.0;
+  double var_at_20 = 0.0, kf_at_20 = 0.0;
+  const int steps = 1000;
+  for (int t = 1; t <= steps; ++t) {
+    x_true = testing::WalledPlantStep(x_true, u);
+    const int q_true = model.ActiveMode(x_true);
+    const Eigen::MatrixXd& W = model.mode(q_true).W;
+    const Eigen::Vector2d z(x_true(0) + std::sqrt(W(0, 0)) * nd(rng),
+                            x_true(1) + std::sqrt(W(1, 1)) * nd(rng));
+    update.Update(belief, u, z, &ws, &belief);
+    kf_var = kf_var * 15.0 / (kf_var + 15.0);
+    ASSERT_TRUE(belief.mean(0).allFinite() && belief.covariance(0).allFinite()) << t;
+    ASSERT_TRUE(belief.mode_probabilities().allFinite()) << t;
+    if (belief.MostLikelyMode() == q_true) ++correct;
+    if (t > 100) wall_left_prob_sum += belief.mode_probabilities()(wall_left);
+    if (t == 20) {
+      var_at_20 = belief.covariance(0)(0, 0);
+      kf_at_20 = kf_var;
+    }
+  }
+  std::cout << "walled: mode right in " << correct << "/" << steps << ", x-var at 20 " << var_at_20
+            << " (free KF " << kf_at_20 << "), at " << steps << " " << belief.covariance(0)(0, 0)
+            << " (free KF " << kf_var << ")\n";
+  EXPECT_EQ(model.ActiveMode(x_true), wall_left);
+  EXPECT_GE(correct, 950) << "most likely mode right in " << correct << " of " << steps;
+  EXPECT_GT(wall_left_prob_sum / (steps - 100), 0.95);
+  EXPECT_LT(var_at_20, 0.1 * kf_at_20) << var_at_20 << " vs " << kf_at_20;
+  EXPECT_LT(belief.covariance(0)(0, 0), 0.1 * kf_var) << belief.covariance(0)(0, 0) << " vs " << kf_var;
+  EXPECT_NEAR(belief.mean(0)(0), x_true(0), 0.2);
+  EXPECT_NEAR(belief.mean(0)(1), x_true(1), 1.0);
+  // The y-variance (along the wall) is only reduced by the W = 15 readings: like the free filter.
+  EXPECT_NEAR(belief.covariance(0)(1, 1), kf_var, 0.5 * kf_var);
+}
+
+TEST(HybridBeliefUpdate, UnreachableModeGetsEpsilon) {
+  const HybridModel model = testing::MakeWalledModel();
+  const int wall_left = model.FindMode("wall_left"), goal = model.FindMode("goal");
+  BeliefUpdateOptions opt;
+  opt.transition.epsilon = 1e-6;
+  const HybridBeliefUpdate update(model, opt);
+  auto ws = update.MakeWorkspace(1);
+  Eigen::Vector4d bq = Eigen::Vector4d::Zero();
+  bq(wall_left) = 1.0;
+  const HybridBelief b = HybridBelief::Gaussian(Eigen::Vector2d(-2, 5),
+                                                Eigen::Vector2d(1e-4, 1).asDiagonal().toDenseMatrix(), bq);
+  HybridBelief next;
+  update.Update(b, Eigen::Vector2d(-0.5, 0), Eigen::Vector2d(0, 0), &ws, &next);
+  const double p = ws.prior.mode_probabilities()(goal);
+  EXPECT_GT(p, 0.0);
+  EXPECT_NEAR(p, ws.transition_matrix(wall_left, goal), 1e-18);
+  // Row wall_left: masses (wall_left ~1, rest ~0) plus epsilon for goal, normalized.
+  EXPECT_NEAR(p / 1e-6, 1.0, 1e-3);
+  EXPECT_TRUE(next.mode_probabilities().allFinite());
+  EXPECT_NEAR(next.mode_probabilities().sum(), 1.0, 1e-12);
+  EXPECT_GT(next.mode_probabilities()(goal), 0.0);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(ws.transition_matrix.row(i).sum(), 1.0, 1e-14);
+}
+
+TEST(HybridBeliefUpdate, FarAwayBeliefFallsBackWithoutNaN) {
+  // No default mode: a belief far outside both regions has zero mass everywhere; eq. (4) falls back
+  // to the self-loop rows and the mode belief is carried over.
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
+  std::vector<ModeSpec> modes;
+  modes.push_back(ModeSpec::Affine("left", I, I, zero, I, zero, 0.0 * I, I,
+                                   GuardSet::Box(Eigen::Vector2d(-kInf, -kInf), Eigen::Vector2d(0, kInf))));
+  modes.push_back(ModeSpec::Affine("right", I, I, zero, I, zero, 0.0 * I, 2.0 * I,
+                                   GuardSet::Box(Eigen::Vector2d(0, -kInf), Eigen::Vector2d(1, kInf))));
+  const HybridModel model(2, 2, 2, std::move(modes));
+  const HybridBeliefUpdate update(model);
+  auto ws = update.MakeWorkspace(1);
+  const HybridBelief b = HybridBelief::Gaussian(Eigen::Vector2d(1e3, 0), 0.01 * I,
+                                                Eigen::Vector2d(0.3, 0.7));
+  HybridBelief next;
+  update.Update(b, zero, Eigen::Vector2d(1e3, 0), &ws, &next);
+  EXPECT_EQ(ws.transition_fallback_rows, 2);
+  EXPECT_NEAR(ws.prior.mode_probabilities()(0), 0.3, 1e-6);
+  EXPECT_TRUE(next.mode_probabilities().allFinite());
+  EXPECT_TRUE(next.mean(0).allFinite());
+  // A wildly far observation: the likelihoods underflow in linear space (exp(-1e16)) but the log-space
+  // normalization still gives a proper distribution.
+  const HybridModel walled = testing::MakeWalledModel();
+  const HybridBeliefUpdate u2(walled);
+  auto ws2 = u2.MakeWorkspace(1);
+  const HybridBelief b2 = HybridBelief::Gaussian(Eigen::Vector2d(5, 5), I, Eigen::Vector4d(1, 0, 0, 0));
+  HybridBelief n2;
+  u2.Update(b2, zero, Eigen::Vector2d(1e8, -1e8), &ws2, &n2);
+  EXPECT_TRUE(n2.mode_probabilities().allFinite());
+  EXPECT_NEAR(n2.mode_probabilities().sum(), 1.0, 1e-12);
+  EXPECT_TRUE(n2.mean(0).allFinite());
+  EXPECT_THROW(u2.Update(b2, zero, Eigen::Vector2d(std::nan(""), 0), &ws2, &n2),
+               std::invalid_argument);
+  EXPECT_THROW(u2.Update(b2, zero, Eigen::Vector3d::Zero(), &ws2, &n2), std::invalid_argument);
+}
+
+TEST(HybridBeliefUpdate, EstimatorsAgreeAndMonteCarloNeedsSeed) {
+  const HybridModel model = testing::MakeWalledModel();
+  const HybridBelief b = HybridBelief::Gaussian(Eigen::Vector2d(-1.7, -1.6),
+                                                Eigen::Vector2d(0.09, 0.16).asDiagonal().toDenseMatrix(),
+                                                Eigen::Vector4d(0.7, 0.1, 0.2, 0.0));
+  const Eigen::Vector2d u(-0.1, -0.1), z(-1.9, -1.8);
+  Eigen::MatrixXd Pi[3];
+  int i = 0;
+  for (MassEstimator est : {MassEstimator::kExact, MassEstimator::kFixedSamples,
+                            MassEstimator::kMonteCarlo}) {
+    BeliefUpdateOptions opt;
+    opt.transition.mass.estimator = est;
+    opt.transition.mass.num_samples = 20000;
+    const HybridBeliefUpdate update(model, opt);
+    auto ws = update.MakeWorkspace(1);
+    HybridBelief next;
+    std::mt19937_64 rng(3);
+    if (est == MassEstimator::kMonteCarlo) {
+      EXPECT_THROW(update.Update(b, u, z, &ws, &next), std::invalid_argument);
+    }
+    update.Update(b, u, z, &ws, &next, &rng);
+    Pi[i++] = ws.transition_matrix;
+    EXPECT_NO_THROW(next.Validate(1e-9));
+  }
+  // The moment-matched prior is correlated (the modes move it differently): (b) integrates one
+  // dimension with 20000 fixed points.
+  EXPECT_LT((Pi[0] - Pi[1]).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LT((Pi[0] - Pi[2]).cwiseAbs().maxCoeff(), 0.015);  // 20000 samples: se <= 0.0035
+}
+
+TEST(HybridBeliefUpdate, InPlaceUpdateEqualsOutOfPlace) {
+  const HybridModel model = testing::MakeWalledModel();
+  const HybridBeliefUpdate update(model);
+  auto ws = update.MakeWorkspace(2);
+  HybridBelief b(Eigen::Vector2d(0.4, 0.6), {Eigen::Vector2d(-1.8, 3), Eigen::Vector2d(1, 1)},
+                 {Eigen::Matrix2d::Identity(), 0.5 * Eigen::Matrix2d::Identity()},
+                 Eigen::Vector4d(0.5, 0.3, 0.1, 0.1));
+  HybridBelief out;
+  update.Update(b, Eigen::Vector2d(-0.2, 0.1), Eigen::Vector2d(-1.5, 2.0), &ws, &out);
+  update.Update(b, Eigen::Vector2d(-0.2, 0.1), Eigen::Vector2d(-1.5, 2.0), &ws, &b);
+  for (int l = 0; l < 2; ++l) {
+    EXPECT_EQ(out.mean(l), b.mean(l));
+    EXPECT_EQ(out.covariance(l), b.covariance(l));
+  }
+  EXPECT_EQ(out.mode_probabilities(), b.mode_probabilities());
+  EXPECT_EQ(out.weights(), b.weights());
+}
+
+}  // namespace
+}  // namespace hpomdp
