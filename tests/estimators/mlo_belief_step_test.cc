@@ -1,0 +1,166 @@
+#include "estimators/mlo_belief_step.h"
+
+#include <cmath>
+#include <random>
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include "estimators/hybrid_belief_update.h"
+#include "tests/estimators/walled_domain.h"
+
+namespace hpomdp {
+namespace {
+
+TEST(MloBeliefStep, SingleModeIsTheKalmanRiccatiRecursion) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> nd;
+  const int n = 3, m = 1, k = 2;
+  Eigen::MatrixXd A(n, n), B(n, m), C(k, n);
+  for (int i = 0; i < A.size(); ++i) A.data()[i] = 0.2 * nd(rng);
+  A += 0.8 * Eigen::MatrixXd::Identity(n, n);
+  for (int i = 0; i < B.size(); ++i) B.data()[i] = nd(rng);
+  for (int i = 0; i < C.size(); ++i) C.data()[i] = nd(rng);
+  const Eigen::Vector3d c(0.1, -0.2, 0.05);
+  const Eigen::Vector2d d(0.3, 0.0);
+  const Eigen::MatrixXd V = 0.05 * Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd W = Eigen::Vector2d(0.4, 1.5).asDiagonal();
+  const HybridModel model(n, m, k, {ModeSpec::Affine("only", A, B, c, C, d, V, W, std::nullopt)});
+  const MloBeliefStep step(model);
+  auto ws = step.MakeWorkspace<double>();
+  Eigen::VectorXd mu = Eigen::Vector3d(1, -1, 0.5);
+  Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n, n);
+  for (int t = 0; t < 30; ++t) {
+    const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, std::sin(t));
+    step.Calc<double>(mu, P, u, &ws);
+    const Eigen::VectorXd mu_next = A * mu + B * u + c;  // MLO: zero innovation
+    const Eigen::MatrixXd Pp = A * P * A.transpose() + V;
+    const Eigen::MatrixXd K = Pp * C.transpose() * (C * Pp * C.transpose() + W).inverse();
+    const Eigen::MatrixXd P_next = (Eigen::MatrixXd::Identity(n, n) - K * C) * Pp;
+    ASSERT_LT((ws.next_mean - mu_next).cwiseAbs().maxCoeff(), 1e-12) << t;
+    ASSERT_LT((ws.next_covariance - P_next).cwiseAbs().maxCoeff(), 1e-12) << t;
+    ASSERT_EQ(ws.mode_posterior(0), 1.0);
+    mu = ws.next_mean;
+    P = ws.next_covariance;
+  }
+}
+
+TEST(MloBeliefStep, EqualsTheFilterUnderTheExpectedObservation) {
+  const HybridModel model = testing::MakeWalledModel();
+  const MloBeliefStep step(model);
+  const HybridBeliefUpdate update(model);
+  auto ws = step.MakeWorkspace<double>();
+  auto uws = update.MakeWorkspace(1);
+  Eigen::Matrix2d P;
+  P << 0.3, 0.05, 0.05, 0.4;
+  const Eigen::VectorXd mu = Eigen::Vector2d(-1.6, -1.2), u = Eigen::Vector2d(-0.3, -0.4);
+  step.Calc<double>(mu, Eigen::MatrixXd(P), u, &ws);
+  // Same computation through the estimator's code path: belief with b_q = region masses.
+  const HybridBelief b = HybridBelief::Gaussian(mu, P, ws.mode_weights);
+  HybridBelief next;
+  update.Update(b, u, ws.expected_observation, &uws, &next);
+  EXPECT_LT((next.mean(0) - ws.next_mean).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_LT((next.covariance(0) - ws.next_covariance).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_LT((next.mode_probabilities() - ws.mode_posterior).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_LT((uws.transition_matrix - ws.transition_matrix).cwiseAbs().maxCoeff(), 1e-14);
+  // The walls matter here: mass in every region but the goal.
+  EXPECT_GT(ws.mode_weights(1), 0.1);
+  EXPECT_GT(ws.mode_weights(2), 0.05);
+}
+
+// Derivatives of all outputs with respect to mean (2), covariance (3 independent entries) and
+// control (2) against central differences of the double version.
+void CheckDerivatives(MassEstimator est, double tol) {
+  const HybridModel model = testing::MakeWalledModel();
+  MloOptions opt;
+  opt.transition.mass.estimator = est;
+  const MloBeliefStep step(model, opt);
+  auto wd = step.MakeWorkspace<double>();
+  auto wa = step.MakeWorkspace<AutoDiff>();
+  const Eigen::Vector2d mu0(-1.6, -1.2), u0(-0.3, -0.4);
+  const Eigen::Vector3d s0(0.3, 0.05, 0.4);  // cov00, cov01, cov11
+  const int D = 7;
+  auto pack = [](const auto& ws, auto value) {
+    Eigen::VectorXd out(2 + 4 + 4 + 4);
+    for (int i = 0; i < 2; ++i) out(i) = value(ws.next_mean(i));
+    for (int i = 0; i < 4; ++i) out(2 + i) = value(ws.next_covariance.data()[i]);
+    for (int i = 0; i < 4; ++i) out(6 + i) = value(ws.mode_posterior(i));
+    for (int i = 0; i < 4; ++i) out(10 + i) = value(ws.mode_prior(i));
+    return out;
+  };
+  auto eval = [&](const Eigen::VectorXd& p) {
+    Eigen::MatrixXd cov(2, 2);
+    cov << p(2), p(3), p(3), p(4);
+    step.Calc<double>(p.head(2), cov, p.tail(2), &wd);
+    return pack(wd, [](double x) { return x; });
+  };
+  Eigen::VectorXd p0(D);
+  p0 << mu0, s0, u0;
+  VectorX<AutoDiff> mu(2), u(2);
+  MatrixX<AutoDiff> cov(2, 2);
+  for (int i = 0; i < 2; ++i) mu(i) = AutoDiff(p0(i), D, i);
+  cov(0, 0) = AutoDiff(p0(2), D, 2);
+  cov(0, 1) = AutoDiff(p0(3), D, 3);
+  cov(1, 0) = AutoDiff(p0(3), D, 3);
+  cov(1, 1) = AutoDiff(p0(4), D, 4);
+  for (int i = 0; i < 2; ++i) u(i) = AutoDiff(p0(5 + i), D, 5 + i);
+  step.Calc<AutoDiff>(mu, cov, u, &wa);
+  const Eigen::VectorXd values = eval(p0);
+  const Eigen::VectorXd ad_values = pack(wa, [](const AutoDiff& x) { return x.value(); });
+  EXPECT_LT((values - ad_values).cwiseAbs().maxCoeff(), 1e-14);
+  const double h = 1e-6;
+  for (int j = 0; j < D; ++j) {
+    Eigen::VectorXd pp = p0, pm = p0;
+    pp(j) += h;
+    pm(j) -= h;
+    const Eigen::VectorXd fd = (eval(pp) - eval(pm)) / (2 * h);
+    for (int i = 0; i < fd.size(); ++i) {
+      double ad = 0.0;
+      const AutoDiff* out[14];
+      for (int r = 0; r < 2; ++r) out[r] = &wa.next_mean(r);
+      for (int r = 0; r < 4; ++r) out[2 + r] = &wa.next_covariance.data()[r];
+      for (int r = 0; r < 4; ++r) out[6 + r] = &wa.mode_posterior(r);
+      for (int r = 0; r < 4; ++r) out[10 + r] = &wa.mode_prior(r);
+      if (out[i]->derivatives().size() > 0) ad = out[i]->derivatives()(j);
+      EXPECT_NEAR(ad, fd(i), tol * (1.0 + std::abs(fd(i)))) << "output " << i << " input " << j;
+    }
+  }
+}
+
+TEST(MloBeliefStep, AutoDiffMatchesCentralDifferencesExact) { CheckDerivatives(MassEstimator::kExact, 1e-6); }
+
+TEST(MloBeliefStep, AutoDiffMatchesCentralDifferencesFixedSamples) {
+  CheckDerivatives(MassEstimator::kFixedSamples, 1e-6);
+}
+
+TEST(MloBeliefStep, RejectsNonlinearModesAndMonteCarlo) {
+  NonlinearDynamics f([](const auto& x, const auto& u) {
+    auto out = x;
+    out(0) = x(0) + u(0) * x(1);
+    return out;
+  });
+  std::vector<ModeSpec> modes;
+  modes.push_back(ModeSpec{"bent", f,
+                           AffineObservation{Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero()},
+                           Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Identity(), std::nullopt});
+  const HybridModel nl(2, 2, 2, std::move(modes));
+  try {
+    MloBeliefStep step(nl);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("planning supports affine modes only: mode 'bent'"),
+              std::string::npos)
+        << e.what();
+  }
+  MloOptions opt;
+  opt.transition.mass.estimator = MassEstimator::kMonteCarlo;
+  EXPECT_THROW(MloBeliefStep(testing::MakeWalledModel(), opt), std::invalid_argument);
+  const MloBeliefStep step(testing::MakeWalledModel());
+  auto ws = step.MakeWorkspace<double>();
+  EXPECT_THROW(step.Calc<double>(Eigen::Vector3d::Zero(), Eigen::Matrix2d::Identity(),
+                                 Eigen::Vector2d::Zero(), &ws),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hpomdp
