@@ -1,0 +1,124 @@
+#include "diagrams/closed_loop.h"
+
+#include "estimators/mode_transition.h"
+#include "framework/diagram_builder.h"
+#include "planners/direct_belief_planner.h"
+#include "planners/direct_planner.h"
+#include "planners/hybrid_belief_dynamics.h"
+
+namespace hpomdp {
+
+namespace {
+constexpr double kPeriod = 1.0;
+}  // namespace
+
+HybridBelief InitialBelief(const Scenario& scenario) {
+  ModeTransition transition(scenario.model);
+  auto ws = transition.MakeWorkspace<double>();
+  Eigen::VectorXd masses(scenario.model.num_modes());
+  transition.CalcModeMasses<double>(scenario.belief_mean, scenario.belief_covariance, &ws,
+                                    &masses);
+  masses /= masses.sum();
+  return HybridBelief::Gaussian(scenario.belief_mean, scenario.belief_covariance, masses);
+}
+
+std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario) {
+  MloOptions mlo;
+  mlo.transition.epsilon = scenario.epsilon;
+  auto dynamics = std::make_shared<HybridBeliefDynamics>(scenario.model, mlo);
+  DirectPlannerOptions options;
+  options.horizon = scenario.horizon;
+  options.num_segments = scenario.num_segments;
+  options.Q = scenario.Q;
+  options.R = scenario.R;
+  options.Q_T = Eigen::MatrixXd::Constant(1, 1, scenario.Q_T);
+  options.Lambda = Eigen::MatrixXd::Constant(1, 1, scenario.Lambda);
+  options.u_lower = scenario.u_lower;
+  options.u_upper = scenario.u_upper;
+  options.x_lower = scenario.domain_lower;
+  options.x_upper = scenario.domain_upper;
+  auto planner = std::make_shared<DirectPlanner>(dynamics, options);
+  return std::make_shared<DirectBeliefPlanner>(planner);
+}
+
+ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner) {
+  const int n = scenario.model.num_states();
+  const int Q = scenario.model.num_modes();
+  DiagramBuilder builder;
+  ClosedLoop loop;
+
+  PlannerBlockOptions planner_options;
+  planner_options.period = kPeriod;
+  planner_options.offset = 0.0;
+  planner_options.goal = scenario.goal;
+  planner_options.delta = scenario.delta;
+  planner_options.goal_radius = scenario.goal_radius;
+  planner_options.max_covariance = scenario.max_covariance;
+  auto* planner_block = builder.AddSystem(
+      std::make_unique<PlannerBlock>(std::move(planner), n, Q, planner_options));
+  planner_block->set_name("planner");
+
+  BlqrControllerOptions control;
+  control.period = kPeriod;
+  control.offset = 0.2 * kPeriod;
+  control.Q = scenario.Q;
+  control.R = scenario.R;
+  control.Q_final = scenario.Q;
+  control.u_lower = scenario.u_lower;
+  control.u_upper = scenario.u_upper;
+  auto* controller = builder.AddSystem(std::make_unique<BlqrController>(scenario.model, control));
+  controller->set_name("blqr");
+
+  HybridPlantOptions plant_options;
+  plant_options.period = kPeriod;
+  plant_options.offset = 0.4 * kPeriod;
+  plant_options.domain_lower = scenario.domain_lower;
+  plant_options.domain_upper = scenario.domain_upper;
+  auto* plant = builder.AddSystem(
+      std::make_unique<HybridPlant>(scenario.plant_model, scenario.true_start, plant_options));
+  plant->set_name("plant");
+
+  NoisySensorOptions sensor_options;
+  sensor_options.period = kPeriod;
+  sensor_options.offset = 0.6 * kPeriod;
+  auto* sensor =
+      builder.AddSystem(std::make_unique<NoisySensor>(scenario.plant_model, sensor_options));
+  sensor->set_name("sensor");
+
+  HybridBeliefEstimatorOptions estimator_options;
+  estimator_options.period = kPeriod;
+  estimator_options.offset = 0.8 * kPeriod;
+  estimator_options.update.transition.epsilon = scenario.epsilon;
+  auto* estimator = builder.AddSystem(std::make_unique<HybridBeliefEstimator>(
+      scenario.model, InitialBelief(scenario), estimator_options));
+  estimator->set_name("estimator");
+
+  auto* monitor = builder.AddSystem(
+      std::make_unique<GuardMonitor>(scenario.plant_model, GuardMonitor::Input::kState));
+  monitor->set_name("guard_monitor");
+
+  builder.Connect(estimator->belief_output(), planner_block->belief_input());
+  builder.Connect(estimator->belief_output(), controller->belief_input());
+  builder.Connect(planner_block->plan_output(), controller->plan_input());
+  builder.Connect(controller->control_output(), plant->control_input());
+  builder.Connect(plant->state_output(), sensor->state_input());
+  builder.Connect(plant->mode_output(), sensor->mode_input());
+  builder.Connect(controller->control_output(), estimator->control_input());
+  builder.Connect(sensor->measurement_output(), estimator->measurement_input());
+  builder.Connect(plant->state_output(), monitor->state_input());
+  builder.ExportOutput(plant->state_output(), "true_state");
+  builder.ExportOutput(estimator->belief_output(), "belief");
+  builder.ExportOutput(controller->control_output(), "u");
+  builder.ExportOutput(planner_block->plan_output(), "plan");
+
+  loop.diagram = builder.Build(scenario.name + "_closed_loop");
+  loop.plant = plant;
+  loop.sensor = sensor;
+  loop.estimator = estimator;
+  loop.planner = planner_block;
+  loop.controller = controller;
+  loop.guard_monitor = monitor;
+  return loop;
+}
+
+}  // namespace hpomdp

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <memory>
+
+#include "diagrams/scenario.h"
+#include "estimators/guard_monitor.h"
+#include "estimators/hybrid_belief.h"
+#include "estimators/hybrid_belief_estimator.h"
+#include "framework/diagram.h"
+#include "planners/belief_planner.h"
+#include "planners/blqr_controller.h"
+#include "planners/planner_block.h"
+#include "systems/hybrid_plant.h"
+#include "systems/noisy_sensor.h"
+
+namespace hpomdp {
+
+/// The closed loop of DESIGN.md as one diagram, and its blocks.
+///
+/// Every block runs once per step T = 1, in this order within the step
+/// (the offsets make the order explicit, so each block sees the others'
+/// latest values):
+///   t = k + 0.0  planner: termination test, (re)plan from the belief b_k
+///   t = k + 0.2  B-LQR controller: u_k from b_k and the plan
+///   t = k + 0.4  plant: x_{k+1} = F_q(x_k, u_k) + v
+///   t = k + 0.6  sensor: z_{k+1} = H_q(x_{k+1}) + w
+///   t = k + 0.8  estimator: b_{k+1} from b_k, u_k, z_{k+1}
+struct ClosedLoop {
+  std::unique_ptr<Diagram> diagram;
+  const HybridPlant* plant = nullptr;
+  const NoisySensor* sensor = nullptr;
+  const HybridBeliefEstimator* estimator = nullptr;
+  const PlannerBlock* planner = nullptr;
+  const BlqrController* controller = nullptr;
+  /// Watches the true state's mode (for logs).
+  const GuardMonitor* guard_monitor = nullptr;
+};
+
+/// The belief the scenario starts from: N(belief_mean, belief_covariance)
+/// with mode probabilities = its mass in each mode's region.
+HybridBelief InitialBelief(const Scenario& scenario);
+
+/// The direct planner of the scenario (section 4.2, appendix A).
+std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario);
+
+/// Assembles plant, sensor, estimator, planner block, B-LQR and guard
+/// monitor for `scenario` with `planner`.
+ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner);
+
+}  // namespace hpomdp

@@ -1,0 +1,83 @@
+#include "diagrams/episode.h"
+
+#include "framework/simulator.h"
+
+namespace hpomdp {
+
+uint64_t MixSeed(uint64_t seed, uint64_t stream) {
+  uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+std::vector<std::string> PlanModeSequence(const BeliefPlan& plan) {
+  std::vector<std::string> sequence;
+  for (size_t t = 0; t < plan.mode_weights.size(); ++t) {
+    const std::string& name = plan.mode_names.at(plan.MostLikelyMode(static_cast<int>(t)));
+    if (sequence.empty() || sequence.back() != name) sequence.push_back(name);
+  }
+  return sequence;
+}
+
+namespace {
+
+EpisodeStep Record(const ClosedLoop& loop, const Context& root, int step) {
+  const Diagram& d = *loop.diagram;
+  EpisodeStep s;
+  s.step = step;
+  const Context& plant = d.GetSubsystemContext(*loop.plant, root);
+  s.true_state = loop.plant->state_output().Eval(plant);
+  s.true_mode = static_cast<int>(loop.plant->mode_output().Eval(plant)(0));
+  const HybridBelief& belief =
+      loop.estimator->GetBelief(d.GetSubsystemContext(*loop.estimator, root));
+  s.belief_mean = belief.MixtureMean();
+  s.belief_covariance = belief.MixtureCovariance();
+  s.mode_probabilities = belief.mode_probabilities();
+  s.control = loop.controller->control_output().Eval(d.GetSubsystemContext(*loop.controller, root));
+  s.replans = loop.planner->GetStatus(d.GetSubsystemContext(*loop.planner, root)).replans;
+  return s;
+}
+
+}  // namespace
+
+EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed) {
+  const Diagram& d = *loop.diagram;
+  Simulator simulator(d);
+  Context& root = simulator.get_mutable_context();
+  loop.plant->SetSeed(&d.GetMutableSubsystemContext(*loop.plant, &root), MixSeed(seed, 1));
+  loop.sensor->SetSeed(&d.GetMutableSubsystemContext(*loop.sensor, &root), MixSeed(seed, 2));
+
+  EpisodeResult result;
+  result.seed = seed;
+  simulator.Initialize();
+  result.trajectory.push_back(Record(loop, root, 0));
+  for (int k = 0; k < scenario.max_steps; ++k) {
+    const SimulatorStatus status = simulator.AdvanceTo(static_cast<double>(k + 1));
+    if (k == 0) {
+      const auto& planner = loop.planner->GetStatus(d.GetSubsystemContext(*loop.planner, root));
+      result.first_plan = planner.plan;
+      result.first_plan_time_s = planner.first_plan_time_s;
+    }
+    if (status.reached_termination()) {
+      result.terminated = true;
+      break;
+    }
+    result.steps = k + 1;
+    result.trajectory.push_back(Record(loop, root, k + 1));
+  }
+  const auto& planner = loop.planner->GetStatus(d.GetSubsystemContext(*loop.planner, root));
+  result.replans = planner.replans;
+  result.total_plan_time_s = planner.total_plan_time_s;
+  const EpisodeStep& last = result.trajectory.back();
+  result.final_error = last.true_state - scenario.goal;
+  result.final_max_cov_eig =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(last.belief_covariance, Eigen::EigenvaluesOnly)
+          .eigenvalues()
+          .maxCoeff();
+  result.success = result.terminated && result.final_error.norm() <= scenario.goal_tolerance;
+  result.mode_sequence = PlanModeSequence(result.first_plan);
+  return result;
+}
+
+}  // namespace hpomdp

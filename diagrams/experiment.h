@@ -1,0 +1,49 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "diagrams/episode.h"
+#include "diagrams/scenario.h"
+#include "planners/belief_planner.h"
+
+namespace hpomdp {
+
+/// Runs of one planner on one scenario.
+struct PlannerRuns {
+  std::string planner;
+  std::vector<EpisodeResult> runs;
+};
+
+/// Options of RunExperiment.
+struct ExperimentOptions {
+  int runs = 20;
+  uint64_t seed = 1;
+  /// Runs execute on this many threads; results do not depend on it.
+  int threads = 1;
+  /// Called after each finished run with (planner, run index, result).
+  std::function<void(const std::string&, int, const EpisodeResult&)> on_run;
+};
+
+/// The seed of run i of an experiment seeded with `seed`.
+uint64_t RunSeed(uint64_t seed, int run);
+
+/// Runs `options.runs` closed-loop episodes of `planner` on `scenario`. Run i
+/// uses RunSeed(options.seed, i), so the results are the same for any
+/// thread count.
+PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
+                       const ExperimentOptions& options);
+
+/// summary.json of DESIGN.md for the given planners' runs.
+std::string SummaryJson(const Scenario& scenario, uint64_t seed,
+                        const std::vector<PlannerRuns>& results);
+
+/// The per-step CSV log of one run.
+std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run);
+
+/// The results table printed by `hpomdp run`.
+std::string ResultsTable(const Scenario& scenario, const std::vector<PlannerRuns>& results);
+
+}  // namespace hpomdp

@@ -1,0 +1,201 @@
+// The hpomdp command-line tool; see `hpomdp --help` and DESIGN.md.
+// Exit status: 0 success, 2 bad input (one line on stderr), 1 internal failure.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "diagrams/closed_loop.h"
+#include "diagrams/experiment.h"
+#include "diagrams/scenario.h"
+#include "diagrams/svg_figure.h"
+
+namespace hpomdp {
+namespace {
+
+// Bad input from the user: exit status 2.
+struct UsageError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+std::shared_ptr<const BeliefPlanner> MakePlanner(const Scenario& scenario,
+                                                 const std::string& kind) {
+  if (kind == "direct") return MakeDirectPlanner(scenario);
+  if (kind == "hierarchical") {
+    throw UsageError("--planner hierarchical: the hierarchical planner is not available in this "
+                     "version yet (use --planner direct)");
+  }
+  throw UsageError("--planner: unknown planner '" + kind + "' (direct, hierarchical, both)");
+}
+
+void WriteFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("could not write " + path.string());
+}
+
+int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
+        int threads, std::string out_dir, bool progress) {
+  const Scenario scenario = MakeScenario(name);
+  if (runs < 1) throw UsageError("--runs must be at least 1");
+  if (threads < 1) throw UsageError("--threads must be at least 1");
+  std::vector<std::string> kinds;
+  if (planner_kind == "both") {
+    kinds = {"hierarchical", "direct"};
+  } else {
+    kinds = {planner_kind};
+  }
+  std::vector<std::shared_ptr<const BeliefPlanner>> planners;
+  for (const auto& kind : kinds) planners.push_back(MakePlanner(scenario, kind));
+  if (out_dir.empty()) out_dir = "hpomdp-out/" + scenario.name;
+  std::filesystem::create_directories(out_dir);
+
+  ExperimentOptions options;
+  options.runs = runs;
+  options.seed = seed;
+  options.threads = threads;
+  if (progress) {
+    options.on_run = [runs](const std::string& planner, int i, const EpisodeResult& r) {
+      std::fprintf(stderr, "%s run %d/%d: %s after %d steps, final error %.3f, %d replans\n",
+                   planner.c_str(), i + 1, runs,
+                   r.success ? "success" : (r.terminated ? "terminated off goal" : "step limit"),
+                   r.steps, r.final_error.norm(), r.replans);
+    };
+  }
+  std::vector<PlannerRuns> results;
+  for (const auto& planner : planners) {
+    results.push_back(RunPlanner(scenario, planner, options));
+    const PlannerRuns& p = results.back();
+    for (size_t i = 0; i < p.runs.size(); ++i) {
+      WriteFile(std::filesystem::path(out_dir) / (p.planner + "_run" + std::to_string(i) + ".csv"),
+                TrajectoryCsv(scenario, p.runs[i]));
+    }
+    if (scenario.model.num_states() == 2 && !p.runs.empty()) {
+      WriteFile(std::filesystem::path(out_dir) / (p.planner + ".svg"),
+                TrajectoryFigureSvg(scenario, p.planner, p.runs.front()));
+    }
+  }
+  WriteFile(std::filesystem::path(out_dir) / "summary.json", SummaryJson(scenario, seed, results));
+  std::cout << ResultsTable(scenario, results);
+  std::cout << "wrote " << out_dir << "/summary.json, per-run CSV logs and figures\n";
+  return 0;
+}
+
+int Plan(const std::string& name, const std::string& planner_kind, bool json) {
+  const Scenario scenario = MakeScenario(name);
+  auto planner = MakePlanner(scenario, planner_kind);
+  const BeliefPlan plan = planner->Plan(InitialBelief(scenario), scenario.goal, nullptr, 0);
+  const auto modes = PlanModeSequence(plan);
+  if (json) {
+    nlohmann::json j;
+    j["scenario"] = scenario.name;
+    j["planner"] = planner->name();
+    j["cost"] = plan.cost;
+    j["status"] = plan.stats.status;
+    j["iterations"] = plan.stats.iterations;
+    j["wall_time_s"] = plan.stats.wall_time_s;
+    j["mode_sequence"] = modes;
+    for (size_t t = 0; t < plan.means.size(); ++t) {
+      const auto& mu = plan.means[t];
+      j["means"].push_back(std::vector<double>(mu.data(), mu.data() + mu.size()));
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(plan.covariances[t],
+                                                         Eigen::EigenvaluesOnly);
+      j["max_cov_eig"].push_back(eig.eigenvalues().maxCoeff());
+    }
+    for (const auto& u : plan.controls) {
+      j["controls"].push_back(std::vector<double>(u.data(), u.data() + u.size()));
+    }
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("%s plan for %s: cost %.6g, %s after %d iterations, %.4f s\n",
+              planner->name().c_str(), scenario.name.c_str(), plan.cost,
+              plan.stats.status.c_str(), plan.stats.iterations, plan.stats.wall_time_s);
+  std::printf("modes:");
+  for (const auto& m : modes) std::printf(" %s", m.c_str());
+  std::printf("\n%4s %24s %12s %24s\n", "t", "mean", "max cov", "control");
+  for (size_t t = 0; t < plan.means.size(); ++t) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(plan.covariances[t], Eigen::EigenvaluesOnly);
+    std::printf("%4zu %11.4f %11.4f  %12.5f", t, plan.means[t](0),
+                plan.means[t].size() > 1 ? plan.means[t](1) : 0.0, eig.eigenvalues().maxCoeff());
+    if (t < plan.controls.size()) {
+      std::printf(" %11.4f %11.4f", plan.controls[t](0),
+                  plan.controls[t].size() > 1 ? plan.controls[t](1) : 0.0);
+    }
+    std::printf("\n");
+  }
+  return 0;
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{"hpomdp: hierarchical POMDP planning under uncertainty with hybrid dynamics"};
+  app.require_subcommand(1);
+
+  std::string scenario, planner = "direct", out;
+  int runs = 20, threads = 1;
+  uint64_t seed = 1;
+  bool no_progress = false, json = false;
+
+  auto* run = app.add_subcommand("run", "run closed-loop experiments and write results");
+  run->add_option("scenario", scenario, "built-in scenario name")->required();
+  run->add_option("--planner", planner, "hierarchical, direct or both")
+      ->check(CLI::IsMember({"hierarchical", "direct", "both"}));
+  run->add_option("--runs", runs, "number of runs per planner");
+  run->add_option("--seed", seed, "seed of all randomness");
+  run->add_option("--threads", threads, "runs in parallel (results do not depend on it)");
+  run->add_option("--out", out, "output directory (default hpomdp-out/<scenario>)");
+  run->add_flag("--no-progress", no_progress, "do not print a line per run");
+
+  auto* plan = app.add_subcommand("plan", "make the first plan from the initial belief");
+  plan->add_option("scenario", scenario, "built-in scenario name")->required();
+  plan->add_option("--planner", planner, "hierarchical or direct")
+      ->check(CLI::IsMember({"hierarchical", "direct"}));
+  plan->add_option("--seed", seed, "seed (planning is deterministic)");
+  plan->add_flag("--json", json, "print the plan as JSON");
+
+  auto* diagram = app.add_subcommand("diagram", "print the closed-loop diagram as Graphviz DOT");
+  diagram->add_option("scenario", scenario, "built-in scenario name")->required();
+
+  auto* scenarios = app.add_subcommand("scenarios", "list the built-in scenarios");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "hpomdp: %s\n", e.what());
+    return 2;
+  }
+
+  try {
+    if (*run) return Run(scenario, planner, runs, seed, threads, out, !no_progress);
+    if (*plan) return Plan(scenario, planner, json);
+    if (*diagram) {
+      const Scenario s = MakeScenario(scenario);
+      std::cout << BuildClosedLoop(s, MakeDirectPlanner(s)).diagram->GetGraphvizString();
+      return 0;
+    }
+    if (*scenarios) {
+      for (const auto& name : BuiltInScenarioNames()) {
+        std::cout << name << "\t" << MakeScenario(name).description << "\n";
+      }
+      return 0;
+    }
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "hpomdp: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hpomdp: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}
+
+}  // namespace
+}  // namespace hpomdp
+
+int main(int argc, char** argv) { return hpomdp::Main(argc, argv); }

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "estimators/hybrid_model.h"
+
+namespace hpomdp {
+
+/// Everything that defines a planning experiment: the model the estimator
+/// and planner use, the true plant, the start, the goal, the costs and the
+/// termination test. Built-in scenarios come from MakeScenario(name).
+struct Scenario {
+  std::string name;
+  std::string description;
+  /// The model of the estimator and the planners.
+  HybridModel model;
+  /// The model of the true plant (often the same as `model`).
+  HybridModel plant_model;
+  /// Walls of the true plant: the state is clamped into this box.
+  Eigen::VectorXd domain_lower{}, domain_upper{};
+  /// Initial belief N(belief_mean, belief_covariance) and the true start.
+  Eigen::VectorXd belief_mean{};
+  Eigen::MatrixXd belief_covariance{};
+  Eigen::VectorXd true_start{};
+  Eigen::VectorXd goal{};
+
+  // ---- planning costs (paper appendix B) ----
+  Eigen::MatrixXd Q{}, R{};
+  double Q_T = 1e4;
+  double Lambda = 1e7;
+  int horizon = 20;
+  int num_segments = 5;
+  Eigen::VectorXd u_lower{}, u_upper{};
+  /// Probability of transitions without an edge (eq. 4).
+  double epsilon = 1e-6;
+
+  // ---- execution ----
+  /// Replanning threshold delta (see PlannerBlock::Deviation).
+  double delta = 1.0;
+  /// The paper's termination test: belief mean within goal_radius, max
+  /// covariance eigenvalue below max_covariance.
+  double goal_radius = 0.2;
+  double max_covariance = 1.0;
+  /// A run succeeds when the test holds and the true state is within
+  /// goal_tolerance of the goal, before max_steps steps.
+  double goal_tolerance = 0.2;
+  int max_steps = 200;
+};
+
+/// The names of the built-in scenarios.
+std::vector<std::string> BuiltInScenarioNames();
+
+/// A built-in scenario by name; throws std::invalid_argument listing the
+/// known names.
+Scenario MakeScenario(const std::string& name);
+
+/// Domain I of the paper (section 5.1, appendix B.1); see docs/scenarios.md
+/// for how the walls are modeled.
+Scenario MakeWalledScenario();
+
+}  // namespace hpomdp
