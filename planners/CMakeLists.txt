@@ -3,8 +3,12 @@ hpomdp_add_library(planners
   SOURCES
     belief_dynamics.cc
     linear_gaussian_belief_dynamics.cc
+    hybrid_belief_dynamics.cc
     direct_transcription.cc
     direct_planner.cc
     blqr.cc
-  PUBLIC_DEPS Eigen3::Eigen
+    direct_belief_planner.cc
+    planner_block.cc
+    blqr_controller.cc
+  PUBLIC_DEPS Eigen3::Eigen hpomdp::estimators
   PRIVATE_DEPS PkgConfig::IPOPT Threads::Threads)

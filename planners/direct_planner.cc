@@ -288,6 +288,8 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     opts.SetNumericValue("tol", o.tolerance);
     opts.SetNumericValue("constr_viol_tol", o.constraint_tolerance);
     opts.SetIntegerValue("max_iter", o.max_iterations);
+    opts.SetNumericValue("acceptable_tol", o.acceptable_tolerance);
+    opts.SetIntegerValue("acceptable_iter", o.acceptable_iterations);
     if (o.derivative_test) {
       opts.SetStringValue("derivative_test", "first-order");
       opts.SetNumericValue("derivative_test_tol", 1e-5);

@@ -104,10 +104,11 @@ DirectTranscription::DirectTranscription(std::shared_ptr<const BeliefDynamics> d
   Lambda_tri_ = E.transpose() * Lambda * E;
   RequireBounds(o.u_lower, o.u_upper, m_, "u");
   RequireBounds(o.x_lower, o.x_upper, n_, "x");
-  if (o.max_iterations < 0 || !(o.tolerance > 0) || !(o.constraint_tolerance > 0)) {
+  if (o.max_iterations < 0 || o.acceptable_iterations < 0 || !(o.tolerance > 0) ||
+      !(o.constraint_tolerance > 0) || !(o.acceptable_tolerance > 0)) {
     throw std::invalid_argument(
-        "DirectPlanner: options max_iterations must be >= 0 and tolerance, "
-        "constraint_tolerance > 0");
+        "DirectPlanner: options max_iterations and acceptable_iterations must be >= 0 and "
+        "tolerance, constraint_tolerance, acceptable_tolerance > 0");
   }
 }
 
@@ -148,6 +149,11 @@ void DirectTranscription::CalcBounds(Eigen::VectorXd* lower, Eigen::VectorXd* up
     if (o.u_upper.size()) upper->segment(control_index(i), m_) = o.u_upper;
     if (o.x_lower.size()) lower->segment(knot_index(i + 1), n_) = o.x_lower;
     if (o.x_upper.size()) upper->segment(knot_index(i + 1), n_) = o.x_upper;
+    // Variances are nonnegative; as bounds, Ipopt keeps every trial point
+    // strictly inside, so the dynamics never see a negative variance.
+    for (int j = 0; j < n_; ++j) {
+      (*lower)(knot_index(i + 1) + n_ + CovarianceEntryIndex(n_, j, j)) = 0.0;
+    }
   }
 }
 

@@ -11,11 +11,14 @@ namespace hpomdp {
 
 /// How Ipopt gets the Hessian of the Lagrangian.
 enum class DirectPlannerHessian {
-  /// The objective's exact (constant, block-diagonal) Hessian, the constraints'
-  /// curvature left out: a Gauss-Newton / constrained-least-squares model.
-  kGaussNewton,
-  /// Ipopt's limited-memory BFGS (hessian_approximation limited-memory).
+  /// Ipopt's limited-memory BFGS (hessian_approximation limited-memory): the
+  /// default; robust on the hybrid problems, whose constraint curvature (times
+  /// large multipliers from Lambda) matters.
   kLimitedMemory,
+  /// The objective's exact (constant, block-diagonal) Hessian with the
+  /// constraints' curvature left out: a Gauss-Newton model. Converges in one
+  /// or two iterations on linear-Gaussian problems; stalls on the walled domain.
+  kGaussNewton,
 };
 
 /// Options of the direct belief-space planner (paper appendix A).
@@ -40,8 +43,15 @@ struct DirectPlannerOptions {
   /// Ipopt's tol (scaled NLP error) and constr_viol_tol.
   double tolerance = 1e-6;
   double constraint_tolerance = 1e-7;
+  /// Ipopt's acceptable_tol and acceptable_iter: a solve stops "acceptable"
+  /// after that many consecutive iterates within acceptable_tolerance. The
+  /// limited-memory Hessian often stalls just short of tolerance (its line
+  /// search then fails at an optimal point), so this is what ends such solves;
+  /// the plan's status says "Solved_To_Acceptable_Level".
+  double acceptable_tolerance = 1e-4;
+  int acceptable_iterations = 5;
   /// Hessian model (see DirectPlannerHessian).
-  DirectPlannerHessian hessian = DirectPlannerHessian::kGaussNewton;
+  DirectPlannerHessian hessian = DirectPlannerHessian::kLimitedMemory;
   /// Ipopt's max_iter.
   int max_iterations = 500;
   /// Ipopt's print_level (0: silent).
@@ -99,7 +109,9 @@ class DirectTranscription {
   /// std::invalid_argument).
   Workspace MakeWorkspace(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal) const;
 
-  /// Variable bounds (controls and knot means; covariance entries unbounded,
+  /// Variable bounds: controls, knot means (the domain), knot variances >= 0
+  /// (Ipopt keeps trial points strictly inside bounds, so the dynamics never
+  /// see a negative variance); off-diagonal covariance entries unbounded,
   /// given as +-2e19, beyond Ipopt's infinity).
   void CalcBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
 

@@ -4,3 +4,5 @@ hpomdp_add_test(direct_planner_test
   SOURCES direct_planner_test.cc LIBS hpomdp::planners)
 hpomdp_add_test(blqr_test
   SOURCES blqr_test.cc LIBS hpomdp::planners)
+hpomdp_add_test(hybrid_belief_dynamics_test
+  SOURCES hybrid_belief_dynamics_test.cc LIBS hpomdp::planners)

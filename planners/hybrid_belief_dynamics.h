@@ -1,0 +1,46 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "estimators/hybrid_model.h"
+#include "estimators/mlo_belief_step.h"
+#include "planners/belief_dynamics.h"
+
+namespace hpomdp {
+
+/// Hybrid belief dynamics for planning: the estimators' maximum-likely
+/// observation step (MloBeliefStep: affine modes, one Gaussian, eqs. (4)-(7))
+/// over the planner's belief vector [mu; lower triangle of Sigma]. Values come
+/// from the double instantiation; Jacobians from the AutoDiff instantiation
+/// seeded with the nb + m input directions (exact to round-off, needs
+/// nb + m <= 32). ws->mode_weights is the mode posterior of eq. (7) after the
+/// step; CalcModeWeights(b) is the region masses of N(mu, Sigma), the b_q the
+/// step itself uses for belief b.
+class HybridBeliefDynamics final : public BeliefDynamics {
+ public:
+  /// Throws std::invalid_argument for a nonlinear mode (from MloBeliefStep) or
+  /// when n + n(n+1)/2 + m exceeds 32 AutoDiff directions.
+  explicit HybridBeliefDynamics(const HybridModel& model, MloOptions options = {});
+
+  const MloBeliefStep& step() const { return step_; }
+  std::string mode_name(int q) const override;
+
+ private:
+  struct Workspace;
+
+  std::unique_ptr<BeliefDynamicsWorkspace> DoMakeWorkspace() const override;
+  void DoCalc(const Eigen::Ref<const Eigen::VectorXd>& b,
+              const Eigen::Ref<const Eigen::VectorXd>& u,
+              BeliefDynamicsWorkspace* ws) const override;
+  void DoCalcDiff(const Eigen::Ref<const Eigen::VectorXd>& b,
+                  const Eigen::Ref<const Eigen::VectorXd>& u,
+                  BeliefDynamicsWorkspace* ws) const override;
+  void DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,
+                         Eigen::VectorXd* w) const override;
+
+  MloBeliefStep step_;
+  std::vector<std::string> mode_names_;
+};
+
+}  // namespace hpomdp

@@ -1,0 +1,161 @@
+#include "planners/hybrid_belief_dynamics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "planners/belief_vector.h"
+#include "planners/direct_planner.h"
+#include "planners/linear_gaussian_belief_dynamics.h"
+#include "tests/planners/walled_model.h"
+
+namespace hpomdp {
+namespace {
+
+double Phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+// With one (default, affine) mode the hybrid MLO step is the Kalman filter, so
+// values and Jacobians equal the analytic linear-Gaussian dynamics.
+TEST(HybridBeliefDynamics, SingleModeEqualsLinearGaussianDynamics) {
+  Eigen::MatrixXd A(2, 2), B(2, 2), W(2, 2), V(2, 2);
+  A << 1.0, 0.1, -0.05, 0.95;
+  B << 1.0, 0.2, 0.0, 0.8;
+  W << 2.0, 0.3, 0.3, 1.0;
+  V << 0.01, 0.0, 0.0, 0.02;
+  const Eigen::Vector2d c(0.05, -0.02);
+  const Eigen::MatrixXd C = Eigen::MatrixXd::Identity(2, 2);
+  std::vector<ModeSpec> modes;
+  modes.push_back(
+      ModeSpec::Affine("only", A, B, c, C, Eigen::VectorXd::Zero(2), V, W, std::nullopt));
+  HybridBeliefDynamics hybrid(HybridModel(2, 2, 2, std::move(modes)));
+  LinearGaussianBeliefDynamics linear(A, B, c, C, W, V);
+  ASSERT_EQ(hybrid.num_modes(), 1);
+  EXPECT_EQ(hybrid.mode_name(0), "only");
+  auto wh = hybrid.MakeWorkspace();
+  auto wl = linear.MakeWorkspace();
+  Eigen::Matrix2d S;
+  S << 3.0, 0.4, 0.4, 1.5;
+  const Eigen::VectorXd b = MakeBeliefVector(Eigen::Vector2d(1.0, -2.0), S);
+  const Eigen::Vector2d u(0.3, -0.7);
+  hybrid.CalcDiff(b, u, wh.get());
+  linear.CalcDiff(b, u, wl.get());
+  EXPECT_LT((wh->next - wl->next).norm(), 1e-12);
+  EXPECT_LT((wh->Fb - wl->Fb).norm(), 1e-10);
+  EXPECT_LT((wh->Fu - wl->Fu).norm(), 1e-10);
+  EXPECT_NEAR(wh->mode_weights(0), 1.0, 1e-12);
+  hybrid.Calc(b, u, wh.get());
+  EXPECT_LT((wh->next - wl->next).norm(), 1e-12);
+}
+
+// The AutoDiff Jacobians of the walled model match central differences of the
+// double step at random beliefs, including beliefs straddling the walls.
+TEST(HybridBeliefDynamics, WalledJacobiansMatchCentralDifferences) {
+  HybridBeliefDynamics dyn(MakeWalledModel());
+  auto ws = dyn.MakeWorkspace();
+  auto wf = dyn.MakeWorkspace();
+  std::mt19937_64 rng(2018);
+  std::uniform_real_distribution<double> pos(-2.5, 3.0), var(0.05, 4.0), ctl(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const double sx = var(rng), sy = var(rng);
+    Eigen::Matrix2d S;
+    S << sx, 0.3 * std::sqrt(sx * sy) * ctl(rng), 0.0, sy;
+    S(1, 0) = S(0, 1);
+    const Eigen::VectorXd b = MakeBeliefVector(Eigen::Vector2d(pos(rng), pos(rng)), S);
+    const Eigen::Vector2d u(ctl(rng), ctl(rng));
+    dyn.CalcDiff(b, u, ws.get());
+    dyn.Calc(b, u, wf.get());
+    EXPECT_LT((ws->next - wf->next).norm(), 1e-12 * (1 + wf->next.norm()));
+    EXPECT_LT((ws->mode_weights - wf->mode_weights).norm(), 1e-12);
+    EXPECT_NEAR(wf->mode_weights.sum(), 1.0, 1e-12);
+    const double h = 1e-6;
+    for (int k = 0; k < dyn.belief_size() + dyn.control_size(); ++k) {
+      Eigen::VectorXd bp = b, bm = b;
+      Eigen::VectorXd up = u, um = u;
+      if (k < dyn.belief_size()) {
+        bp(k) += h;
+        bm(k) -= h;
+      } else {
+        up(k - dyn.belief_size()) += h;
+        um(k - dyn.belief_size()) -= h;
+      }
+      dyn.Calc(bp, up, wf.get());
+      const Eigen::VectorXd fp = wf->next;
+      dyn.Calc(bm, um, wf.get());
+      const Eigen::VectorXd fd = (fp - wf->next) / (2 * h);
+      const Eigen::VectorXd ad =
+          k < dyn.belief_size() ? Eigen::VectorXd(ws->Fb.col(k))
+                                : Eigen::VectorXd(ws->Fu.col(k - dyn.belief_size()));
+      EXPECT_LT((fd - ad).norm(), 2e-6 * (1 + fd.norm())) << "trial " << trial << " input " << k;
+    }
+  }
+}
+
+// CalcModeWeights gives the region masses of N(mu, Sigma), here for a diagonal
+// covariance as products of normal CDFs computed independently.
+TEST(HybridBeliefDynamics, ModeWeightsOfABeliefAreItsRegionMasses) {
+  HybridBeliefDynamics dyn(MakeWalledModel());
+  const Eigen::Vector2d mu(-1.5, -1.0);
+  const double sx = 0.6, sy = 1.3;  // standard deviations
+  const Eigen::VectorXd b =
+      MakeBeliefVector(mu, Eigen::Matrix2d(Eigen::Vector2d(sx * sx, sy * sy).asDiagonal()));
+  Eigen::VectorXd w;
+  dyn.CalcModeWeights(b, &w);
+  ASSERT_EQ(w.size(), 4);
+  const double left = Phi((-1.9 - mu(0)) / sx);
+  const double bottom = (1.0 - Phi((-1.9 - mu(0)) / sx)) * Phi((-1.9 - mu(1)) / sy);
+  const double goal =
+      (Phi((0.2 - mu(0)) / sx) - Phi((-0.2 - mu(0)) / sx)) *
+      (Phi((0.2 - mu(1)) / sy) - Phi((-0.2 - mu(1)) / sy));
+  EXPECT_NEAR(w(1), left, 1e-12);
+  EXPECT_NEAR(w(2), bottom, 1e-12);
+  EXPECT_NEAR(w(3), goal, 1e-12);
+  EXPECT_NEAR(w(0), 1.0 - left - bottom - goal, 1e-12);
+  EXPECT_EQ(dyn.mode_name(2), "wall_bottom");
+}
+
+// The first direct plan on the walled domain (paper section 5.1 costs) is a
+// converged, feasible plan whose final covariance beats what the walls-free
+// model can reach in 20 steps (1 / (1/11.5 + 20/15) = 0.704 per axis, the
+// information bound with W = 15 everywhere), so it uses wall contact.
+TEST(HybridBeliefDynamics, WalledDirectPlanUsesTheWallsToShrinkTheCovariance) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o;
+  o.horizon = 20;
+  o.num_segments = 5;
+  o.Q = Eigen::Vector2d(0.5, 0.5).asDiagonal();
+  o.R = Eigen::Vector2d(10, 10).asDiagonal();
+  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 1e4);
+  o.Lambda = Eigen::MatrixXd::Constant(1, 1, 1e7);
+  o.x_lower = Eigen::Vector2d(-2, -2);
+  o.x_upper = Eigen::Vector2d(15, 15);
+  const DirectPlanner planner(dyn, o);
+  const BeliefPlan plan = planner.Plan(
+      Eigen::Vector2d(5, 5), Eigen::Matrix2d(Eigen::Vector2d(11.5, 11.5).asDiagonal()),
+      Eigen::Vector2d(0, 0));
+  EXPECT_TRUE(plan.stats.status == "Solve_Succeeded" ||
+              plan.stats.status == "Solved_To_Acceptable_Level")
+      << plan.stats.status;
+  EXPECT_LT(plan.stats.max_constraint_violation, 1e-6);
+  const double no_wall_bound = 1.0 / (1.0 / 11.5 + 20.0 / 15.0);
+  const double final_max_var =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(plan.covariances.back())
+          .eigenvalues()
+          .maxCoeff();
+  EXPECT_LT(final_max_var, 0.5 * no_wall_bound);
+  // Some step is most likely in a wall mode.
+  bool wall = false;
+  for (int t = 0; t <= 20; ++t) {
+    const std::string& name = plan.mode_names[plan.MostLikelyMode(t)];
+    wall = wall || name == "wall_left" || name == "wall_bottom";
+  }
+  EXPECT_TRUE(wall);
+  // The reported cost is the transcription's objective at the knots.
+  EXPECT_GT(plan.cost, 0.0);
+  for (int t = 0; t < 20; ++t) {
+    EXPECT_TRUE((plan.controls[t].array().abs() < 20.0).all());
+  }
+}
+
+}  // namespace
+}  // namespace hpomdp
