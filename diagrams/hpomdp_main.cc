@@ -13,6 +13,8 @@
 #include "diagrams/experiment.h"
 #include "diagrams/scenario.h"
 #include "diagrams/svg_figure.h"
+#include "framework/simulator.h"
+#include "systems/bouncing_ball.h"
 
 namespace hpomdp {
 namespace {
@@ -131,6 +133,26 @@ int Plan(const std::string& name, const std::string& planner_kind, bool json) {
   return 0;
 }
 
+// A ball dropped from 1 m with restitution 0.8, simulated with CVODE; its
+// impacts are located by a witness function and printed beside the closed form.
+int DemoBouncingBall() {
+  BouncingBall ball(1.0, 0.8);
+  Simulator simulator(ball);
+  const std::vector<double> expected = ball.AnalyticImpactTimes(10);
+  simulator.AdvanceTo(expected.back() + 1e-3);
+  const auto& got = ball.impact_times(simulator.get_context());
+  std::printf("bouncing ball, h0 = 1 m, e = 0.8, CVODE (BDF) with witness-function root finding\n");
+  std::printf("%7s %20s %20s %12s\n", "impact", "simulated (s)", "closed form (s)", "error (s)");
+  double worst = 0;
+  for (size_t k = 0; k < expected.size() && k < got.size(); ++k) {
+    const double error = got[k] - expected[k];
+    worst = std::max(worst, std::abs(error));
+    std::printf("%7zu %20.12f %20.12f %12.3e\n", k + 1, got[k], expected[k], error);
+  }
+  std::printf("largest error %.3e s over %zu impacts\n", worst, got.size());
+  return got.size() >= expected.size() ? 0 : 1;
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"hpomdp: hierarchical POMDP planning under uncertainty with hybrid dynamics"};
   app.require_subcommand(1);
@@ -162,6 +184,12 @@ int Main(int argc, char** argv) {
 
   auto* scenarios = app.add_subcommand("scenarios", "list the built-in scenarios");
 
+  std::string demo_name;
+  auto* demo = app.add_subcommand("demo", "run a built-in demo diagram");
+  demo->add_option("name", demo_name, "bouncing-ball")
+      ->required()
+      ->check(CLI::IsMember({"bouncing-ball"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -179,6 +207,7 @@ int Main(int argc, char** argv) {
       std::cout << BuildClosedLoop(s, MakeDirectPlanner(s)).diagram->GetGraphvizString();
       return 0;
     }
+    if (*demo) return DemoBouncingBall();
     if (*scenarios) {
       for (const auto& name : BuiltInScenarioNames()) {
         std::cout << name << "\t" << MakeScenario(name).description << "\n";

@@ -16,7 +16,7 @@ Scenario MakeScenario(const std::string& name) {
   std::string known;
   for (const auto& n : BuiltInScenarioNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown scenario '" + name + "' (built-in: " + known +
-                              "; or give a path to a YAML scenario file)");
+                              ")");
 }
 
 Scenario MakeWalledScenario() {

@@ -1,5 +1,6 @@
 #include "framework/system.h"
 
+#include <cctype>
 #include <sstream>
 #include <stdexcept>
 
@@ -137,9 +138,13 @@ const AbstractValue* System::EvalInputValue(const Context& context, int index) c
 }
 
 std::string System::DotId(const System& system) {
-  std::ostringstream id;
-  id << "s" << static_cast<const void*>(&system);
-  return id.str();
+  // The path names a system uniquely within its diagram tree; keep it
+  // readable and deterministic.
+  std::string id = "s";
+  for (char c : system.GetSystemPathname()) {
+    id += (std::isalnum(static_cast<unsigned char>(c)) != 0) ? c : '_';
+  }
+  return id;
 }
 
 void System::DoWriteGraphviz(std::ostream& out, const std::string& id) const {

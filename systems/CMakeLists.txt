@@ -10,4 +10,7 @@ hpomdp_add_library(systems
     pass_through.cc
     random_source.cc
     zero_order_hold.cc
-  PUBLIC_DEPS hpomdp::framework)
+    bouncing_ball.cc
+    hybrid_plant.cc
+    noisy_sensor.cc
+  PUBLIC_DEPS hpomdp::framework hpomdp::estimators)

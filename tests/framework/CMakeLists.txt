@@ -1,3 +1,4 @@
-set(framework_test_libs hpomdp::framework GTest::gmock)
+# The bouncing ball lives in systems/; the framework tests use it as a plant.
+set(framework_test_libs hpomdp::framework hpomdp::systems GTest::gmock)
 hpomdp_add_test(simulator_test SOURCES simulator_test.cc LIBS ${framework_test_libs})
 hpomdp_add_test(diagram_builder_test SOURCES diagram_builder_test.cc LIBS ${framework_test_libs})

@@ -10,13 +10,15 @@
 #include "framework/diagram_builder.h"
 #include "framework/leaf_system.h"
 #include "framework/vector_log_sink.h"
+#include "systems/bouncing_ball.h"
 #include "tests/framework/test_systems.h"
 
 namespace hpomdp {
 namespace {
 
-// Closed form: dropped from h with zero speed, first impact at t1 = sqrt(2h/g)
-// with speed g t1; after bounce j the flight lasts 2 e^j t1.
+// Closed form, written here independently of the block: dropped from h with
+// zero speed, first impact at t1 = sqrt(2h/g) with speed g t1; after bounce j
+// the flight lasts 2 e^j t1.
 std::vector<double> AnalyticBounceTimes(double h, double e, double g, int count) {
   std::vector<double> times;
   const double t1 = std::sqrt(2.0 * h / g);
@@ -28,16 +30,15 @@ std::vector<double> AnalyticBounceTimes(double h, double e, double g, int count)
   return times;
 }
 
-// Largest error over the first 10 bounce times; `first` gets the first one's.
 double MaxBounceError(IntegratorType type, double fixed_step, double* first = nullptr) {
-  test::BouncingBall ball(1.0, 0.8);
+  BouncingBall ball(1.0, 0.8);
   SimulatorConfig config;
   config.integrator = type;
   config.fixed_step_size = fixed_step;
   Simulator simulator(ball, nullptr, config);
   const auto expected = AnalyticBounceTimes(1.0, 0.8, 9.81, 10);
   simulator.AdvanceTo(expected.back() + 0.2);
-  const auto& got = ball.bounce_times(simulator.get_context());
+  const auto& got = ball.impact_times(simulator.get_context());
   EXPECT_GE(got.size(), 10u);
   double worst = 0;
   if (first != nullptr && !got.empty()) *first = std::abs(got[0] - expected[0]);
@@ -167,10 +168,10 @@ TEST(SimulatorTest, EventOrderWithinAStep) {
 }
 
 TEST(SimulatorTest, MonitorTerminatesCleanly) {
-  test::BouncingBall ball(1.0, 0.5);
+  BouncingBall ball(1.0, 0.5);
   Simulator simulator(ball);
   simulator.set_monitor([&](const Context& context) {
-    if (ball.bounce_times(context).size() >= 2) {
+    if (ball.impact_times(context).size() >= 2) {
       return EventStatus::ReachedTermination("two bounces");
     }
     return EventStatus::DidNothing();

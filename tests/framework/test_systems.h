@@ -85,42 +85,4 @@ class LinearOde final : public LeafSystem {
   Eigen::MatrixXd A_;
 };
 
-/// A ball dropped under gravity; the witness on the height resets v <- -e v.
-/// Continuous state [height, velocity]; discrete state [bounce count].
-class BouncingBall final : public LeafSystem {
- public:
-  BouncingBall(double height, double restitution, double gravity = 9.81)
-      : e_(restitution), g_(gravity) {
-    DeclareContinuousState(Eigen::Vector2d(height, 0.0));
-    DeclareAbstractState(std::vector<double>{});  // bounce times
-    touchdown_ = MakeWitnessFunction("touchdown", WitnessDirection::kPositiveThenNonPositive,
-                                     &BouncingBall::Height, &BouncingBall::Bounce);
-  }
-  const std::vector<double>& bounce_times(const Context& context) const {
-    return context.get_abstract_state<std::vector<double>>(0);
-  }
-
- private:
-  void DoCalcTimeDerivatives(const Context& context, Eigen::VectorXd* xdot) const override {
-    const Eigen::VectorXd& x = context.get_continuous_state_vector();
-    (*xdot)(0) = x(1);
-    (*xdot)(1) = -g_;
-  }
-  void DoGetWitnessFunctions(const Context&,
-                             std::vector<const WitnessFunction*>* w) const override {
-    w->push_back(touchdown_.get());
-  }
-  double Height(const Context& context) const { return context.get_continuous_state_vector()(0); }
-  EventStatus Bounce(const Context& context, State* state) const {
-    Eigen::VectorXd& x = state->get_mutable_continuous_state();
-    x(0) = 0.0;
-    x(1) = -e_ * x(1);
-    state->get_mutable_abstract_state<std::vector<double>>(0).push_back(context.get_time());
-    return EventStatus::Succeeded();
-  }
-
-  double e_, g_;
-  std::unique_ptr<WitnessFunction> touchdown_;
-};
-
 }  // namespace hpomdp::test
