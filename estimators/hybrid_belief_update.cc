@@ -62,7 +62,8 @@ BeliefUpdateWorkspace HybridBeliefUpdate::MakeWorkspace(int num_components) cons
   ws.tmp_nk = Eigen::MatrixXd::Zero(n, k);
   ws.post_means.assign(Q, Eigen::VectorXd::Zero(n));
   ws.post_covs.assign(Q, Eigen::MatrixXd::Zero(n, n));
-  ws.S_llt = Eigen::LLT<Eigen::MatrixXd>(k);
+  // compute() initializes every member of the LLT (a size-only constructed LLT leaves its status
+  // uninitialized, and copying the workspace would read it).
   ws.S_llt.compute(Eigen::MatrixXd::Identity(k, k));
   ws.tmp_q = Eigen::VectorXd::Zero(Q);
   ws.joint = Eigen::MatrixXd::Zero(L, Q);
