@@ -9,7 +9,8 @@
 // malloc itself) this header therefore replaces malloc, calloc, realloc,
 // aligned_alloc, posix_memalign and memalign, forwarding to glibc's
 // __libc_* entry points; libstdc++'s operator new calls malloc, so it is
-// counted too. Elsewhere only operator new is counted, and
+// counted too. (glibc declares these noexcept in C++, so they are here too.)
+// Elsewhere only operator new is counted, and
 // kCountsMalloc is false so a test can say so.
 
 #include <atomic>
@@ -64,40 +65,40 @@ class AllocationCounter {
 #if HPOMDP_COUNT_MALLOC
 
 extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-void __libc_free(void* p);
+void* __libc_malloc(std::size_t size) noexcept;
+void* __libc_calloc(std::size_t count, std::size_t size) noexcept;
+void* __libc_realloc(void* p, std::size_t size) noexcept;
+void* __libc_memalign(std::size_t alignment, std::size_t size) noexcept;
+void __libc_free(void* p) noexcept;
 
-void* malloc(std::size_t size) {
+void* malloc(std::size_t size) noexcept {
   hpomdp::test::CountAllocation();
   return __libc_malloc(size);
 }
-void* calloc(std::size_t count, std::size_t size) {
+void* calloc(std::size_t count, std::size_t size) noexcept {
   hpomdp::test::CountAllocation();
   return __libc_calloc(count, size);
 }
-void* realloc(void* p, std::size_t size) {
+void* realloc(void* p, std::size_t size) noexcept {
   hpomdp::test::CountAllocation();
   return __libc_realloc(p, size);
 }
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
+void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
   hpomdp::test::CountAllocation();
   return __libc_memalign(alignment, size);
 }
-void* memalign(std::size_t alignment, std::size_t size) {
+void* memalign(std::size_t alignment, std::size_t size) noexcept {
   hpomdp::test::CountAllocation();
   return __libc_memalign(alignment, size);
 }
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
   hpomdp::test::CountAllocation();
   void* p = __libc_memalign(alignment, size);
   if (p == nullptr) return ENOMEM;
   *out = p;
   return 0;
 }
-void free(void* p) { __libc_free(p); }
+void free(void* p) noexcept { __libc_free(p); }
 }  // extern "C"
 
 #else  // count operator new only

@@ -1,0 +1,1 @@
+hpomdp_add_benchmark(framework_bench SOURCES framework_bench.cc LIBS hpomdp::systems)
