@@ -68,6 +68,7 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
   }
   const auto& planner = loop.planner->GetStatus(d.GetSubsystemContext(*loop.planner, root));
   result.replans = planner.replans;
+  result.failed_replans = planner.failed_replans;
   result.total_plan_time_s = planner.total_plan_time_s;
   const EpisodeStep& last = result.trajectory.back();
   result.final_error = last.true_state - scenario.goal;

@@ -33,6 +33,8 @@ struct EpisodeResult {
   bool success = false;
   int steps = 0;
   int replans = 0;
+  /// Replans whose solve failed (the previous plan was kept).
+  int failed_replans = 0;
   /// Wall time of the first plan, and of all planning in the run (s).
   double first_plan_time_s = 0.0;
   double total_plan_time_s = 0.0;

@@ -116,6 +116,9 @@ std::string SummaryJson(const Scenario& scenario, uint64_t seed,
         {"mean", Mean(runs, [](const EpisodeResult& r) { return r.final_max_cov_eig; })}};
     pj["replans"] = {
         {"mean", Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.replans); })}};
+    pj["failed_replans"] = {{"mean", Mean(runs, [](const EpisodeResult& r) {
+                               return static_cast<double>(r.failed_replans);
+                             })}};
     pj["steps"] = {
         {"mean", Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.steps); })}};
     pj["mode_sequence"] = runs.empty() ? std::vector<std::string>{} : runs.front().mode_sequence;
@@ -218,6 +221,11 @@ std::string ResultsTable(const Scenario& scenario, const std::vector<PlannerRuns
   row("replans, mean", [&](const PlannerRuns& p) {
     return fmt("%.1f", Mean(p.runs, [](const EpisodeResult& r) {
                  return static_cast<double>(r.replans);
+               }));
+  });
+  row("failed replans, mean", [&](const PlannerRuns& p) {
+    return fmt("%.1f", Mean(p.runs, [](const EpisodeResult& r) {
+                 return static_cast<double>(r.failed_replans);
                }));
   });
   return out.str();

@@ -75,8 +75,6 @@ Scenario MakeWalledScenario() {
   s.Lambda = 1e7;
   s.horizon = 20;
   s.num_segments = 5;
-  s.u_lower = Eigen::Vector2d(-5.0, -5.0);
-  s.u_upper = Eigen::Vector2d(5.0, 5.0);
   s.goal_radius = 0.2;
   s.max_covariance = 1.0;
   s.goal_tolerance = 0.2;

@@ -74,20 +74,24 @@ EventStatus PlannerBlock::Update(const Context& context, State* state) const {
                                            " of the goal with max covariance below " +
                                            std::to_string(options_.max_covariance));
   }
-  try {
-    if (!status.has_plan) {
+  if (!status.has_plan) {
+    try {
       Replan(belief, &status);
-      return EventStatus::Succeeded();
+    } catch (const std::runtime_error& e) {
+      return EventStatus::Failed(std::string("the first plan failed: ") + e.what());
     }
-    ++status.step;
-    if (status.step >= status.plan.horizon()) {
+    return EventStatus::Succeeded();
+  }
+  ++status.step;
+  const bool used_up = status.step >= status.plan.horizon();
+  if (!used_up) status.last_deviation = Deviation(belief, status.plan, status.step);
+  if (used_up || status.last_deviation > options_.delta) {
+    try {
       Replan(belief, &status);
-      return EventStatus::Succeeded();
+    } catch (const std::runtime_error& e) {
+      ++status.failed_replans;
+      status.last_failure = e.what();
     }
-    status.last_deviation = Deviation(belief, status.plan, status.step);
-    if (status.last_deviation > options_.delta) Replan(belief, &status);
-  } catch (const std::runtime_error& e) {
-    return EventStatus::Failed(std::string("planning failed: ") + e.what());
   }
   return EventStatus::Succeeded();
 }

@@ -37,6 +37,10 @@ struct PlannerStatus {
   /// Wall time of the first plan, and of all plans (seconds).
   double first_plan_time_s = 0.0;
   double total_plan_time_s = 0.0;
+  /// Replans whose solve failed (the previous plan was kept), and the last
+  /// solver message.
+  int failed_replans = 0;
+  std::string last_failure;
   /// Deviation of the belief from the plan at the last update.
   double last_deviation = 0.0;
   bool terminated = false;
@@ -54,6 +58,10 @@ struct PlannerStatus {
 ///        d = max(|mean - planned mean|_2, |cov - planned cov|_F)
 ///      (both in the state's units: the mean error, and the covariance
 ///      error as a matrix norm).
+/// If a replan fails (the solver did not converge), the block keeps the plan
+/// it has, counts the failure in PlannerStatus::failed_replans and tries
+/// again at the next step; if the very first plan fails, the simulation
+/// fails with the solver's message.
 /// The plan and counters are abstract state 0, published on "plan". The
 /// planner itself is shared and immutable.
 class PlannerBlock final : public LeafSystem {
