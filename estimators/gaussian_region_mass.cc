@@ -86,10 +86,11 @@ Scalar RectangleMass2(const Scalar& m1, const Scalar& m2, const Scalar& v1, cons
     b2 = (hi2 - m2) / s2;
     if (a2_finite) a2 = (lo2 - m2) / s2;
   }
-  Scalar p = BivariateNormalCdf(b1, b2, rho);
-  if (a1_finite) p -= BivariateNormalCdf(a1, b2, rho);
-  if (a2_finite) p -= BivariateNormalCdf(b1, a2, rho);
-  if (a1_finite && a2_finite) p += BivariateNormalCdf(a1, a2, rho);
+  const BivariateNormalCdfTable table(ValueOf(rho));  // shared by the corners
+  Scalar p = table.Cdf(b1, b2, rho);
+  if (a1_finite) p -= table.Cdf(a1, b2, rho);
+  if (a2_finite) p -= table.Cdf(b1, a2, rho);
+  if (a1_finite && a2_finite) p += table.Cdf(a1, a2, rho);
   return ClampUnit(p);
 }
 
@@ -141,6 +142,22 @@ void SemidefiniteCholesky(const MatrixX<Scalar>& S, int r, MatrixX<Scalar>* L) {
       Scalar v = S(i, j);
       for (int k = 0; k < j; ++k) v -= (*L)(i, k) * (*L)(j, k);
       (*L)(i, j) = v / ljj;
+    }
+  }
+}
+
+template <class Scalar>
+void CholeskySolveInPlace(const MatrixX<Scalar>& L, int k, MatrixX<Scalar>* B) {
+  for (Eigen::Index c = 0; c < B->cols(); ++c) {
+    for (int i = 0; i < k; ++i) {  // forward: L y = b
+      Scalar v = (*B)(i, c);
+      for (int j = 0; j < i; ++j) v -= L(i, j) * (*B)(j, c);
+      (*B)(i, c) = v / L(i, i);
+    }
+    for (int i = k - 1; i >= 0; --i) {  // backward: L' x = y
+      Scalar v = (*B)(i, c);
+      for (int j = i + 1; j < k; ++j) v -= L(j, i) * (*B)(j, c);
+      (*B)(i, c) = v / L(i, i);
     }
   }
 }
@@ -198,9 +215,28 @@ Scalar GaussianRegionMass::SovMass(int r, const Eigen::MatrixXd& points,
   const auto& L = ws->chol;
   Scalar total(0.0);
   const Eigen::Index N = points.cols();
+  // The first coordinate's limits do not depend on the sample: evaluate them once.
+  Scalar d0(0.0), e0(1.0);
+  {
+    const Scalar& l00 = L(0, 0);
+    if (ValueOf(l00) > 0.0) {
+      if (ws->lo(0) != -kInf) d0 = NormalCdf(Scalar((ws->lo(0) - ws->mean(0)) / l00));
+      if (ws->hi(0) != kInf) e0 = NormalCdf(Scalar((ws->hi(0) - ws->mean(0)) / l00));
+    } else {
+      const double v = ValueOf(ws->mean(0));
+      if (!(v >= ws->lo(0) && v <= ws->hi(0))) e0 = Scalar(0.0);
+    }
+  }
+  const Scalar diff0 = e0 - d0;
+  if (!(ValueOf(diff0) > 0.0)) return Scalar(0.0);
   for (Eigen::Index s = 0; s < N; ++s) {
-    Scalar f(1.0);
-    for (int i = 0; i < r; ++i) {
+    Scalar f = diff0;
+    if (r > 1) {
+      ws->y(0) = ValueOf(L(0, 0)) > 0.0
+                     ? NormalQuantileFast(ClampOpenUnit(Scalar(d0 + points(0, s) * diff0)))
+                     : Scalar(0.0);
+    }
+    for (int i = 1; i < r; ++i) {
       Scalar shift = ws->mean(i);
       for (int j = 0; j < i; ++j) {
         if (ValueOf(L(j, j)) > 0.0) shift += L(i, j) * ws->y(j);
@@ -221,7 +257,7 @@ Scalar GaussianRegionMass::SovMass(int r, const Eigen::MatrixXd& points,
       if (!(ValueOf(f) > 0.0)) break;
       if (i + 1 < r) {
         if (ValueOf(lii) > 0.0) {
-          ws->y(i) = NormalQuantile(ClampOpenUnit(Scalar(d + points(i, s) * diff)));
+          ws->y(i) = NormalQuantileFast(ClampOpenUnit(Scalar(d + points(i, s) * diff)));
         } else {
           ws->y(i) = Scalar(0.0);
         }
@@ -427,6 +463,7 @@ void GaussianRegionMass::MonteCarloMasses(const std::vector<std::optional<GuardS
 
 #define HPOMDP_INSTANTIATE(S)                                                                     \
   template void SemidefiniteCholesky<S>(const MatrixX<S>&, int, MatrixX<S>*);                     \
+  template void CholeskySolveInPlace<S>(const MatrixX<S>&, int, MatrixX<S>*);                     \
   template RegionMassWorkspace<S> GaussianRegionMass::MakeWorkspace<S>() const;                   \
   template S GaussianRegionMass::Mass<S>(const GuardSet&, const VectorX<S>&, const MatrixX<S>&,   \
                                          RegionMassWorkspace<S>*) const;                          \

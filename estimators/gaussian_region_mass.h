@@ -143,4 +143,9 @@ class GaussianRegionMass {
 template <class Scalar>
 void SemidefiniteCholesky(const MatrixX<Scalar>& S, int r, MatrixX<Scalar>* L);
 
+/// Solves (L L') X = B in place for the leading k x k lower-triangular factor L (all pivots > 0),
+/// every column of *B. Instantiated for double and AutoDiff.
+template <class Scalar>
+void CholeskySolveInPlace(const MatrixX<Scalar>& L, int k, MatrixX<Scalar>* B);
+
 }  // namespace hpomdp

@@ -27,7 +27,26 @@ double SafeLog(double p) { return p > 0.0 ? std::log(p) : kNegInf; }
 }  // namespace
 
 HybridBeliefUpdate::HybridBeliefUpdate(HybridModel model, BeliefUpdateOptions options)
-    : model_(std::move(model)), options_(options), transition_(model_, options.transition) {}
+    : model_(std::move(model)), options_(options), transition_(model_, options.transition) {
+  for (int q = 0; q < model_.num_modes(); ++q) {
+    const ModeSpec& spec = model_.mode(q);
+    ModeData data;
+    if (const auto* dyn = std::get_if<AffineDynamics>(&spec.dynamics)) {
+      data.affine_dynamics = true;
+      data.A = dyn->A;
+      data.B = dyn->B;
+      data.c = dyn->c;
+    }
+    if (const auto* obs = std::get_if<AffineObservation>(&spec.observation)) {
+      data.affine_observation = true;
+      data.C = obs->C;
+      data.d = obs->d;
+    }
+    data.V = spec.V;
+    data.W = spec.W;
+    modes_.push_back(std::move(data));
+  }
+}
 
 BeliefUpdateWorkspace HybridBeliefUpdate::MakeWorkspace(int num_components) const {
   if (num_components < 1) {
@@ -62,9 +81,7 @@ BeliefUpdateWorkspace HybridBeliefUpdate::MakeWorkspace(int num_components) cons
   ws.tmp_nk = Eigen::MatrixXd::Zero(n, k);
   ws.post_means.assign(Q, Eigen::VectorXd::Zero(n));
   ws.post_covs.assign(Q, Eigen::MatrixXd::Zero(n, n));
-  // compute() initializes every member of the LLT (a size-only constructed LLT leaves its status
-  // uninitialized, and copying the workspace would read it).
-  ws.S_llt.compute(Eigen::MatrixXd::Identity(k, k));
+  ws.S_chol = Eigen::MatrixXd::Zero(k, k);
   ws.tmp_q = Eigen::VectorXd::Zero(Q);
   ws.joint = Eigen::MatrixXd::Zero(L, Q);
   return ws;
@@ -109,12 +126,12 @@ void HybridBeliefUpdate::CalcPrior(const HybridBelief& belief, const Eigen::Vect
       Eigen::VectorXd& xq = ws->post_means[q];
       Eigen::MatrixXd& Pq = ws->post_covs[q];
       const Eigen::MatrixXd* Fx;
-      if (model_.is_affine(q)) {
-        const AffineDynamics& d = model_.affine_dynamics(q);
-        xq.noalias() = d.A * mu;
-        xq.noalias() += d.B * u;
-        xq += d.c;
-        Fx = &d.A;
+      const ModeData& md = modes_[q];
+      if (md.affine_dynamics) {
+        xq.noalias() = md.A * mu;
+        xq.noalias() += md.B * u;
+        xq += md.c;
+        Fx = &md.A;
       } else {
         model_.CalcDynamics(q, mu, u, &xq);
         model_.CalcDynamicsJacobians(q, mu, u, &ws->F_x, &ws->F_u);
@@ -122,7 +139,7 @@ void HybridBeliefUpdate::CalcPrior(const HybridBelief& belief, const Eigen::Vect
       }
       ws->tmp_nn.noalias() = *Fx * Sigma;
       Pq.noalias() = ws->tmp_nn * Fx->transpose();
-      Pq += model_.mode(q).V;
+      Pq += md.V;
     }
     // ... weighted by b_q and moment-matched into one Gaussian (L stays L).
     ws->mean_acc.setZero();
@@ -189,34 +206,43 @@ void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::V
     const Eigen::MatrixXd& Sigma = prior.covariance(l);
     for (int q = 0; q < Q; ++q) {
       const Eigen::MatrixXd* H;
-      if (model_.is_affine(q)) {
-        const AffineObservation& o = model_.affine_observation(q);
-        ws->z_hat.noalias() = o.C * mu;
-        ws->z_hat += o.d;
-        H = &o.C;
+      const ModeData& md = modes_[q];
+      if (md.affine_observation) {
+        ws->z_hat.noalias() = md.C * mu;
+        ws->z_hat += md.d;
+        H = &md.C;
       } else {
         model_.CalcObservation(q, mu, &ws->z_hat);
         model_.CalcObservationJacobian(q, mu, &ws->H);
         H = &ws->H;
       }
-      // Innovation covariance S = H Sigma H' + W (PD since W is PD).
+      // Innovation covariance S = H Sigma H' + W (PD since W is PD), its Cholesky factor.
       ws->tmp_kn.noalias() = *H * Sigma;
       ws->S.noalias() = ws->tmp_kn * H->transpose();
-      ws->S += model_.mode(q).W;
+      ws->S += md.W;
       Symmetrize(&ws->S);
-      ws->S_llt.compute(ws->S);
-      if (ws->S_llt.info() != Eigen::Success) {
-        throw std::runtime_error("HybridBeliefUpdate: innovation covariance of mode '" +
-                                 model_.mode_name(q) + "' is not positive definite");
+      SemidefiniteCholesky(ws->S, k, &ws->S_chol);
+      double log_det = 0.0;
+      for (int i = 0; i < k; ++i) {
+        if (!(ws->S_chol(i, i) > 0.0)) {
+          throw std::runtime_error("HybridBeliefUpdate: innovation covariance of mode '" +
+                                   model_.mode_name(q) + "' is not positive definite");
+        }
+        log_det += 2.0 * std::log(ws->S_chol(i, i));
       }
       ws->innov = z - ws->z_hat;
-      ws->tmp_k = ws->S_llt.matrixL().solve(ws->innov);
-      double log_det = 0.0;
-      for (int i = 0; i < k; ++i) log_det += 2.0 * std::log(ws->S_llt.matrixLLT()(i, i));
-      ws->log_likelihoods(l, q) = -0.5 * (ws->tmp_k.squaredNorm() + log_det + k * log2pi);
+      // Mahalanobis norm through the forward substitution L y = innov.
+      double maha = 0.0;
+      for (int i = 0; i < k; ++i) {
+        double v = ws->innov(i);
+        for (int j = 0; j < i; ++j) v -= ws->S_chol(i, j) * ws->tmp_k(j);
+        ws->tmp_k(i) = v / ws->S_chol(i, i);
+        maha += ws->tmp_k(i) * ws->tmp_k(i);
+      }
+      ws->log_likelihoods(l, q) = -0.5 * (maha + log_det + k * log2pi);
       if (!(bq_hat(q) > 0.0)) continue;
       // EKF update of mode q: K = Sigma H' S^{-1} (K' = S^{-1} H Sigma).
-      ws->S_llt.solveInPlace(ws->tmp_kn);
+      CholeskySolveInPlace(ws->S_chol, k, &ws->tmp_kn);
       ws->K = ws->tmp_kn.transpose();
       ws->post_means[q] = mu;
       ws->post_means[q].noalias() += ws->K * ws->innov;
@@ -225,7 +251,7 @@ void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::V
       ws->IKH.noalias() -= ws->K * *H;
       ws->tmp_nn.noalias() = ws->IKH * Sigma;
       ws->post_covs[q].noalias() = ws->tmp_nn * ws->IKH.transpose();
-      ws->tmp_nk.noalias() = ws->K * model_.mode(q).W;
+      ws->tmp_nk.noalias() = ws->K * md.W;
       ws->post_covs[q].noalias() += ws->tmp_nk * ws->K.transpose();
     }
     // eq. (6): mean = prior + sum_q b_q_hat[q] K_q (z - H_q(mu)); covariance moment-matched.

@@ -5,9 +5,9 @@
 /// (eq. (6)), mode posterior (eq. (7)) and mixture-weight update. Double precision, model/workspace split.
 
 #include <random>
+#include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Cholesky>
 
 #include "estimators/hybrid_belief.h"
 #include "estimators/hybrid_model.h"
@@ -37,7 +37,7 @@ struct BeliefUpdateWorkspace {
   Eigen::MatrixXd F_x, F_u, H, P_q, cov_acc, S, K, IKH, tmp_nn, tmp_kn, tmp_nk;
   std::vector<Eigen::VectorXd> post_means;  // Q
   std::vector<Eigen::MatrixXd> post_covs;   // Q
-  Eigen::LLT<Eigen::MatrixXd> S_llt;
+  Eigen::MatrixXd S_chol;              // k x k Cholesky factor of S
   Eigen::VectorXd tmp_q;               // Q
   Eigen::MatrixXd joint;               // L x Q
 };
@@ -97,9 +97,18 @@ class HybridBeliefUpdate {
   void CheckBelief(const HybridBelief& belief, const char* what) const;
   static void EnsureShape(const HybridBelief& like, HybridBelief* out);
 
+  // Per-mode data copied out of the model once (avoids variant look-ups in the hot loop).
+  struct ModeData {
+    bool affine_dynamics = false;
+    bool affine_observation = false;
+    Eigen::MatrixXd A, B, C, V, W;
+    Eigen::VectorXd c, d;
+  };
+
   HybridModel model_;
   BeliefUpdateOptions options_;
   ModeTransition transition_;
+  std::vector<ModeData> modes_;
 };
 
 }  // namespace hpomdp

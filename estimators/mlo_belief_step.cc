@@ -20,23 +20,6 @@ void SymmetrizeInPlace(MatrixX<Scalar>* P) {
   }
 }
 
-// Solves (L L') X = B in place for the leading k x k lower-triangular factor L (all pivots > 0).
-template <class Scalar>
-void CholeskySolveInPlace(const MatrixX<Scalar>& L, int k, MatrixX<Scalar>* B) {
-  for (Eigen::Index c = 0; c < B->cols(); ++c) {
-    for (int i = 0; i < k; ++i) {  // forward: L y = b
-      Scalar v = (*B)(i, c);
-      for (int j = 0; j < i; ++j) v -= L(i, j) * (*B)(j, c);
-      (*B)(i, c) = v / L(i, i);
-    }
-    for (int i = k - 1; i >= 0; --i) {  // backward: L' x = y
-      Scalar v = (*B)(i, c);
-      for (int j = i + 1; j < k; ++j) v -= L(j, i) * (*B)(j, c);
-      (*B)(i, c) = v / L(i, i);
-    }
-  }
-}
-
 // Model constants carry zero derivatives of the current size (their values never change).
 inline void DropAndResize(double*, int) {}
 inline void DropAndResize(AutoDiff* x, int D) { x->derivatives().setZero(D); }

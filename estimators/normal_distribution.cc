@@ -27,12 +27,78 @@ AutoDiffDerivatives Combine(double a, const AutoDiff& x, double b, const AutoDif
 
 // Genz's BVNU: P(X > h, Y > k) for standard bivariate normal with correlation r (after Drezner and
 // Wesolowsky, 1990; A. Genz, "Numerical computation of rectangular bivariate and trivariate normal and t
-// probabilities", Statistics and Computing 14, 2004).
-double Bvnu(double h, double k, double r) {
+// probabilities", Statistics and Computing 14, 2004). The correlation-only parts (quadrature nodes
+// mapped through sin / sqrt) are precomputed in the table, so the four corners of a rectangle share
+// them.
+double Bvnu(double h, double k, const BivariateNormalCdfTable& t) {
+  const double r = t.rho();
   if (h == kInf || k == kInf) return 0.0;
   if (h == -kInf) return k == -kInf ? 1.0 : NormalCdf(-k);
   if (k == -kInf) return NormalCdf(-h);
   if (r == 0.0) return NormalCdf(-h) * NormalCdf(-k);
+  const double tp = 2.0 * std::numbers::pi;
+  const double ar = std::abs(r);
+  double hk = h * k;
+  double bvn = 0.0;
+  const int nodes = t.num_nodes();
+  if (ar < 0.925) {
+    const double hs = (h * h + k * k) / 2.0;
+    for (int i = 0; i < nodes; ++i) {
+      const double sn = t.node_a(i);
+      bvn += t.weight(i) * std::exp((sn * hk - hs) / (1.0 - sn * sn));
+    }
+    bvn = bvn * t.asr() / tp + NormalCdf(-h) * NormalCdf(-k);
+  } else {
+    if (r < 0.0) {
+      k = -k;
+      hk = -hk;
+    }
+    if (ar < 1.0) {
+      const double as = (1.0 - r) * (1.0 + r);
+      const double a = std::sqrt(as);
+      const double bs = (h - k) * (h - k);
+      double asr = -(bs / as + hk) / 2.0;
+      const double c = (4.0 - hk) / 8.0;
+      const double d = (12.0 - hk) / 80.0;
+      if (asr > -100.0) bvn = a * std::exp(asr) * (1.0 - c * (bs - as) * (1.0 - d * bs) / 3.0 + c * d * as * as);
+      if (hk > -100.0) {
+        const double b = std::sqrt(bs);
+        const double sp = std::sqrt(tp) * NormalCdf(-b / a);
+        bvn -= std::exp(-hk / 2.0) * sp * b * (1.0 - c * bs * (1.0 - d * bs) / 3.0);
+      }
+      double sum = 0.0;
+      for (int i = 0; i < nodes; ++i) {
+        const double xs = t.node_a(i);
+        const double rs = t.node_b(i);
+        asr = -(bs / xs + hk) / 2.0;
+        if (asr > -100.0) {
+          const double sp = 1.0 + c * xs * (1.0 + 5.0 * d * xs);
+          const double ep = std::exp(-(hk / 2.0) * xs / ((1.0 + rs) * (1.0 + rs))) / rs;
+          sum += t.weight(i) * std::exp(asr) * (sp - ep);
+        }
+      }
+      bvn = (a / 2.0 * sum - bvn) / tp;
+    }
+    if (r > 0.0) {
+      bvn += NormalCdf(-std::max(h, k));
+    } else if (h >= k) {
+      bvn = -bvn;
+    } else {
+      const double L = h < 0.0 ? NormalCdf(k) - NormalCdf(h) : NormalCdf(-h) - NormalCdf(-k);
+      bvn = L - bvn;
+    }
+  }
+  return std::clamp(bvn, 0.0, 1.0);
+}
+
+}  // namespace
+
+BivariateNormalCdfTable::BivariateNormalCdfTable(double rho) : rho_(rho) {
+  if (std::isnan(rho) || rho < -1.0 || rho > 1.0) {
+    throw std::invalid_argument("BivariateNormalCdf: correlation " + std::to_string(rho) +
+                                " is not in [-1, 1]");
+  }
+  // Gauss-Legendre points and weights on [-1, 1] (positive half), n = 6, 12, 20.
   static constexpr double w6[3] = {0.1713244923791705, 0.3607615730481384, 0.4679139345726904};
   static constexpr double x6[3] = {0.9324695142031522, 0.6612093864662647, 0.2386191860831970};
   static constexpr double w12[6] = {0.04717533638651177, 0.1069393259953183, 0.1600783285433464,
@@ -50,7 +116,7 @@ double Bvnu(double h, double k, double r) {
   const double* w;
   const double* x;
   int ng;
-  const double ar = std::abs(r);
+  const double ar = std::abs(rho);
   if (ar < 0.3) {
     w = w6, x = x6, ng = 3;
   } else if (ar < 0.75) {
@@ -58,66 +124,35 @@ double Bvnu(double h, double k, double r) {
   } else {
     w = w20, x = x20, ng = 10;
   }
-  const double tp = 2.0 * std::numbers::pi;
-  double hk = h * k;
-  double bvn = 0.0;
-  if (ar < 0.925) {
-    const double hs = (h * h + k * k) / 2.0;
-    const double asr = std::asin(r) / 2.0;
-    for (int i = 0; i < ng; ++i) {
-      for (double xi : {1.0 - x[i], 1.0 + x[i]}) {
-        const double sn = std::sin(asr * xi);
-        bvn += w[i] * std::exp((sn * hk - hs) / (1.0 - sn * sn));
+  num_nodes_ = 2 * ng;
+  asr_ = std::asin(rho) / 2.0;
+  const double a_half = std::sqrt((1.0 - rho) * (1.0 + rho)) / 2.0;
+  for (int i = 0; i < ng; ++i) {
+    for (int s = 0; s < 2; ++s) {
+      const int j = 2 * i + s;
+      const double xi = s == 0 ? 1.0 - x[i] : 1.0 + x[i];
+      weight_[j] = w[i];
+      if (ar < 0.925) {
+        node_a_[j] = std::sin(asr_ * xi);
+        node_b_[j] = 0.0;
+      } else {
+        const double xs = (a_half * xi) * (a_half * xi);
+        node_a_[j] = xs;
+        node_b_[j] = std::sqrt(1.0 - xs);
       }
-    }
-    bvn = bvn * asr / tp + NormalCdf(-h) * NormalCdf(-k);
-  } else {
-    if (r < 0.0) {
-      k = -k;
-      hk = -hk;
-    }
-    if (ar < 1.0) {
-      const double as = (1.0 - r) * (1.0 + r);
-      double a = std::sqrt(as);
-      const double bs = (h - k) * (h - k);
-      double asr = -(bs / as + hk) / 2.0;
-      const double c = (4.0 - hk) / 8.0;
-      const double d = (12.0 - hk) / 80.0;
-      if (asr > -100.0) bvn = a * std::exp(asr) * (1.0 - c * (bs - as) * (1.0 - d * bs) / 3.0 + c * d * as * as);
-      if (hk > -100.0) {
-        const double b = std::sqrt(bs);
-        const double sp = std::sqrt(tp) * NormalCdf(-b / a);
-        bvn -= std::exp(-hk / 2.0) * sp * b * (1.0 - c * bs * (1.0 - d * bs) / 3.0);
-      }
-      a /= 2.0;
-      double sum = 0.0;
-      for (int i = 0; i < ng; ++i) {
-        for (double xi : {1.0 - x[i], 1.0 + x[i]}) {
-          const double xs = (a * xi) * (a * xi);
-          asr = -(bs / xs + hk) / 2.0;
-          if (asr > -100.0) {
-            const double sp = 1.0 + c * xs * (1.0 + 5.0 * d * xs);
-            const double rs = std::sqrt(1.0 - xs);
-            const double ep = std::exp(-(hk / 2.0) * xs / ((1.0 + rs) * (1.0 + rs))) / rs;
-            sum += w[i] * std::exp(asr) * (sp - ep);
-          }
-        }
-      }
-      bvn = (a * sum - bvn) / tp;
-    }
-    if (r > 0.0) {
-      bvn += NormalCdf(-std::max(h, k));
-    } else if (h >= k) {
-      bvn = -bvn;
-    } else {
-      const double L = h < 0.0 ? NormalCdf(k) - NormalCdf(h) : NormalCdf(-h) - NormalCdf(-k);
-      bvn = L - bvn;
     }
   }
-  return std::clamp(bvn, 0.0, 1.0);
 }
 
-}  // namespace
+double BivariateNormalCdfTable::Cdf(double h, double k) const {
+  if (std::isnan(h) || std::isnan(k)) throw std::invalid_argument("BivariateNormalCdf: NaN argument");
+  return Bvnu(-h, -k, *this);  // P(X <= h, Y <= k) = P(-X >= -h, -Y >= -k)
+}
+
+AutoDiff BivariateNormalCdfTable::Cdf(const AutoDiff& h, const AutoDiff& k,
+                                      const AutoDiff& rho) const {
+  return BivariateNormalCdfWithValue(h, k, rho, Cdf(h.value(), k.value()));
+}
 
 double NormalPdf(double x) { return kInvSqrt2Pi * std::exp(-0.5 * x * x); }
 
@@ -140,14 +175,10 @@ double LogNormalCdf(double x) {
   return -0.5 * x2 + std::log(kInvSqrt2Pi) - std::log(-x) + std::log(series);
 }
 
-double NormalQuantile(double p) {
-  if (!(p >= 0.0 && p <= 1.0)) {
-    throw std::invalid_argument("NormalQuantile: probability " + std::to_string(p) +
-                                " is not in [0, 1]");
-  }
-  if (p == 0.0) return -kInf;
-  if (p == 1.0) return kInf;
-  // P. J. Acklam's rational approximation (relative error 1.15e-9) ...
+namespace {
+
+// P. J. Acklam's rational approximation of Phi^{-1} (relative error 1.15e-9), p in (0, 1).
+double AcklamQuantile(double p) {
   static constexpr double a[6] = {-3.969683028665376e+01, 2.209460984245205e+02,
                                   -2.759285104469687e+02, 1.383577518672690e+02,
                                   -3.066479806614716e+01, 2.506628277459239e+00};
@@ -160,23 +191,38 @@ double NormalQuantile(double p) {
   static constexpr double d[4] = {7.784695709041462e-03, 3.224671290700398e-01,
                                   2.445134137142996e+00, 3.754408661907416e+00};
   constexpr double p_low = 0.02425;
-  double x;
   if (p < p_low) {
     const double q = std::sqrt(-2.0 * std::log(p));
-    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
-  } else if (p <= 1.0 - p_low) {
+    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+  }
+  if (p <= 1.0 - p_low) {
     const double q = p - 0.5;
     const double r = q * q;
-    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
-  } else {
-    const double q = std::sqrt(-2.0 * std::log1p(-p));
-    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+    return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+           (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
   }
-  // ... refined by one Halley step on Phi(x) - p (full double precision in the body; in the upper tail
-  // the error is that of 1 - p itself). Lower tail uses Phi(x) directly, upper tail Phi(-x) = 1 - p.
+  const double q = std::sqrt(-2.0 * std::log1p(-p));
+  return -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+         ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+}
+
+void CheckProbability(double p) {
+  if (!(p >= 0.0 && p <= 1.0)) {
+    throw std::invalid_argument("NormalQuantile: probability " + std::to_string(p) +
+                                " is not in [0, 1]");
+  }
+}
+
+}  // namespace
+
+double NormalQuantile(double p) {
+  CheckProbability(p);
+  if (p == 0.0) return -kInf;
+  if (p == 1.0) return kInf;
+  double x = AcklamQuantile(p);
+  // One Halley step on Phi(x) - p (full double precision in the body; in the upper tail the error is
+  // that of 1 - p itself). Lower tail uses Phi(x) directly, upper tail Phi(-x) = 1 - p.
   if (p < 0.5) {
     const double e = NormalCdf(x) - p;
     const double u = e * std::sqrt(2.0 * std::numbers::pi) * std::exp(0.5 * x * x);
@@ -187,6 +233,19 @@ double NormalQuantile(double p) {
     x -= u / (1.0 + 0.5 * x * u);
   }
   return x;
+}
+
+double NormalQuantileFast(double p) {
+  CheckProbability(p);
+  if (p == 0.0) return -kInf;
+  if (p == 1.0) return kInf;
+  return AcklamQuantile(p);
+}
+
+AutoDiff NormalQuantileFast(const AutoDiff& p) {
+  const double x = NormalQuantileFast(p.value());
+  const double pdf = std::isfinite(x) ? NormalPdf(x) : 0.0;
+  return ApplyChainRule(x, pdf > 0.0 ? 1.0 / pdf : 0.0, p);
 }
 
 AutoDiff NormalQuantile(const AutoDiff& p) {
@@ -202,11 +261,7 @@ double BivariateNormalCdf(double h, double k, double rho) {
   if (std::isnan(h) || std::isnan(k) || std::isnan(rho)) {
     throw std::invalid_argument("BivariateNormalCdf: NaN argument");
   }
-  if (rho < -1.0 || rho > 1.0) {
-    throw std::invalid_argument("BivariateNormalCdf: correlation " + std::to_string(rho) +
-                                " is not in [-1, 1]");
-  }
-  return Bvnu(-h, -k, rho);  // P(X <= h, Y <= k) = P(-X >= -h, -Y >= -k)
+  return BivariateNormalCdfTable(rho).Cdf(h, k);
 }
 
 double BivariateNormalPdf(double h, double k, double rho) {
@@ -216,8 +271,13 @@ double BivariateNormalPdf(double h, double k, double rho) {
 }
 
 AutoDiff BivariateNormalCdf(const AutoDiff& h, const AutoDiff& k, const AutoDiff& rho) {
+  return BivariateNormalCdfWithValue(h, k, rho,
+                                     BivariateNormalCdf(h.value(), k.value(), rho.value()));
+}
+
+AutoDiff BivariateNormalCdfWithValue(const AutoDiff& h, const AutoDiff& k, const AutoDiff& rho,
+                                     double value) {
   const double hv = h.value(), kv = k.value(), rv = rho.value();
-  const double value = BivariateNormalCdf(hv, kv, rv);
   const double om = (1.0 - rv) * (1.0 + rv);
   const double s = om > 0.0 ? std::sqrt(om) : 0.0;
   // Conditional CDF Phi((k - rho h)/sqrt(1 - rho^2)), with its limit at |rho| = 1.

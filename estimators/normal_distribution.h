@@ -29,6 +29,13 @@ double NormalQuantile(double p);
 /// Inverse normal CDF; derivative 1 / phi(Phi^{-1}(p)).
 AutoDiff NormalQuantile(const AutoDiff& p);
 
+/// Inverse normal CDF without the refinement step: Acklam's approximation, relative error 1.15e-9,
+/// about 3x cheaper. Used inside the separation-of-variables integrals, whose sampling error is many
+/// orders larger.
+double NormalQuantileFast(double p);
+/// Fast inverse normal CDF; derivative 1 / phi(x) at the returned x.
+AutoDiff NormalQuantileFast(const AutoDiff& p);
+
 /// Bivariate standard normal CDF Phi2(h, k; rho) = P(X <= h, Y <= k) for unit-variance X, Y with
 /// correlation rho in [-1, 1] (Drezner-Wesolowsky as refined by Genz, Gauss-Legendre 6/12/20 points,
 /// absolute error ~1e-15). Infinite h or k are allowed. Throws std::invalid_argument if |rho| > 1 or an
@@ -38,6 +45,40 @@ double BivariateNormalCdf(double h, double k, double rho);
 /// dPhi2/dh = phi(h) Phi((k - rho h)/sqrt(1 - rho^2)), dPhi2/dk symmetric, dPhi2/drho = phi2(h, k; rho).
 /// (At |rho| = 1 the rho-derivative is taken as 0 and the h/k-derivatives as their one-sided limits.)
 AutoDiff BivariateNormalCdf(const AutoDiff& h, const AutoDiff& k, const AutoDiff& rho);
+
+/// The derivative part of the AutoDiff BivariateNormalCdf with a value computed elsewhere.
+AutoDiff BivariateNormalCdfWithValue(const AutoDiff& h, const AutoDiff& k, const AutoDiff& rho,
+                                     double value);
+
+/// Genz's BVN with the correlation-dependent quadrature nodes precomputed once, for several
+/// evaluations with the same rho (the four corners of a rectangle). Same accuracy as
+/// BivariateNormalCdf.
+class BivariateNormalCdfTable {
+ public:
+  /// Throws std::invalid_argument if rho is NaN or |rho| > 1.
+  explicit BivariateNormalCdfTable(double rho);
+  double rho() const { return rho_; }
+  /// Phi2(h, k; rho).
+  double Cdf(double h, double k) const;
+  /// Same (the rho argument is only for overload symmetry with the AutoDiff version).
+  double Cdf(double h, double k, double /*rho*/) const { return Cdf(h, k); }
+  /// Phi2 with analytic derivatives; rho.value() must equal rho().
+  AutoDiff Cdf(const AutoDiff& h, const AutoDiff& k, const AutoDiff& rho) const;
+
+  int num_nodes() const { return num_nodes_; }
+  double weight(int i) const { return weight_[i]; }
+  double node_a(int i) const { return node_a_[i]; }
+  double node_b(int i) const { return node_b_[i]; }
+  double asr() const { return asr_; }
+
+ private:
+  double rho_;
+  int num_nodes_{0};
+  double asr_{0.0};
+  double weight_[20] = {};
+  double node_a_[20] = {};
+  double node_b_[20] = {};
+};
 
 /// Bivariate standard normal density phi2(h, k; rho), |rho| < 1.
 double BivariateNormalPdf(double h, double k, double rho);

@@ -47,6 +47,13 @@ TEST(NormalDistribution, QuantileInvertsCdf) {
   EXPECT_THROW(NormalQuantile(std::nan("")), std::invalid_argument);
 }
 
+TEST(NormalDistribution, FastQuantileWithinAcklamBound) {
+  for (double p : {1e-10, 1e-4, 0.02, 0.0243, 0.2, 0.5, 0.9, 0.975, 0.99999}) {
+    const double exact = NormalQuantile(p);
+    EXPECT_NEAR(NormalQuantileFast(p), exact, 1.2e-9 * std::max(1.0, std::abs(exact))) << p;
+  }
+}
+
 TEST(NormalDistribution, LogCdfFarTail) {
   EXPECT_NEAR(LogNormalCdf(-1.0), std::log(NormalCdf(-1.0)), 1e-14);
   // Continuity across the switch to the asymptotic series and the known value at x = -40:

@@ -1,0 +1,1 @@
+hpomdp_add_benchmark(belief_update_bench SOURCES belief_update_bench.cc LIBS hpomdp::estimators)
