@@ -69,7 +69,8 @@ struct NoiseLog {
 
 // Simulates a RandomSource for `steps` periods and logs its output at every
 // multiple of the period (publishes see the value before that time's update).
-NoiseLog Simulate(int size, double period, uint64_t seed, int steps, const uint64_t* reseed = nullptr) {
+NoiseLog Simulate(int size, double period, uint64_t seed, int steps,
+                  const uint64_t* reseed = nullptr) {
   DiagramBuilder builder;
   auto* source = builder.AddNamedSystem<RandomSource>("noise", size, period, seed);
   auto* logger = LogVectorOutput(source->output(), &builder, period);
