@@ -10,7 +10,7 @@ VectorLogSink::VectorLogSink(int size, double period) {
   if (period > 0) {
     DeclarePeriodicPublishEvent(period, 0.0, &VectorLogSink::Record);
   } else {
-    DeclareInitializationPublishEvent(&VectorLogSink::Record);
+    // The Simulator runs per-step publishes at initialization too.
     DeclarePerStepPublishEvent(&VectorLogSink::Record);
   }
 }

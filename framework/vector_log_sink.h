@@ -18,7 +18,7 @@ struct VectorLog {
 /// lives in the Context, so one sink can serve several simulations.
 class VectorLogSink final : public LeafSystem {
  public:
-  /// `period` 0 records after every simulator step (and at initialization).
+  /// `period` 0 records at initialization and after every simulator step.
   explicit VectorLogSink(int size, double period = 0.0);
 
   const VectorLog& GetLog(const Context& context) const;

@@ -215,6 +215,23 @@ TEST(SimulatorTest, VectorLogSinkRecordsEveryStepOfADiagram) {
   }
 }
 
+TEST(SimulatorTest, PerStepLogRecordsEachStepOnce) {
+  // A per-step log records at initialization and after each step, once each.
+  test::LinearOde ode(-Eigen::MatrixXd::Identity(1, 1), Eigen::VectorXd::Ones(1));
+  DiagramBuilder builder;
+  auto* sys = builder.AddNamedSystem<test::LinearOde>("ode", -Eigen::MatrixXd::Identity(1, 1),
+                                                      Eigen::VectorXd::Ones(1));
+  auto* sink = LogVectorOutput(sys->get_output_port(), &builder);
+  auto diagram = builder.Build();
+  Simulator simulator(*diagram);
+  simulator.Initialize();
+  const auto& log = sink->GetLog(diagram->GetSubsystemContext(*sink, simulator.get_context()));
+  EXPECT_EQ(log.num_samples(), 1);
+  simulator.AdvanceTo(1.0);  // no timed events: one step
+  EXPECT_EQ(log.num_samples(), 2);
+  EXPECT_EQ(log.times.back(), 1.0);
+}
+
 TEST(SimulatorTest, AdvanceBackwardsIsAnError) {
   test::LinearOde ode(-Eigen::MatrixXd::Identity(1, 1), Eigen::VectorXd::Ones(1));
   Simulator simulator(ode);

@@ -1,4 +1,5 @@
 foreach(block adder constant_vector_source demultiplexer gain matrix_gain multiplexer
-              pass_through random_source zero_order_hold steady_state_allocation)
+              pass_through random_source zero_order_hold steady_state_allocation
+              hybrid_plant noisy_sensor bouncing_ball)
   hpomdp_add_test(${block}_test SOURCES ${block}_test.cc LIBS hpomdp::systems)
 endforeach()
