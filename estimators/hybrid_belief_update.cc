@@ -11,6 +11,8 @@ namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
+// Products use lazyProduct (coefficient-based): for the small dense matrices of these models it
+// avoids the dispatch cost of Eigen's GEMV/GEMM kernels (measured in bench/estimators).
 // Round-off makes A P A' and the Joseph form asymmetric in the last bits: symmetrize in place.
 void Symmetrize(Eigen::MatrixXd* P) {
   for (Eigen::Index i = 0; i < P->rows(); ++i) {
@@ -128,8 +130,8 @@ void HybridBeliefUpdate::CalcPrior(const HybridBelief& belief, const Eigen::Vect
       const Eigen::MatrixXd* Fx;
       const ModeData& md = modes_[q];
       if (md.affine_dynamics) {
-        xq.noalias() = md.A * mu;
-        xq.noalias() += md.B * u;
+        xq.noalias() = md.A.lazyProduct(mu);
+        xq.noalias() += md.B.lazyProduct(u);
         xq += md.c;
         Fx = &md.A;
       } else {
@@ -137,8 +139,8 @@ void HybridBeliefUpdate::CalcPrior(const HybridBelief& belief, const Eigen::Vect
         model_.CalcDynamicsJacobians(q, mu, u, &ws->F_x, &ws->F_u);
         Fx = &ws->F_x;
       }
-      ws->tmp_nn.noalias() = *Fx * Sigma;
-      Pq.noalias() = ws->tmp_nn * Fx->transpose();
+      ws->tmp_nn.noalias() = (*Fx).lazyProduct(Sigma);
+      Pq.noalias() = ws->tmp_nn.lazyProduct(Fx->transpose());
       Pq += md.V;
     }
     // ... weighted by b_q and moment-matched into one Gaussian (L stays L).
@@ -208,7 +210,7 @@ void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::V
       const Eigen::MatrixXd* H;
       const ModeData& md = modes_[q];
       if (md.affine_observation) {
-        ws->z_hat.noalias() = md.C * mu;
+        ws->z_hat.noalias() = md.C.lazyProduct(mu);
         ws->z_hat += md.d;
         H = &md.C;
       } else {
@@ -217,8 +219,8 @@ void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::V
         H = &ws->H;
       }
       // Innovation covariance S = H Sigma H' + W (PD since W is PD), its Cholesky factor.
-      ws->tmp_kn.noalias() = *H * Sigma;
-      ws->S.noalias() = ws->tmp_kn * H->transpose();
+      ws->tmp_kn.noalias() = (*H).lazyProduct(Sigma);
+      ws->S.noalias() = ws->tmp_kn.lazyProduct(H->transpose());
       ws->S += md.W;
       Symmetrize(&ws->S);
       SemidefiniteCholesky(ws->S, k, &ws->S_chol);
@@ -245,14 +247,14 @@ void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::V
       CholeskySolveInPlace(ws->S_chol, k, &ws->tmp_kn);
       ws->K = ws->tmp_kn.transpose();
       ws->post_means[q] = mu;
-      ws->post_means[q].noalias() += ws->K * ws->innov;
+      ws->post_means[q].noalias() += ws->K.lazyProduct(ws->innov);
       // Joseph form (I - K H) Sigma (I - K H)' + K W K'.
       ws->IKH.setIdentity();
       ws->IKH.noalias() -= ws->K * *H;
-      ws->tmp_nn.noalias() = ws->IKH * Sigma;
-      ws->post_covs[q].noalias() = ws->tmp_nn * ws->IKH.transpose();
-      ws->tmp_nk.noalias() = ws->K * md.W;
-      ws->post_covs[q].noalias() += ws->tmp_nk * ws->K.transpose();
+      ws->tmp_nn.noalias() = ws->IKH.lazyProduct(Sigma);
+      ws->post_covs[q].noalias() = ws->tmp_nn.lazyProduct(ws->IKH.transpose());
+      ws->tmp_nk.noalias() = ws->K.lazyProduct(md.W);
+      ws->post_covs[q].noalias() += ws->tmp_nk.lazyProduct(ws->K.transpose());
     }
     // eq. (6): mean = prior + sum_q b_q_hat[q] K_q (z - H_q(mu)); covariance moment-matched.
     ws->mean_acc.setZero();
@@ -303,7 +305,7 @@ void HybridBeliefUpdate::Update(const HybridBelief& belief, const Eigen::VectorX
                                 HybridBelief* next, std::mt19937_64* rng) const {
   CalcPrior(belief, u, ws, &ws->prior);                  // eq. (5)
   CalcTransitionMatrix(ws->prior, ws, rng);              // eq. (4)
-  ws->tmp_q.noalias() = ws->transition_matrix.transpose() * belief.mode_probabilities();
+  ws->tmp_q.noalias() = ws->transition_matrix.transpose().lazyProduct(belief.mode_probabilities());
   ws->tmp_q /= ws->tmp_q.sum();                          // rows are stochastic; remove round-off
   ws->prior.mutable_mode_probabilities() = ws->tmp_q;    // b_q_hat = Pi' b_q
   CalcPosterior(ws->prior, z, ws, next);                 // eqs. (6), (7)

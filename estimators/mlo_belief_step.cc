@@ -9,6 +9,8 @@
 namespace hpomdp {
 namespace {
 
+// Products use lazyProduct (coefficient-based): cheaper than Eigen's GEMM/GEMV dispatch for these
+// small matrices, in double and in AutoDiff.
 template <class Scalar>
 void SymmetrizeInPlace(MatrixX<Scalar>* P) {
   for (Eigen::Index i = 0; i < P->rows(); ++i) {
@@ -143,11 +145,11 @@ void MloBeliefStep::Calc(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov
   // eq. (5): predict through every mode, moment-match with weights b_q.
   for (int q = 0; q < Q; ++q) {
     if (IsExactlyZero(bq(q))) continue;
-    ws->mean_q[q].noalias() = ws->A[q] * ws->in_mean;
-    ws->mean_q[q].noalias() += ws->B[q] * ws->in_u;
+    ws->mean_q[q].noalias() = ws->A[q].lazyProduct(ws->in_mean);
+    ws->mean_q[q].noalias() += ws->B[q].lazyProduct(ws->in_u);
     ws->mean_q[q] += ws->c[q];
-    ws->tmp_nn.noalias() = ws->A[q] * ws->in_cov;
-    ws->cov_q[q].noalias() = ws->tmp_nn * ws->A[q].transpose();
+    ws->tmp_nn.noalias() = ws->A[q].lazyProduct(ws->in_cov);
+    ws->cov_q[q].noalias() = ws->tmp_nn.lazyProduct(ws->A[q].transpose());
     ws->cov_q[q] += ws->V[q];
   }
   ws->prior_mean.setZero();
@@ -180,7 +182,7 @@ void MloBeliefStep::Calc(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov
   // Maximum-likely observation z = sum_q b_q_hat[q] (C_q mu_hat + d_q).
   ws->expected_observation.setZero();
   for (int q = 0; q < Q; ++q) {
-    ws->tmp_k.noalias() = ws->C[q] * ws->prior_mean;
+    ws->tmp_k.noalias() = ws->C[q].lazyProduct(ws->prior_mean);
     ws->tmp_k += ws->d[q];
     ws->expected_observation += bq_hat(q) * ws->tmp_k;
   }
@@ -189,8 +191,8 @@ void MloBeliefStep::Calc(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov
   const int k = k_;
   double max_ll = -std::numeric_limits<double>::infinity();
   for (int q = 0; q < Q; ++q) {
-    ws->tmp_kn.noalias() = ws->C[q] * ws->prior_covariance;  // C P
-    ws->S.noalias() = ws->tmp_kn * ws->C[q].transpose();
+    ws->tmp_kn.noalias() = ws->C[q].lazyProduct(ws->prior_covariance);  // C P
+    ws->S.noalias() = ws->tmp_kn.lazyProduct(ws->C[q].transpose());
     ws->S += ws->W[q];
     SymmetrizeInPlace(&ws->S);
     SemidefiniteCholesky(ws->S, k, &ws->S_chol);
@@ -201,7 +203,7 @@ void MloBeliefStep::Calc(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov
       }
     }
     ws->innov = ws->expected_observation - ws->d[q];
-    ws->innov.noalias() -= ws->C[q] * ws->prior_mean;
+    ws->innov.noalias() -= ws->C[q].lazyProduct(ws->prior_mean);
     // log N(z; C mu + d, S) up to the common constant.
     ws->tmp_k = ws->innov;
     for (int i = 0; i < k; ++i) {  // forward solve L y = innov
@@ -218,13 +220,13 @@ void MloBeliefStep::Calc(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov
     CholeskySolveInPlace(ws->S_chol, k, &ws->tmp_kn);
     ws->K = ws->tmp_kn.transpose();
     ws->mean_q[q] = ws->prior_mean;
-    ws->mean_q[q].noalias() += ws->K * ws->innov;
+    ws->mean_q[q].noalias() += ws->K.lazyProduct(ws->innov);
     ws->IKC.setIdentity();
-    ws->IKC.noalias() -= ws->K * ws->C[q];
-    ws->tmp_nn.noalias() = ws->IKC * ws->prior_covariance;
-    ws->cov_q[q].noalias() = ws->tmp_nn * ws->IKC.transpose();
-    ws->tmp_nk.noalias() = ws->K * ws->W[q];
-    ws->cov_q[q].noalias() += ws->tmp_nk * ws->K.transpose();
+    ws->IKC.noalias() -= ws->K.lazyProduct(ws->C[q]);
+    ws->tmp_nn.noalias() = ws->IKC.lazyProduct(ws->prior_covariance);
+    ws->cov_q[q].noalias() = ws->tmp_nn.lazyProduct(ws->IKC.transpose());
+    ws->tmp_nk.noalias() = ws->K.lazyProduct(ws->W[q]);
+    ws->cov_q[q].noalias() += ws->tmp_nk.lazyProduct(ws->K.transpose());
   }
   ws->next_mean.setZero();
   for (int q = 0; q < Q; ++q) {
