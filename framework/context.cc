@@ -4,12 +4,6 @@
 
 namespace hpomdp {
 
-namespace {
-// Bit positions of the tickets, matching CacheSlot::stamp.
-constexpr int kTimeBit = 0;
-constexpr int kInputsBit = 5;
-}  // namespace
-
 Context::Context(const System* system)
     : system_(system), owned_shared_(std::make_unique<Shared>()), shared_(owned_shared_.get()) {}
 
@@ -27,25 +21,6 @@ void Context::MarkChanged(unsigned tickets) {
   }
   if (tickets & kTimeTicket) ++shared_->time_version;
   ++shared_->global_version;
-}
-
-uint64_t Context::version(int bit) const {
-  if (bit == kTimeBit) return shared_->time_version;
-  if (bit == kInputsBit) return shared_->global_version;
-  return local_versions_[bit - 1];
-}
-
-bool Context::IsCurrent(const CacheSlot& slot) const {
-  if (!slot.valid) return false;
-  for (int bit = 0; bit < 6; ++bit) {
-    if ((slot.prerequisites & (1u << bit)) && slot.stamp[bit] != version(bit)) return false;
-  }
-  return true;
-}
-
-void Context::Stamp(CacheSlot* slot) const {
-  for (int bit = 0; bit < 6; ++bit) slot->stamp[bit] = version(bit);
-  slot->valid = true;
 }
 
 State& Context::get_mutable_state() {

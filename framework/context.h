@@ -124,9 +124,27 @@ class Context {
 
   explicit Context(const System* system);
   void MarkChanged(unsigned tickets);
-  uint64_t version(int ticket_bit) const;
-  bool IsCurrent(const CacheSlot& slot) const;
-  void Stamp(CacheSlot* slot) const;
+  // Bit 0 is time, 1-4 this leaf's state and parameters, 5 any input.
+  uint64_t version(int bit) const {
+    if (bit == 0) return shared_->time_version;
+    if (bit == 5) return shared_->global_version;
+    return local_versions_[bit - 1];
+  }
+  bool IsCurrent(const CacheSlot& slot) const {
+    if (!slot.valid) return false;
+    for (unsigned bits = slot.prerequisites; bits != 0; bits &= bits - 1) {
+      const int bit = __builtin_ctz(bits);
+      if (slot.stamp[bit] != version(bit)) return false;
+    }
+    return true;
+  }
+  void Stamp(CacheSlot* slot) const {
+    for (unsigned bits = slot->prerequisites; bits != 0; bits &= bits - 1) {
+      const int bit = __builtin_ctz(bits);
+      slot->stamp[bit] = version(bit);
+    }
+    slot->valid = true;
+  }
   void AdoptChild(std::unique_ptr<Context> child);
   void SetSharedRecursive(Shared* shared);
   std::unique_ptr<Context> CloneRecursive() const;
