@@ -1,0 +1,108 @@
+// The first direct plan on the walled domain (paper section 5.1) and one B-LQR
+// gain computation over horizon 20.
+//   build-plan/bench/planners/direct_planner_bench --benchmark_repetitions=5
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Eigenvalues>
+#include <memory>
+
+#include "planners/blqr.h"
+#include "planners/direct_planner.h"
+#include "planners/hybrid_belief_dynamics.h"
+#include "tests/planners/walled_model.h"
+
+namespace hpomdp {
+namespace {
+
+DirectPlannerOptions WalledOptions(int segments) {
+  DirectPlannerOptions o;
+  o.horizon = 20;
+  o.num_segments = segments;
+  o.Q = Eigen::Vector2d(0.5, 0.5).asDiagonal();
+  o.R = Eigen::Vector2d(10, 10).asDiagonal();
+  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 1e4);
+  o.Lambda = Eigen::MatrixXd::Constant(1, 1, 1e7);
+  o.x_lower = Eigen::Vector2d(-2, -2);
+  o.x_upper = Eigen::Vector2d(15, 15);
+  return o;
+}
+
+// Arg: number of segments M.
+void BM_DirectPlanWalled(benchmark::State& state) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  const DirectPlanner planner(dyn, WalledOptions(static_cast<int>(state.range(0))));
+  const Eigen::Vector2d mean(5, 5), goal(0, 0);
+  const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
+  BeliefPlan plan;
+  double dyn_s = 0, diff_s = 0, solver_s = 0;
+  for (auto _ : state) {
+    try {
+      plan = planner.Plan(mean, cov, goal);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
+    dyn_s += plan.stats.dynamics_time_s;
+    diff_s += plan.stats.derivatives_time_s;
+    solver_s += plan.stats.solver_time_s;
+  }
+  const double k = static_cast<double>(state.iterations());
+  state.counters["ipopt_iter"] = plan.stats.iterations;
+  state.counters["f_evals"] = plan.stats.objective_evaluations;
+  state.counters["g_evals"] = plan.stats.constraint_evaluations;
+  state.counters["jac_evals"] = plan.stats.jacobian_evaluations;
+  state.counters["dyn_ms"] = 1e3 * dyn_s / k;
+  state.counters["diff_ms"] = 1e3 * diff_s / k;
+  state.counters["solver_ms"] = 1e3 * solver_s / k;
+  state.counters["cost"] = plan.cost;
+  state.counters["mu_x"] = plan.means.back()(0);
+  state.counters["mu_y"] = plan.means.back()(1);
+  state.counters["max_var"] =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(plan.covariances.back())
+          .eigenvalues()
+          .maxCoeff();
+  state.counters["acceptable"] = plan.stats.status == "Solved_To_Acceptable_Level" ? 1 : 0;
+}
+BENCHMARK(BM_DirectPlanWalled)->Arg(4)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
+// One MLO step of the walled model: values (double) and Jacobians (AutoDiff).
+void BM_WalledStep(benchmark::State& state) {
+  HybridBeliefDynamics dyn(MakeWalledModel());
+  auto ws = dyn.MakeWorkspace();
+  const Eigen::VectorXd b = MakeBeliefVector(
+      Eigen::Vector2d(-1.5, 0.5), Eigen::Matrix2d(Eigen::Vector2d(1.0, 2.0).asDiagonal()));
+  const Eigen::Vector2d u(-0.2, -0.3);
+  const bool diff = state.range(0) != 0;
+  for (auto _ : state) {
+    if (diff) {
+      dyn.CalcDiff(b, u, ws.get());
+    } else {
+      dyn.Calc(b, u, ws.get());
+    }
+    benchmark::DoNotOptimize(ws->next.data());
+  }
+}
+BENCHMARK(BM_WalledStep)->ArgName("calc_diff")->Arg(0)->Arg(1);
+
+// B-LQR gains over horizon 20 with the walled modes' (A, B): free for 8 steps,
+// wall_left for 6, wall_bottom for 6.
+void BM_BlqrGains20(benchmark::State& state) {
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(2, 2);
+  std::vector<Eigen::MatrixXd> A(20, I), B(20, I);
+  for (int t = 8; t < 14; ++t) B[t] = Eigen::Vector2d(0, 1).asDiagonal();
+  for (int t = 14; t < 20; ++t) B[t] = Eigen::Vector2d(1, 0).asDiagonal();
+  const Blqr lqr(Eigen::Vector2d(0.5, 0.5).asDiagonal(), Eigen::Vector2d(10, 10).asDiagonal(),
+                 1e4 * I, Eigen::Vector2d(-3, -3), Eigen::Vector2d(3, 3));
+  BlqrGains gains;
+  for (auto _ : state) {
+    lqr.ComputeGains(A, B, &gains);
+    benchmark::DoNotOptimize(gains.K[0].data());
+  }
+}
+BENCHMARK(BM_BlqrGains20)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace hpomdp
+
+BENCHMARK_MAIN();
