@@ -1,6 +1,7 @@
 #include "estimators/guard_monitor.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "estimators/hybrid_belief.h"
@@ -22,7 +23,12 @@ GuardMonitor::GuardMonitor(HybridModel model, Input input, TransitionOptions opt
     DeclareDiscreteState(Eigen::VectorXd::Constant(1, -1.0));  // recorded mode; -1 before init
     DeclareVectorOutputPort("mode", 1, &GuardMonitor::CalcMode, kInputsTicket);
     DeclareInitializationUnrestrictedUpdateEvent(&GuardMonitor::Initialize);
-    // One witness per (mode, neighbor region) pair; each checks a box.
+    // While the recorded mode is q: witnesses for entering each neighbor's box and for leaving
+    // q's own box, one per finite face of the box. A face function (x_i - bound, signed) is
+    // monotone along straight motion, so CVODE sees its sign change even when a whole passage
+    // through a box fits in one integration step; the largest bound violation (BoxWitness) goes
+    // + -> - -> + there and such a crossing would be missed. Crossing an entering face counts
+    // only where the box contains the state; crossing a face of q's box outward leaves q.
     crossings_.resize(Q);
     for (int q = 0; q < Q; ++q) {
       for (int r = 0; r < Q; ++r) {
@@ -31,22 +37,37 @@ GuardMonitor::GuardMonitor(HybridModel model, Input input, TransitionOptions opt
         if (r != q && !model_.HasEdge(q, r)) continue;
         const bool entering = (r != q);
         const GuardSet box = *region;
-        auto calc = [this, box, entering](const Context& c) {
-          const double w = BoxWitness(box, state_input().Eval(c));
-          return entering ? w : -w;
-        };
-        Event event;
-        event.kind = EventKind::kUnrestrictedUpdate;
-        event.trigger = TriggerType::kWitness;
-        // Entering r records r; leaving q records the mode found just outside q.
-        event.unrestricted_update = [this, q, r, entering](const Context& c, State* s) {
-          s->get_mutable_discrete_state(0)(0) =
-              entering ? r : ModeOutside(q, state_input().Eval(c));
-          return EventStatus::Succeeded();
-        };
-        crossings_[q].push_back(std::make_unique<WitnessFunction>(
-            this, (entering ? "enter " : "leave ") + model_.mode_name(r),
-            WitnessDirection::kPositiveThenNonPositive, calc, std::move(event)));
+        for (int i = 0; i < n; ++i) {
+          for (const bool lower_face : {true, false}) {
+            const double bound = lower_face ? box.lower()(i) : box.upper()(i);
+            if (!std::isfinite(bound)) continue;
+            // Positive on the side the crossing comes from: below a lower face when entering,
+            // above it when leaving (and the reverse for an upper face).
+            const double sign = (lower_face == entering) ? -1.0 : 1.0;
+            auto calc = [this, i, bound, sign](const Context& c) {
+              return sign * (state_input().Eval(c)(i) - bound);
+            };
+            Event event;
+            event.kind = EventKind::kUnrestrictedUpdate;
+            event.trigger = TriggerType::kWitness;
+            // Entering r records r; leaving q records the mode found just outside q.
+            event.unrestricted_update = [this, q, r, entering, box](const Context& c, State* s) {
+              const Eigen::VectorXd& x = state_input().Eval(c);
+              if (entering) {
+                if (box.Contains(x)) s->get_mutable_discrete_state(0)(0) = r;
+              } else {
+                s->get_mutable_discrete_state(0)(0) = ModeOutside(q, x);
+              }
+              return EventStatus::Succeeded();
+            };
+            std::ostringstream description;
+            description << (entering ? "enter " : "leave ") << model_.mode_name(r) << " at x["
+                        << i << "] = " << bound;
+            crossings_[q].push_back(std::make_unique<WitnessFunction>(
+                this, description.str(), WitnessDirection::kPositiveThenNonPositive, calc,
+                std::move(event)));
+          }
+        }
       }
     }
   } else {

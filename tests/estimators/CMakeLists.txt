@@ -9,3 +9,6 @@ hpomdp_add_test(hybrid_belief_update_test SOURCES hybrid_belief_update_test.cc
   LIBS hpomdp::estimators)
 hpomdp_add_test(mlo_belief_step_test SOURCES mlo_belief_step_test.cc LIBS hpomdp::estimators)
 hpomdp_add_test(mode_transition_test SOURCES mode_transition_test.cc LIBS hpomdp::estimators)
+hpomdp_add_test(hybrid_belief_estimator_test SOURCES hybrid_belief_estimator_test.cc
+  LIBS hpomdp::estimators)
+hpomdp_add_test(guard_monitor_test SOURCES guard_monitor_test.cc LIBS hpomdp::estimators)
