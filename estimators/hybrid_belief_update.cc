@@ -256,17 +256,33 @@ void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::V
       ws->tmp_nk.noalias() = ws->K.lazyProduct(md.W);
       ws->post_covs[q].noalias() += ws->tmp_nk.lazyProduct(ws->K.transpose());
     }
-    // eq. (6): mean = prior + sum_q b_q_hat[q] K_q (z - H_q(mu)); covariance moment-matched.
+    // Weights of the per-mode posteriors: eq. (6) uses b_q_hat; by default the
+    // posterior p(q | z) ∝ b_q_hat[q] N_lq (computed in log space), which
+    // makes mean and covariance the exact moments of the mixture posterior.
+    ws->tmp_q = bq_hat;
+    if (options_.combine == BeliefUpdateOptions::Combine::kPosteriorModeWeights) {
+      double best = kNegInf;
+      for (int q = 0; q < Q; ++q) {
+        if (bq_hat(q) > 0.0) best = std::max(best, ws->log_likelihoods(l, q));
+      }
+      double total = 0.0;
+      for (int q = 0; q < Q; ++q) {
+        ws->tmp_q(q) = bq_hat(q) > 0.0 ? bq_hat(q) * std::exp(ws->log_likelihoods(l, q) - best) : 0.0;
+        total += ws->tmp_q(q);
+      }
+      ws->tmp_q /= total;
+    }
+    const Eigen::VectorXd& w = ws->tmp_q;
     ws->mean_acc.setZero();
     for (int q = 0; q < Q; ++q) {
-      if (bq_hat(q) > 0.0) ws->mean_acc += bq_hat(q) * ws->post_means[q];
+      if (w(q) > 0.0) ws->mean_acc += w(q) * ws->post_means[q];
     }
     ws->cov_acc.setZero();
     for (int q = 0; q < Q; ++q) {
-      if (!(bq_hat(q) > 0.0)) continue;
+      if (!(w(q) > 0.0)) continue;
       ws->tmp_n = ws->post_means[q] - ws->mean_acc;
-      ws->cov_acc += bq_hat(q) * ws->post_covs[q];
-      ws->cov_acc.noalias() += bq_hat(q) * ws->tmp_n * ws->tmp_n.transpose();
+      ws->cov_acc += w(q) * ws->post_covs[q];
+      ws->cov_acc.noalias() += w(q) * ws->tmp_n * ws->tmp_n.transpose();
     }
     Symmetrize(&ws->cov_acc);
     // Reads of prior component l are finished: write it (posterior may alias prior).

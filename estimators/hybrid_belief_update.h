@@ -18,6 +18,17 @@ namespace hpomdp {
 /// Options of HybridBeliefUpdate.
 struct BeliefUpdateOptions {
   TransitionOptions transition;
+  /// Which mode weights combine the per-mode EKF posteriors of a component.
+  enum class Combine {
+    /// p(q | z): b_q_hat[q] N(z; H_q(mu), S_q), normalized. The exact
+    /// moments of the mixture posterior; the default.
+    kPosteriorModeWeights,
+    /// b_q_hat[q], eq. (6) taken literally: a mode that the observation
+    /// rules out still pulls the estimate (a precise wall reading of a wall
+    /// the robot is not touching). For comparison with the paper.
+    kPriorModeWeights,
+  };
+  Combine combine = Combine::kPosteriorModeWeights;
 };
 
 /// Buffers and diagnostics of one update; made once by HybridBeliefUpdate::MakeWorkspace(L). After
@@ -51,8 +62,11 @@ struct BeliefUpdateWorkspace {
 ///   ModeTransition. Mode prior b_q_hat = Pi' b_q.
 /// - Posterior, eq. (6): per component and mode an EKF update with gain K = P C' S^{-1},
 ///   S = C P C' + W (Joseph form covariance, symmetric by construction); the per-mode posteriors are
-///   combined with the weights b_q_hat (the mean is exactly eq. (6)) and moment-matched (covariance =
-///   sum_q b_q_hat[q] (P_q + (mu_q - mu)(mu_q - mu)')).
+///   combined with weights w_q and moment-matched (covariance = sum_q w_q (P_q + (mu_q - mu)(mu_q -
+///   mu)')). Default (BeliefUpdateOptions::combine): w_q = p(q | z) ∝ b_q_hat[q] N_lq, the exact
+///   moments of the mixture posterior; option kPriorModeWeights: w_q = b_q_hat[q], eq. (6) literally
+///   (a mode the observation rules out, e.g. a precise wall reading away from the wall, still pulls
+///   the estimate). MloBeliefStep uses b_q_hat.
 /// - Mode posterior, eq. (7), and mixture weights: from the L x Q table of log-likelihoods
 ///   log N(z; H_q(mu_l), S_lq) (innovation covariance, not the posterior covariance), the joint
 ///   alpha_l b_q_hat[q] N_lq is normalized in log space (log-sum-exp); b_q = its marginal over l and

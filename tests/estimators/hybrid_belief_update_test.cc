@@ -245,6 +245,51 @@ TEST(HybridBeliefUpdate, EstimatorsAgreeAndMonteCarloNeedsSeed) {
   EXPECT_LT((Pi[0] - Pi[2]).cwiseAbs().maxCoeff(), 0.015);  // 20000 samples: se <= 0.0035
 }
 
+TEST(HybridBeliefUpdate, PosteriorCombinationIsTheMixtureMoments) {
+  // CalcPosterior on a given prior (mode probabilities = b_q_hat): per-mode Kalman updates written here,
+  // combined with p(q | z) ∝ b_q_hat[q] N(z; mu, P + W_q) (default) or with b_q_hat (eq. (6) option).
+  const HybridModel model = testing::MakeWalledModel();
+  Eigen::Matrix2d P;
+  P << 0.2, 0.03, 0.03, 0.5;
+  const Eigen::Vector2d mu(-1.8, -1.7), z(-1.5, -1.95);
+  const Eigen::Vector4d bq_hat(0.3, 0.3, 0.35, 0.05);
+  const HybridBelief prior = HybridBelief::Gaussian(mu, P, bq_hat);
+  Eigen::Vector2d means[4];
+  Eigen::Matrix2d covs[4];
+  double post[4], total = 0.0;
+  for (int q = 0; q < 4; ++q) {
+    const Eigen::Matrix2d W = model.mode(q).W;
+    const Eigen::Matrix2d S = P + W;
+    const Eigen::Matrix2d K = P * S.inverse();
+    means[q] = mu + K * (z - mu);
+    covs[q] = (Eigen::Matrix2d::Identity() - K) * P;
+    const Eigen::Vector2d r = z - mu;
+    post[q] = bq_hat(q) * std::exp(-0.5 * r.dot(S.inverse() * r)) / std::sqrt(S.determinant());
+    total += post[q];
+  }
+  for (auto combine : {BeliefUpdateOptions::Combine::kPosteriorModeWeights,
+                       BeliefUpdateOptions::Combine::kPriorModeWeights}) {
+    BeliefUpdateOptions opt;
+    opt.combine = combine;
+    const HybridBeliefUpdate update(model, opt);
+    auto ws = update.MakeWorkspace(1);
+    HybridBelief next;
+    update.CalcPosterior(prior, z, &ws, &next);
+    Eigen::Vector2d m = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+    double w[4];
+    for (int q = 0; q < 4; ++q) {
+      w[q] = combine == BeliefUpdateOptions::Combine::kPosteriorModeWeights ? post[q] / total
+                                                                             : bq_hat(q);
+      m += w[q] * means[q];
+    }
+    for (int q = 0; q < 4; ++q) C += w[q] * (covs[q] + (means[q] - m) * (means[q] - m).transpose());
+    EXPECT_LT((next.mean(0) - m).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((next.covariance(0) - C).cwiseAbs().maxCoeff(), 1e-12);
+    for (int q = 0; q < 4; ++q) EXPECT_NEAR(next.mode_probabilities()(q), post[q] / total, 1e-12);
+  }
+}
+
 TEST(HybridBeliefUpdate, InPlaceUpdateEqualsOutOfPlace) {
   const HybridModel model = testing::MakeWalledModel();
   const HybridBeliefUpdate update(model);

@@ -48,7 +48,11 @@ TEST(MloBeliefStep, SingleModeIsTheKalmanRiccatiRecursion) {
 TEST(MloBeliefStep, EqualsTheFilterUnderTheExpectedObservation) {
   const HybridModel model = testing::MakeWalledModel();
   const MloBeliefStep step(model);
-  const HybridBeliefUpdate update(model);
+  // The MLO step combines the per-mode posteriors with b_q_hat (eq. (6)); the filter's default
+  // combines them with the posterior mode weights, so compare against its eq. (6) option.
+  BeliefUpdateOptions uopt;
+  uopt.combine = BeliefUpdateOptions::Combine::kPriorModeWeights;
+  const HybridBeliefUpdate update(model, uopt);
   auto ws = step.MakeWorkspace<double>();
   auto uws = update.MakeWorkspace(1);
   Eigen::Matrix2d P;
