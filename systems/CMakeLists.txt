@@ -13,4 +13,5 @@ hpomdp_add_library(systems
     bouncing_ball.cc
     hybrid_plant.cc
     noisy_sensor.cc
+    continuous_hybrid_plant.cc
   PUBLIC_DEPS hpomdp::framework hpomdp::estimators)

@@ -3,3 +3,5 @@ foreach(block adder constant_vector_source demultiplexer gain matrix_gain multip
               hybrid_plant noisy_sensor bouncing_ball)
   hpomdp_add_test(${block}_test SOURCES ${block}_test.cc LIBS hpomdp::systems)
 endforeach()
+hpomdp_add_test(continuous_hybrid_plant_test SOURCES continuous_hybrid_plant_test.cc
+  LIBS hpomdp::systems)
