@@ -89,6 +89,8 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
   estimator_options.period = kPeriod;
   estimator_options.offset = 0.8 * kPeriod;
   estimator_options.update.transition.epsilon = scenario.epsilon;
+  estimator_options.domain_lower = scenario.domain_lower;
+  estimator_options.domain_upper = scenario.domain_upper;
   auto* estimator = builder.AddSystem(std::make_unique<HybridBeliefEstimator>(
       scenario.model, InitialBelief(scenario), estimator_options));
   estimator->set_name("estimator");

@@ -9,24 +9,29 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-std::vector<std::string> BuiltInScenarioNames() { return {"walled"}; }
+std::vector<std::string> BuiltInScenarioNames() { return {"walled", "walled-constrained"}; }
 
 Scenario MakeScenario(const std::string& name) {
   if (name == "walled") return MakeWalledScenario();
+  if (name == "walled-constrained") return MakeWalledScenario(/*constrained_walls=*/true);
   std::string known;
   for (const auto& n : BuiltInScenarioNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown scenario '" + name + "' (built-in: " + known +
                               ")");
 }
 
-Scenario MakeWalledScenario() {
-  // Walls at x = -2 and y = -2. A wall constrains motion to be along it
-  // (the paper's B matrices) and, in contact, the coordinate orthogonal to
-  // the wall is read precisely (variance 0.01): the wall is where it is,
-  // and touching it tells the robot so. Without that the paper's equations
-  // give a wall no information at all. The contact band is 0.1 thick so a
-  // belief pinned at the wall is inside its region, not split 50/50 on its
-  // boundary.
+Scenario MakeWalledScenario(bool constrained_walls) {
+  // Walls at x = -2 and y = -2 (see docs/scenarios.md). In contact, the
+  // coordinate orthogonal to the wall is read precisely (variance 0.01):
+  // the wall is where it is, and touching it tells the robot so; without
+  // that the paper's equations give a wall no information at all. The
+  // contact band is 0.1 thick so a belief pinned at the wall is inside its
+  // region, not split 50/50 on its boundary. The true plant moves freely and
+  // is stopped by the walls (the clamp to the domain), which the estimator
+  // knows as hard limits. The planner's model moves freely too; with
+  // `constrained_walls` it uses the paper's wall dynamics instead (motion
+  // only along a wall, the B matrices of section 5.1), which is wrong when
+  // pulling away from a wall.
   const double contact = -1.9;
   const double noise = 15.0;          // observation variance in free space
   const double contact_noise = 0.01;  // variance of the reading across a wall
@@ -44,9 +49,8 @@ Scenario MakeWalledScenario() {
   const GuardSet bottom =
       GuardSet::Box(Eigen::Vector2d(contact, -kInf), Eigen::Vector2d(kInf, contact));
   const GuardSet goal = GuardSet::Box(Eigen::Vector2d(-0.2, -0.2), Eigen::Vector2d(0.2, 0.2));
-  // `constrained`: the planner's model, where a wall removes the motion
-  // across it; otherwise the true plant's, which moves freely and is stopped
-  // by the walls (the clamp to the domain).
+  // `constrained`: the paper's wall dynamics, where a wall removes the
+  // motion across it; otherwise free motion, as the true plant has.
   auto make_model = [&](bool constrained) {
     std::vector<ModeSpec> modes;
     modes.push_back(ModeSpec::Affine("free", I, I, zero, I, zero, V, W_free, std::nullopt));
@@ -58,10 +62,13 @@ Scenario MakeWalledScenario() {
     return HybridModel(2, 2, 2, std::move(modes));
   };
 
-  Scenario s{.name = "walled",
+  Scenario s{.name = constrained_walls ? "walled-constrained" : "walled",
              .description = "Domain I of Jain & Niekum (2018): 2-D navigation with walls at "
-                            "x = -2 and y = -2 and observation noise of variance 15",
-             .model = make_model(true),
+                            "x = -2 and y = -2 and observation noise of variance 15" +
+                            std::string(constrained_walls
+                                            ? "; the planner uses the paper's wall dynamics"
+                                            : ""),
+             .model = make_model(constrained_walls),
              .plant_model = make_model(false)};
   s.domain_lower = Eigen::Vector2d(-2.0, -2.0);
   s.domain_upper = Eigen::Vector2d(15.0, 15.0);

@@ -57,7 +57,8 @@ std::vector<std::string> BuiltInScenarioNames();
 Scenario MakeScenario(const std::string& name);
 
 /// Domain I of the paper (section 5.1, appendix B.1); see docs/scenarios.md
-/// for how the walls are modeled.
-Scenario MakeWalledScenario();
+/// for how the walls are modeled. `constrained_walls` gives the planner and
+/// estimator the paper's wall dynamics (motion only along a wall).
+Scenario MakeWalledScenario(bool constrained_walls = false);
 
 }  // namespace hpomdp

@@ -12,4 +12,5 @@ hpomdp_add_library(estimators
     mlo_belief_step.cc
     hybrid_belief_estimator.cc
     guard_monitor.cc
+    gaussian_truncation.cc
   PUBLIC_DEPS Eigen3::Eigen hpomdp::framework)

@@ -1,6 +1,8 @@
 #include "estimators/hybrid_belief_estimator.h"
 
 #include <random>
+
+#include "estimators/gaussian_truncation.h"
 #include <stdexcept>
 
 namespace hpomdp {
@@ -12,6 +14,12 @@ HybridBeliefEstimator::HybridBeliefEstimator(HybridModel model, HybridBelief ini
     throw std::invalid_argument("HybridBeliefEstimator: period must be > 0 and offset >= 0");
   }
   CheckBelief(initial_belief);
+  const int n = update_.model().num_states();
+  if ((options_.domain_lower.size() != 0 || options_.domain_upper.size() != 0) &&
+      (options_.domain_lower.size() != n || options_.domain_upper.size() != n)) {
+    throw std::invalid_argument("HybridBeliefEstimator: domain_lower and domain_upper must both "
+                                "have size " + std::to_string(n) + " (or both be empty)");
+  }
   const HybridModel& m = update_.model();
   DeclareVectorInputPort("u", m.num_inputs());
   DeclareVectorInputPort("z", m.num_outputs());
@@ -50,8 +58,15 @@ EventStatus HybridBeliefEstimator::Update(const Context& context, State* state) 
   const HybridBelief& belief = context.get_abstract_state<HybridBelief>(0);
   auto& workspace = get_mutable_cache_value<BeliefUpdateWorkspace>(context, workspace_index_);
   auto* rng = &state->get_mutable_abstract_state<std::mt19937_64>(1);
+  HybridBelief& next = state->get_mutable_abstract_state<HybridBelief>(0);
   update_.Update(belief, control_input().Eval(context), measurement_input().Eval(context),
-                 &workspace, &state->get_mutable_abstract_state<HybridBelief>(0), rng);
+                 &workspace, &next, rng);
+  if (options_.domain_lower.size() > 0) {
+    for (int l = 0; l < next.num_components(); ++l) {
+      TruncateGaussianToBox(options_.domain_lower, options_.domain_upper, &next.mutable_mean(l),
+                            &next.mutable_covariance(l));
+    }
+  }
   return EventStatus::Succeeded();
 }
 

@@ -19,6 +19,10 @@ struct HybridBeliefEstimatorOptions {
   BeliefUpdateOptions update;
   /// Seed for the Monte-Carlo transition estimator (unused otherwise).
   uint64_t seed = 0;
+  /// Hard limits of the state (walls), or empty. After each update every
+  /// mixture component is conditioned on the state lying inside
+  /// (TruncateGaussianToBox): a wall the robot cannot pass is information.
+  Eigen::VectorXd domain_lower, domain_upper;
 };
 
 /// The hybrid belief estimator of the paper (section 4.1) as a block: at

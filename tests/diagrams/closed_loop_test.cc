@@ -1,0 +1,80 @@
+#include "diagrams/closed_loop.h"
+
+#include <gtest/gtest.h>
+
+#include "diagrams/episode.h"
+#include "diagrams/experiment.h"
+#include "diagrams/scenario.h"
+
+namespace hpomdp {
+namespace {
+
+// The closed loop on the walled domain with the direct planner, from the
+// paper's start (belief N([5, 5], 11.5 I), true start [3.5, 2]): the
+// termination test holds and the true state ends within 0.2 of the goal in
+// at least 9 of 10 seeds.
+TEST(ClosedLoopTest, WalledDirectReachesTheGoalInNineOfTenSeeds) {
+  const Scenario scenario = MakeWalledScenario();
+  ExperimentOptions options;
+  options.runs = 10;
+  options.seed = 2024;
+  options.threads = 2;
+  const PlannerRuns result = RunPlanner(scenario, MakeDirectPlanner(scenario), options);
+  int successes = 0;
+  for (const auto& run : result.runs) {
+    successes += run.success ? 1 : 0;
+    if (run.success) {
+      EXPECT_TRUE(run.terminated);
+      EXPECT_LE(run.final_error.norm(), scenario.goal_tolerance);
+      EXPECT_LT(run.final_max_cov_eig, scenario.max_covariance);
+      EXPECT_LE((run.trajectory.back().belief_mean - scenario.goal).norm(), scenario.goal_radius);
+    }
+    EXPECT_LE(run.steps, scenario.max_steps);
+  }
+  EXPECT_GE(successes, 9);
+}
+
+// Same seed, same run, whatever the thread count.
+TEST(ClosedLoopTest, RunsAreDeterministicAcrossThreadCounts) {
+  Scenario scenario = MakeWalledScenario();
+  scenario.max_steps = 8;
+  auto planner = MakeDirectPlanner(scenario);
+  ExperimentOptions one;
+  one.runs = 2;
+  one.seed = 5;
+  one.threads = 1;
+  ExperimentOptions two = one;
+  two.threads = 2;
+  const PlannerRuns a = RunPlanner(scenario, planner, one);
+  const PlannerRuns b = RunPlanner(scenario, planner, two);
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(a.runs[i].trajectory.size(), b.runs[i].trajectory.size());
+    for (size_t k = 0; k < a.runs[i].trajectory.size(); ++k) {
+      EXPECT_EQ(a.runs[i].trajectory[k].true_state, b.runs[i].trajectory[k].true_state);
+      EXPECT_EQ(a.runs[i].trajectory[k].belief_mean, b.runs[i].trajectory[k].belief_mean);
+    }
+  }
+  // Different runs see different noise.
+  EXPECT_NE(a.runs[0].trajectory.back().true_state, a.runs[1].trajectory.back().true_state);
+}
+
+TEST(ClosedLoopTest, DiagramWiringIsComplete) {
+  const Scenario scenario = MakeWalledScenario();
+  const ClosedLoop loop = BuildClosedLoop(scenario, MakeDirectPlanner(scenario));
+  const std::string dot = loop.diagram->GetGraphvizString();
+  for (const char* block : {"planner", "blqr", "plant", "sensor", "estimator", "guard_monitor"}) {
+    EXPECT_NE(dot.find(block), std::string::npos) << block;
+  }
+}
+
+TEST(ClosedLoopTest, UnknownScenarioNamesTheKnownOnes) {
+  try {
+    MakeScenario("nowhere");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("walled"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace hpomdp
