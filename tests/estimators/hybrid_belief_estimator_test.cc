@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -169,6 +171,54 @@ TEST(HybridBeliefEstimatorTest, SetBeliefValidatesSizes) {
   // A context of another system is a wiring error.
   HybridBeliefEstimator other(s.Model(), InitialBelief());
   EXPECT_THROW(estimator.SetBelief(other.CreateDefaultContext().get(), good), std::logic_error);
+}
+
+// Mean and variance of N(m, v) restricted to [lo, hi], by Simpson's rule on the density.
+std::pair<double, double> TruncatedMoments(double m, double v, double lo, double hi) {
+  const int intervals = 20000;
+  const double h = (hi - lo) / intervals;
+  double mass = 0, first = 0, second = 0;
+  for (int i = 0; i <= intervals; ++i) {
+    const double x = lo + i * h;
+    const double w = (i == 0 || i == intervals) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+    const double p = w * std::exp(-0.5 * (x - m) * (x - m) / v);
+    mass += p;
+    first += p * x;
+    second += p * x * x;
+  }
+  const double mean = first / mass;
+  return {mean, second / mass - mean * mean};
+}
+
+TEST(HybridBeliefEstimatorTest, DomainLimitsTruncateTheBelief) {
+  // 1-D: x+ = x + u + v (V = 0.5), z = x + w (W = 2); walls at [-1, 1].
+  std::vector<ModeSpec> modes;
+  modes.push_back(ModeSpec::Affine("only", Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Ones(1, 1),
+                                   Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Ones(1, 1),
+                                   Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Constant(1, 1, 0.5),
+                                   Eigen::MatrixXd::Constant(1, 1, 2.0), std::nullopt));
+  const HybridModel model(1, 1, 1, std::move(modes));
+  HybridBeliefEstimatorOptions options;
+  options.domain_lower = Eigen::VectorXd::Constant(1, -1.0);
+  options.domain_upper = Eigen::VectorXd::Constant(1, 1.0);
+  const HybridBelief start = HybridBelief::Gaussian(
+      Eigen::VectorXd::Constant(1, 0.2), Eigen::MatrixXd::Constant(1, 1, 1.5), Eigen::VectorXd::Ones(1));
+  HybridBeliefEstimator estimator(model, start, options);
+  Simulator simulator(estimator);
+  estimator.control_input().FixValue(&simulator.get_mutable_context(), Eigen::VectorXd::Constant(1, 0.6));
+  estimator.measurement_input().FixValue(&simulator.get_mutable_context(),
+                                         Eigen::VectorXd::Constant(1, 1.4));
+  simulator.AdvanceTo(0.5);
+  // Kalman step by hand: prior 0.8, 2.0; gain 2 / 4 = 0.5; posterior 0.8 + 0.5 * 0.6 = 1.1, 1.0.
+  const auto [mean, variance] = TruncatedMoments(1.1, 1.0, -1.0, 1.0);
+  const HybridBelief& b = estimator.GetBelief(simulator.get_context());
+  EXPECT_NEAR(b.mean(0)(0), mean, 1e-10);
+  EXPECT_NEAR(b.covariance(0)(0, 0), variance, 1e-10);
+  EXPECT_LT(b.mean(0)(0), 1.0);  // inside the walls although the filter's mean was outside
+
+  HybridBeliefEstimatorOptions bad = options;
+  bad.domain_upper = Eigen::VectorXd::Ones(2);
+  EXPECT_THROW(HybridBeliefEstimator(model, start, bad), std::invalid_argument);
 }
 
 }  // namespace
