@@ -64,7 +64,7 @@ std::unique_ptr<BeliefDynamicsWorkspace> LinearGaussianBeliefDynamics::DoMakeWor
   ws->IKC.resize(n, n);
   ws->G.resize(n, n);
   ws->Sigma_post.resize(n, n);
-  ws->S_llt = Eigen::LLT<Eigen::MatrixXd>(k);
+  ws->S_llt.compute(Eigen::MatrixXd::Identity(k, k));  // sizes its storage once
   return ws;
 }
 
