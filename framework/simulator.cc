@@ -274,6 +274,13 @@ void Simulator::RunPublishes(const std::vector<Pending>& events) {
   }
 }
 
+void Simulator::EvalWitnesses(Eigen::VectorXd* values) const {
+  for (size_t i = 0; i < witnesses_.size(); ++i) {
+    (*values)(static_cast<int>(i)) =
+        witnesses_[i].second->CalcWitnessValue(*leaves_[witnesses_[i].first].context);
+  }
+}
+
 void Simulator::CollectWitnesses() {
   witnesses_.clear();
   for (size_t i = 0; i < leaves_.size(); ++i) {
@@ -306,9 +313,42 @@ SimulatorStatus Simulator::AdvanceTo(double t_final) {
     const double t_start = context_->get_time();
     if (context_->change_count() != change_count_after_step_) needs_reset_ = true;
 
-    // 1-2. Updates due now.
+    // 1-2. Updates due now. Without continuous state, witness functions can
+    // only change here (and with time): a crossing caused by these updates
+    // triggers its event now, at the same time.
+    CollectWitnesses();
+    const bool discrete_witnesses = num_continuous_ == 0 && !witnesses_.empty();
+    if (discrete_witnesses) EvalWitnesses(&w_start_);
     ApplyUpdates();
     pending_updates_.clear();
+    if (discrete_witnesses) {
+      EvalWitnesses(&w_end_);
+      for (size_t i = 0; i < witnesses_.size(); ++i) {
+        const int index = static_cast<int>(i);
+        if (!witnesses_[i].second->IsTriggered(w_start_(index), w_end_(index))) continue;
+        ++num_witness_triggers_;
+        const Event& event = witnesses_[i].second->event();
+        if (event.kind == EventKind::kPublish) {
+          publishes_.assign(1, {witnesses_[i].first, &event});
+          RunPublishes(publishes_);
+        } else {
+          pending_updates_.push_back({witnesses_[i].first, &event});
+        }
+      }
+      if (!pending_updates_.empty()) {
+        // Only the witness events: per-step updates already ran this step.
+        per_step_swap_.swap(per_step_updates_);
+        ApplyUpdates();
+        per_step_swap_.swap(per_step_updates_);
+        pending_updates_.clear();
+      }
+    }
+    // An update that ends the simulation ends it now, at this time.
+    if (terminated_) {
+      termination_.time = context_->get_time();
+      change_count_after_step_ = context_->change_count();
+      return termination_;
+    }
 
     // 3. Integrate to the next timed event or the boundary.
     double t_next = t_final;
@@ -324,18 +364,17 @@ SimulatorStatus Simulator::AdvanceTo(double t_final) {
       t_reached = integrator_->IntegrateTo(t_next, &x_, &triggered_);
       Scatter(t_reached, x_);
     } else {
-      // No continuous state: witnesses can only change with time; their
-      // crossings are reported at the end of the step.
-      for (size_t i = 0; i < witnesses_.size(); ++i) {
-        w_start_(static_cast<int>(i)) =
-            witnesses_[i].second->CalcWitnessValue(*leaves_[witnesses_[i].first].context);
-      }
+      // No continuous state: between updates witnesses can only change with
+      // time; such crossings are reported at the end of the step.
+      if (!witnesses_.empty()) EvalWitnesses(&w_start_);
       context_->SetTime(t_next);
-      for (size_t i = 0; i < witnesses_.size(); ++i) {
-        const double w1 =
-            witnesses_[i].second->CalcWitnessValue(*leaves_[witnesses_[i].first].context);
-        if (witnesses_[i].second->IsTriggered(w_start_(static_cast<int>(i)), w1)) {
-          triggered_.push_back(static_cast<int>(i));
+      if (!witnesses_.empty()) {
+        EvalWitnesses(&w_end_);
+        for (size_t i = 0; i < witnesses_.size(); ++i) {
+          const int index = static_cast<int>(i);
+          if (witnesses_[i].second->IsTriggered(w_start_(index), w_end_(index))) {
+            triggered_.push_back(index);
+          }
         }
       }
     }

@@ -103,6 +103,7 @@ class Simulator {
   void ApplyUpdates();
   void RunPublishes(const std::vector<Pending>& events);
   void CollectWitnesses();
+  void EvalWitnesses(Eigen::VectorXd* values) const;
   void Gather(Eigen::VectorXd* x) const;
   void Scatter(double t, const Eigen::Ref<const Eigen::VectorXd>& x);
 
@@ -117,6 +118,7 @@ class Simulator {
   std::vector<Pending> per_step_publishes_;
   std::vector<Pending> pending_updates_;  // due at the start of the next step
   std::vector<Pending> publishes_;        // scratch
+  std::vector<Pending> per_step_swap_;    // scratch
   int num_continuous_ = 0;
   std::unique_ptr<Flattened> flattened_;
   std::unique_ptr<Integrator> integrator_;

@@ -232,6 +232,59 @@ TEST(SimulatorTest, PerStepLogRecordsEachStepOnce) {
   EXPECT_EQ(log.times.back(), 1.0);
 }
 
+// x <- x + 1 at t = 0, 1, 2, ...; a witness on x - 2.5 records when it fires,
+// and an update asks to terminate once x reaches 5.
+class DiscreteCounter final : public LeafSystem {
+ public:
+  DiscreteCounter() {
+    DeclareDiscreteState(Eigen::VectorXd::Zero(1));
+    DeclarePeriodicDiscreteUpdateEvent(1.0, 0.0, &DiscreteCounter::Count);
+    crossing_ = MakeWitnessFunction("x reaches 2.5", WitnessDirection::kNegativeThenNonNegative,
+                                    &DiscreteCounter::Witness, &DiscreteCounter::Record);
+    log_ = DeclareCacheEntry(std::vector<double>{});
+  }
+  const std::vector<double>& fired(const Context& context) const {
+    return get_mutable_cache_value<std::vector<double>>(context, log_);
+  }
+
+ private:
+  EventStatus Count(const Context& context, DiscreteValues* next) const {
+    const double x = context.get_discrete_state(0)(0);
+    if (x >= 5) return EventStatus::ReachedTermination("x reached 5");
+    next->get_mutable_value(0)(0) = x + 1;
+    return EventStatus::Succeeded();
+  }
+  void DoGetWitnessFunctions(const Context&, std::vector<const WitnessFunction*>* w) const override {
+    w->push_back(crossing_.get());
+  }
+  double Witness(const Context& context) const { return context.get_discrete_state(0)(0) - 2.5; }
+  EventStatus Record(const Context& context) const {
+    get_mutable_cache_value<std::vector<double>>(context, log_).push_back(context.get_time());
+    return EventStatus::Succeeded();
+  }
+  std::unique_ptr<WitnessFunction> crossing_;
+  int log_ = 0;
+};
+
+TEST(SimulatorTest, DiscreteUpdatesTriggerWitnessesAtTheirTime) {
+  DiscreteCounter counter;
+  Simulator simulator(counter);
+  simulator.AdvanceTo(3.5);
+  // x becomes 3 by the update at t = 2 (x: 1 at t=0, 2 at t=1, 3 at t=2).
+  ASSERT_EQ(counter.fired(simulator.get_context()).size(), 1u);
+  EXPECT_EQ(counter.fired(simulator.get_context())[0], 2.0);
+}
+
+TEST(SimulatorTest, TerminationFromAnUpdateEndsTheRunAtItsTime) {
+  DiscreteCounter counter;
+  Simulator simulator(counter);
+  const SimulatorStatus status = simulator.AdvanceTo(100.0);
+  ASSERT_TRUE(status.reached_termination());
+  EXPECT_EQ(status.time, 5.0);  // x = 5 after the update at t = 4; the one at t = 5 stops
+  EXPECT_EQ(status.message, "x reached 5");
+  EXPECT_EQ(simulator.get_context().get_time(), 5.0);
+}
+
 TEST(SimulatorTest, AdvanceBackwardsIsAnError) {
   test::LinearOde ode(-Eigen::MatrixXd::Identity(1, 1), Eigen::VectorXd::Ones(1));
   Simulator simulator(ode);
