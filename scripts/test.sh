@@ -23,7 +23,9 @@ ctest --test-dir "$build/release" --output-on-failure -j"$jobs"
 release_done=$SECONDS
 
 stamp "sanitizer build (address, undefined)"
-cmake -S "$root" -B "$build/asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHPOMDP_WERROR=ON \
+# Warnings are enforced by the release build: under -fsanitize GCC's
+# -Wmaybe-uninitialized reports false positives, so this build does not use -Werror.
+cmake -S "$root" -B "$build/asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHPOMDP_WERROR=OFF \
   -DHPOMDP_SANITIZE=ON -DHPOMDP_BUILD_BENCH=OFF
 cmake --build "$build/asan" -j"$jobs"
 stamp "sanitizer tests"
