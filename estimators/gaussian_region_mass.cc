@@ -69,7 +69,7 @@ Scalar RectangleMass2(const Scalar& m1, const Scalar& m2, const Scalar& v1, cons
   // Standardized limits; a coordinate with an infinite upper limit is flipped (x -> -x) so that every
   // upper limit is finite and only finite lower limits add inclusion-exclusion terms.
   bool a1_finite = lo1 != -kInf, a2_finite = lo2 != -kInf;
-  Scalar a1, b1, a2, b2;
+  Scalar a1{}, b1{}, a2{}, b2{};
   if (hi1 == kInf) {
     b1 = (m1 - lo1) / s1;  // -(lo - m)/s
     a1_finite = false;
