@@ -3,18 +3,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "systems/indexed_port_name.h"
+
 namespace hpomdp {
-
-namespace {
-
-// "u3": built by append (GCC 12 warns falsely on "u" + std::to_string(i)).
-std::string IndexedName(char prefix, int index) {
-  std::string name(1, prefix);
-  name += std::to_string(index);
-  return name;
-}
-
-}  // namespace
 
 Adder::Adder(int num_inputs, int size) {
   if (num_inputs < 1) {
@@ -25,7 +16,7 @@ Adder::Adder(int num_inputs, int size) {
     throw std::invalid_argument("Adder: argument 'size' must be positive (got " +
                                 std::to_string(size) + ")");
   }
-  for (int i = 0; i < num_inputs; ++i) DeclareVectorInputPort(IndexedName('u', i), size);
+  for (int i = 0; i < num_inputs; ++i) DeclareVectorInputPort(IndexedPortName('u', i), size);
   DeclareVectorOutputPort("sum", size, &Adder::CalcSum, kInputsTicket);
 }
 

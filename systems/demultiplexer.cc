@@ -5,16 +5,12 @@
 #include <string>
 #include <utility>
 
+#include "systems/indexed_port_name.h"
+
 namespace hpomdp {
 
 namespace {
 
-// "u3": built by append (GCC 12 warns falsely on "u" + std::to_string(i)).
-std::string IndexedName(char prefix, int index) {
-  std::string name(1, prefix);
-  name += std::to_string(index);
-  return name;
-}
 
 std::vector<int> EqualSizes(int size, int output_size) {
   if (output_size < 1) {
@@ -65,7 +61,7 @@ void Demultiplexer::DeclareOutputs() {
         return std::array<Calc, kMaxOutputs>{&Demultiplexer::CalcOutputAt<I>...};
       }(std::make_integer_sequence<int, kMaxOutputs>{});
   for (size_t i = 0; i < sizes_.size(); ++i) {
-    DeclareVectorOutputPort(IndexedName('y', static_cast<int>(i)), sizes_[i], table[i],
+    DeclareVectorOutputPort(IndexedPortName('y', static_cast<int>(i)), sizes_[i], table[i],
                             kInputsTicket);
   }
 }

@@ -3,16 +3,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "systems/indexed_port_name.h"
+
 namespace hpomdp {
 
 namespace {
 
-// "u3": built by append (GCC 12 warns falsely on "u" + std::to_string(i)).
-std::string IndexedName(char prefix, int index) {
-  std::string name(1, prefix);
-  name += std::to_string(index);
-  return name;
-}
 
 std::vector<int> ScalarSizes(int num_scalar_inputs) {
   if (num_scalar_inputs < 1) {
@@ -38,7 +34,7 @@ Multiplexer::Multiplexer(std::vector<int> input_sizes) : sizes_(std::move(input_
                                   "] must be positive (got " + std::to_string(sizes_[i]) +
                                   ")");
     }
-    DeclareVectorInputPort(IndexedName('u', static_cast<int>(i)), sizes_[i]);
+    DeclareVectorInputPort(IndexedPortName('u', static_cast<int>(i)), sizes_[i]);
     total += sizes_[i];
   }
   DeclareVectorOutputPort("y0", total, &Multiplexer::CalcOutput, kInputsTicket);
