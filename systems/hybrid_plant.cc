@@ -46,6 +46,7 @@ HybridPlant::HybridPlant(HybridModel model, Eigen::VectorXd initial_state,
   DeclareVectorInputPort("u", model_.num_inputs());
   DeclareDiscreteState(initial_state);
   DeclareAbstractState(std::mt19937_64(options_.seed));
+  noise_index_ = DeclareCacheEntry(Eigen::VectorXd(Eigen::VectorXd::Zero(n)));
   DeclareVectorOutputPort("state", n, &HybridPlant::CalcState, kDiscreteStateTicket);
   DeclareVectorOutputPort("mode", 1, &HybridPlant::CalcMode, kDiscreteStateTicket);
   DeclarePeriodicUnrestrictedUpdateEvent(options_.period, options_.offset, &HybridPlant::Step);
@@ -87,7 +88,7 @@ EventStatus HybridPlant::Step(const Context& context, State* state) const {
   Eigen::VectorXd& next = state->get_mutable_discrete_state(0);
   model_.CalcDynamics(q, x, u, &next);
   auto& generator = state->get_mutable_abstract_state<std::mt19937_64>(0);
-  Eigen::VectorXd noise(x.size());
+  auto& noise = get_mutable_cache_value<Eigen::VectorXd>(context, noise_index_);
   DrawStandardNormals(&generator, noise);
   next += noise_factors_[q] * noise;
   if (options_.domain_lower.size() > 0) {

@@ -53,6 +53,7 @@ class HybridPlant final : public LeafSystem {
   HybridModel model_;
   HybridPlantOptions options_;
   std::vector<Eigen::MatrixXd> noise_factors_;  // V_q = F F'
+  int noise_index_ = 0;  // per-context scratch for the standard normal draws
 };
 
 /// A factor F with F F' = S for a symmetric positive semi-definite S (from

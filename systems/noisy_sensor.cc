@@ -20,6 +20,8 @@ NoisySensor::NoisySensor(HybridModel model, NoisySensorOptions options)
   DeclareVectorInputPort("mode", 1);
   DeclareDiscreteState(Eigen::VectorXd::Zero(model_.num_outputs()));
   DeclareAbstractState(std::mt19937_64(options_.seed));
+  noise_index_ =
+      DeclareCacheEntry(Eigen::VectorXd(Eigen::VectorXd::Zero(model_.num_outputs())));
   DeclareVectorOutputPort("z", model_.num_outputs(), &NoisySensor::CalcMeasurement,
                           kDiscreteStateTicket);
   DeclarePeriodicUnrestrictedUpdateEvent(options_.period, options_.offset, &NoisySensor::Sample);
@@ -39,7 +41,7 @@ EventStatus NoisySensor::Sample(const Context& context, State* state) const {
   }
   Eigen::VectorXd& z = state->get_mutable_discrete_state(0);
   model_.CalcObservation(q, x, &z);
-  Eigen::VectorXd noise(z.size());
+  auto& noise = get_mutable_cache_value<Eigen::VectorXd>(context, noise_index_);
   DrawStandardNormals(&state->get_mutable_abstract_state<std::mt19937_64>(0), noise);
   z += noise_factors_[q].matrixL() * noise;
   return EventStatus::Succeeded();

@@ -37,6 +37,7 @@ class NoisySensor final : public LeafSystem {
   HybridModel model_;
   NoisySensorOptions options_;
   std::vector<Eigen::LLT<Eigen::MatrixXd>> noise_factors_;  // W_q = L L'
+  int noise_index_ = 0;  // per-context scratch for the standard normal draws
 };
 
 }  // namespace hpomdp
