@@ -23,8 +23,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-find_package(yaml-cpp REQUIRED)
+# Bullet (the insertion scene) and yaml-cpp (scenario files) are in the install list and are
+# found by the targets that use them once those land.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
@@ -34,6 +34,7 @@ endif()
 if(HPOMDP_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+set(HPOMDP_HAVE_BENCHMARKING OFF)
 
 # ---- common compile options, applied to every hpomdp target ----
 add_library(hpomdp_options INTERFACE)
@@ -48,8 +49,19 @@ if(HPOMDP_SANITIZE)
   target_link_options(hpomdp_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# hpomdp_add_library(NAME SOURCES... DEPS...) makes hpomdp_NAME (alias hpomdp::NAME),
-# rooted at the project root for includes ("framework/system.h").
+# One include root, in-tree and installed alike: "hpomdp/<folder>/x.h". In the build tree
+# include/hpomdp/<folder> links to the source folder, so only the prefixed form resolves.
+set(HPOMDP_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${HPOMDP_INCLUDE_ROOT}/hpomdp)
+foreach(folder framework systems estimators planners diagrams)
+  if(NOT EXISTS ${HPOMDP_INCLUDE_ROOT}/hpomdp/${folder})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${HPOMDP_INCLUDE_ROOT}/hpomdp/${folder} SYMBOLIC)
+  endif()
+endforeach()
+
+# hpomdp_add_library(NAME SOURCES... PUBLIC_DEPS... PRIVATE_DEPS...) makes hpomdp_NAME (alias
+# hpomdp::NAME) from the sources of the calling folder, installing its headers (subfolders too)
+# under include/hpomdp/NAME.
 function(hpomdp_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(hpomdp_${name} ${ARG_SOURCES})
@@ -57,8 +69,8 @@ function(hpomdp_add_library name)
   set_target_properties(hpomdp_${name} PROPERTIES EXPORT_NAME ${name}
     OUTPUT_NAME hpomdp_${name})
   target_include_directories(hpomdp_${name} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hpomdp>)
+    $<BUILD_INTERFACE:${HPOMDP_INCLUDE_ROOT}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(hpomdp_${name} PUBLIC ${ARG_PUBLIC_DEPS}
     PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:hpomdp_options>)
   install(TARGETS hpomdp_${name} EXPORT hpomdpTargets

@@ -1,10 +1,10 @@
-#include "diagrams/closed_loop.h"
+#include "hpomdp/diagrams/closed_loop.h"
 
-#include "estimators/mode_transition.h"
-#include "framework/diagram_builder.h"
-#include "planners/direct_belief_planner.h"
-#include "planners/direct_planner.h"
-#include "planners/hybrid_belief_dynamics.h"
+#include "hpomdp/estimators/mode_transition.h"
+#include "hpomdp/framework/diagram_builder.h"
+#include "hpomdp/planners/direct_belief_planner.h"
+#include "hpomdp/planners/direct_planner.h"
+#include "hpomdp/planners/hybrid_belief_dynamics.h"
 
 namespace hpomdp {
 

@@ -2,16 +2,16 @@
 
 #include <memory>
 
-#include "diagrams/scenario.h"
-#include "estimators/guard_monitor.h"
-#include "estimators/hybrid_belief.h"
-#include "estimators/hybrid_belief_estimator.h"
-#include "framework/diagram.h"
-#include "planners/belief_planner.h"
-#include "planners/blqr_controller.h"
-#include "planners/planner_block.h"
-#include "systems/hybrid_plant.h"
-#include "systems/noisy_sensor.h"
+#include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/estimators/guard_monitor.h"
+#include "hpomdp/estimators/hybrid_belief.h"
+#include "hpomdp/estimators/hybrid_belief_estimator.h"
+#include "hpomdp/framework/diagram.h"
+#include "hpomdp/planners/belief_planner.h"
+#include "hpomdp/planners/blqr_controller.h"
+#include "hpomdp/planners/planner_block.h"
+#include "hpomdp/systems/hybrid_plant.h"
+#include "hpomdp/systems/noisy_sensor.h"
 
 namespace hpomdp {
 

@@ -1,6 +1,6 @@
-#include "diagrams/episode.h"
+#include "hpomdp/diagrams/episode.h"
 
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
 

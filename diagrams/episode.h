@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "diagrams/closed_loop.h"
-#include "diagrams/scenario.h"
-#include "planners/belief_plan.h"
+#include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/planners/belief_plan.h"
 
 namespace hpomdp {
 

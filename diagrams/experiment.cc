@@ -1,4 +1,4 @@
-#include "diagrams/experiment.h"
+#include "hpomdp/diagrams/experiment.h"
 
 #include <algorithm>
 #include <atomic>
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <thread>
 
-#include "diagrams/closed_loop.h"
+#include "hpomdp/diagrams/closed_loop.h"
 
 namespace hpomdp {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "diagrams/episode.h"
-#include "diagrams/scenario.h"
-#include "planners/belief_planner.h"
+#include "hpomdp/diagrams/episode.h"
+#include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/planners/belief_planner.h"
 
 namespace hpomdp {
 

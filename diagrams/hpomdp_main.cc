@@ -9,12 +9,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "diagrams/closed_loop.h"
-#include "diagrams/experiment.h"
-#include "diagrams/scenario.h"
-#include "diagrams/svg_figure.h"
-#include "framework/simulator.h"
-#include "systems/bouncing_ball.h"
+#include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/experiment.h"
+#include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/diagrams/svg_figure.h"
+#include "hpomdp/framework/simulator.h"
+#include "hpomdp/systems/bouncing_ball.h"
 
 namespace hpomdp {
 namespace {

@@ -1,4 +1,4 @@
-#include "diagrams/scenario.h"
+#include "hpomdp/diagrams/scenario.h"
 
 #include <limits>
 #include <stdexcept>

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "estimators/hybrid_model.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
 

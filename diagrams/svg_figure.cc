@@ -1,4 +1,4 @@
-#include "diagrams/svg_figure.h"
+#include "hpomdp/diagrams/svg_figure.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "diagrams/episode.h"
-#include "diagrams/scenario.h"
+#include "hpomdp/diagrams/episode.h"
+#include "hpomdp/diagrams/scenario.h"
 
 namespace hpomdp {
 

@@ -1,4 +1,4 @@
-#include "estimators/gaussian_region_mass.h"
+#include "hpomdp/estimators/gaussian_region_mass.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,14 +6,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "estimators/normal_distribution.h"
+#include "hpomdp/estimators/normal_distribution.h"
+#include "hpomdp/framework/math/cholesky.h"
 
 namespace hpomdp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Relative pivot threshold of the semidefinite Cholesky factor.
-constexpr double kPivotTol = 1e-14;
 
 // A uniform in (0, 1) from 53 random bits (deterministic across standard libraries).
 double Uniform01(std::mt19937_64* rng) {
@@ -121,46 +120,6 @@ Eigen::MatrixXd RichtmyerLattice(int dims, int points) {
 }
 
 }  // namespace
-
-template <class Scalar>
-void SemidefiniteCholesky(const MatrixX<Scalar>& S, int r, MatrixX<Scalar>* L) {
-  using std::sqrt;
-  double max_diag = 0.0;
-  for (int i = 0; i < r; ++i) max_diag = std::max(max_diag, ValueOf(S(i, i)));
-  const double tol = kPivotTol * max_diag;
-  for (int j = 0; j < r; ++j) {
-    for (int i = 0; i < j; ++i) (*L)(i, j) = Scalar(0.0);
-    Scalar d = S(j, j);
-    for (int k = 0; k < j; ++k) d -= (*L)(j, k) * (*L)(j, k);
-    if (!(ValueOf(d) > tol)) {
-      for (int i = j; i < r; ++i) (*L)(i, j) = Scalar(0.0);
-      continue;
-    }
-    const Scalar ljj = sqrt(d);
-    (*L)(j, j) = ljj;
-    for (int i = j + 1; i < r; ++i) {
-      Scalar v = S(i, j);
-      for (int k = 0; k < j; ++k) v -= (*L)(i, k) * (*L)(j, k);
-      (*L)(i, j) = v / ljj;
-    }
-  }
-}
-
-template <class Scalar>
-void CholeskySolveInPlace(const MatrixX<Scalar>& L, int k, MatrixX<Scalar>* B) {
-  for (Eigen::Index c = 0; c < B->cols(); ++c) {
-    for (int i = 0; i < k; ++i) {  // forward: L y = b
-      Scalar v = (*B)(i, c);
-      for (int j = 0; j < i; ++j) v -= L(i, j) * (*B)(j, c);
-      (*B)(i, c) = v / L(i, i);
-    }
-    for (int i = k - 1; i >= 0; --i) {  // backward: L' x = y
-      Scalar v = (*B)(i, c);
-      for (int j = i + 1; j < k; ++j) v -= L(j, i) * (*B)(j, c);
-      (*B)(i, c) = v / L(i, i);
-    }
-  }
-}
 
 GaussianRegionMass::GaussianRegionMass(int num_states, RegionMassOptions options, int max_rows)
     : n_(num_states), options_(options) {
@@ -462,8 +421,6 @@ void GaussianRegionMass::MonteCarloMasses(const std::vector<std::optional<GuardS
 }
 
 #define HPOMDP_INSTANTIATE(S)                                                                     \
-  template void SemidefiniteCholesky<S>(const MatrixX<S>&, int, MatrixX<S>*);                     \
-  template void CholeskySolveInPlace<S>(const MatrixX<S>&, int, MatrixX<S>*);                     \
   template RegionMassWorkspace<S> GaussianRegionMass::MakeWorkspace<S>() const;                   \
   template S GaussianRegionMass::Mass<S>(const GuardSet&, const VectorX<S>&, const MatrixX<S>&,   \
                                          RegionMassWorkspace<S>*) const;                          \

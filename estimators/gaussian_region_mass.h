@@ -35,8 +35,8 @@
 
 #include <Eigen/Core>
 
-#include "estimators/autodiff.h"
-#include "estimators/guard_set.h"
+#include "hpomdp/framework/math/autodiff.h"
+#include "hpomdp/systems/hybrid/guard_set.h"
 
 namespace hpomdp {
 
@@ -136,16 +136,5 @@ class GaussianRegionMass {
   Eigen::MatrixXd base_normals_;
   Eigen::MatrixXd lattice_;  // capacity x lattice_points, Richtmyer points in (0, 1)
 };
-
-/// Semidefinite Cholesky factor L (lower triangular, L L' = S) of the leading r x r block of S into the
-/// leading block of *L; a pivot <= 1e-14 * max diag (or <= 0) gives a zero column. Instantiated for double
-/// and AutoDiff.
-template <class Scalar>
-void SemidefiniteCholesky(const MatrixX<Scalar>& S, int r, MatrixX<Scalar>* L);
-
-/// Solves (L L') X = B in place for the leading k x k lower-triangular factor L (all pivots > 0),
-/// every column of *B. Instantiated for double and AutoDiff.
-template <class Scalar>
-void CholeskySolveInPlace(const MatrixX<Scalar>& L, int k, MatrixX<Scalar>* B);
 
 }  // namespace hpomdp

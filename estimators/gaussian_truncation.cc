@@ -1,4 +1,4 @@
-#include "estimators/gaussian_truncation.h"
+#include "hpomdp/estimators/gaussian_truncation.h"
 
 #include <cmath>
 #include <numbers>

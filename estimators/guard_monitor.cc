@@ -1,10 +1,10 @@
-#include "estimators/guard_monitor.h"
+#include "hpomdp/estimators/guard_monitor.h"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "estimators/hybrid_belief.h"
+#include "hpomdp/estimators/hybrid_belief.h"
 
 namespace hpomdp {
 

@@ -1,8 +1,8 @@
-#include "estimators/hybrid_belief_estimator.h"
+#include "hpomdp/estimators/hybrid_belief_estimator.h"
 
 #include <random>
 
-#include "estimators/gaussian_truncation.h"
+#include "hpomdp/estimators/gaussian_truncation.h"
 #include <stdexcept>
 
 namespace hpomdp {

@@ -3,10 +3,10 @@
 #include <Eigen/Dense>
 #include <cstdint>
 
-#include "estimators/hybrid_belief.h"
-#include "estimators/hybrid_belief_update.h"
-#include "estimators/hybrid_model.h"
-#include "framework/leaf_system.h"
+#include "hpomdp/estimators/hybrid_belief.h"
+#include "hpomdp/estimators/hybrid_belief_update.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
+#include "hpomdp/framework/leaf_system.h"
 
 namespace hpomdp {
 

@@ -1,10 +1,12 @@
-#include "estimators/hybrid_belief_update.h"
+#include "hpomdp/estimators/hybrid_belief_update.h"
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "hpomdp/framework/math/cholesky.h"
 
 namespace hpomdp {
 namespace {
@@ -13,17 +15,6 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
 // Products use lazyProduct (coefficient-based): for the small dense matrices of these models it
 // avoids the dispatch cost of Eigen's GEMV/GEMM kernels (measured in bench/estimators).
-// Round-off makes A P A' and the Joseph form asymmetric in the last bits: symmetrize in place.
-void Symmetrize(Eigen::MatrixXd* P) {
-  for (Eigen::Index i = 0; i < P->rows(); ++i) {
-    for (Eigen::Index j = 0; j < i; ++j) {
-      const double v = 0.5 * ((*P)(i, j) + (*P)(j, i));
-      (*P)(i, j) = v;
-      (*P)(j, i) = v;
-    }
-  }
-}
-
 double SafeLog(double p) { return p > 0.0 ? std::log(p) : kNegInf; }
 
 }  // namespace
@@ -155,7 +146,7 @@ void HybridBeliefUpdate::CalcPrior(const HybridBelief& belief, const Eigen::Vect
       ws->cov_acc += bq(q) * ws->post_covs[q];
       ws->cov_acc.noalias() += bq(q) * ws->tmp_n * ws->tmp_n.transpose();
     }
-    Symmetrize(&ws->cov_acc);
+    SymmetrizeInPlace(&ws->cov_acc);
     prior->mutable_mean(l) = ws->mean_acc;
     prior->mutable_covariance(l) = ws->cov_acc;
   }
@@ -222,7 +213,7 @@ void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::V
       ws->tmp_kn.noalias() = (*H).lazyProduct(Sigma);
       ws->S.noalias() = ws->tmp_kn.lazyProduct(H->transpose());
       ws->S += md.W;
-      Symmetrize(&ws->S);
+      SymmetrizeInPlace(&ws->S);
       SemidefiniteCholesky(ws->S, k, &ws->S_chol);
       double log_det = 0.0;
       for (int i = 0; i < k; ++i) {
@@ -284,7 +275,7 @@ void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::V
       ws->cov_acc += w(q) * ws->post_covs[q];
       ws->cov_acc.noalias() += w(q) * ws->tmp_n * ws->tmp_n.transpose();
     }
-    Symmetrize(&ws->cov_acc);
+    SymmetrizeInPlace(&ws->cov_acc);
     // Reads of prior component l are finished: write it (posterior may alias prior).
     posterior->mutable_mean(l) = ws->mean_acc;
     posterior->mutable_covariance(l) = ws->cov_acc;

@@ -9,9 +9,9 @@
 
 #include <Eigen/Core>
 
-#include "estimators/hybrid_belief.h"
-#include "estimators/hybrid_model.h"
-#include "estimators/mode_transition.h"
+#include "hpomdp/estimators/hybrid_belief.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
+#include "hpomdp/estimators/mode_transition.h"
 
 namespace hpomdp {
 

@@ -1,4 +1,4 @@
-#include "estimators/mlo_belief_step.h"
+#include "hpomdp/estimators/mlo_belief_step.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,22 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "hpomdp/framework/math/cholesky.h"
+
 namespace hpomdp {
 namespace {
 
 // Products use lazyProduct (coefficient-based): cheaper than Eigen's GEMM/GEMV dispatch for these
 // small matrices, in double and in AutoDiff.
-template <class Scalar>
-void SymmetrizeInPlace(MatrixX<Scalar>* P) {
-  for (Eigen::Index i = 0; i < P->rows(); ++i) {
-    for (Eigen::Index j = 0; j < i; ++j) {
-      const Scalar v = 0.5 * ((*P)(i, j) + (*P)(j, i));
-      (*P)(i, j) = v;
-      (*P)(j, i) = v;
-    }
-  }
-}
-
 // Model constants carry zero derivatives of the current size (their values never change).
 inline void DropAndResize(double*, int) {}
 inline void DropAndResize(AutoDiff* x, int D) { x->derivatives().setZero(D); }

@@ -6,10 +6,10 @@
 
 #include <Eigen/Core>
 
-#include "estimators/autodiff.h"
-#include "estimators/gaussian_region_mass.h"
-#include "estimators/hybrid_model.h"
-#include "estimators/mode_transition.h"
+#include "hpomdp/framework/math/autodiff.h"
+#include "hpomdp/estimators/gaussian_region_mass.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
+#include "hpomdp/estimators/mode_transition.h"
 
 namespace hpomdp {
 

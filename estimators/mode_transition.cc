@@ -1,4 +1,4 @@
-#include "estimators/mode_transition.h"
+#include "hpomdp/estimators/mode_transition.h"
 
 #include <stdexcept>
 #include <string>

@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "estimators/autodiff.h"
-#include "estimators/gaussian_region_mass.h"
-#include "estimators/hybrid_model.h"
+#include "hpomdp/framework/math/autodiff.h"
+#include "hpomdp/estimators/gaussian_region_mass.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
 

@@ -1,4 +1,4 @@
-#include "estimators/normal_distribution.h"
+#include "hpomdp/estimators/normal_distribution.h"
 
 #include <algorithm>
 #include <cmath>

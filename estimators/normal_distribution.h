@@ -5,7 +5,7 @@
 /// evaluate the value in double and apply the analytic derivative (chain rule), so they can be called from
 /// code templated on the scalar type.
 
-#include "estimators/autodiff.h"
+#include "hpomdp/framework/math/autodiff.h"
 
 namespace hpomdp {
 

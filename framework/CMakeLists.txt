@@ -13,5 +13,6 @@ hpomdp_add_library(framework
     state.cc
     system.cc
     vector_log_sink.cc
+    math/cholesky.cc
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS SUNDIALS::cvode)

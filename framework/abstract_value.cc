@@ -1,4 +1,4 @@
-#include "framework/abstract_value.h"
+#include "hpomdp/framework/abstract_value.h"
 
 #include <cxxabi.h>
 

@@ -1,4 +1,4 @@
-#include "framework/context.h"
+#include "hpomdp/framework/context.h"
 
 #include <stdexcept>
 

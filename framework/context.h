@@ -6,8 +6,8 @@
 #include <memory>
 #include <vector>
 
-#include "framework/abstract_value.h"
-#include "framework/state.h"
+#include "hpomdp/framework/abstract_value.h"
+#include "hpomdp/framework/state.h"
 
 namespace hpomdp {
 

@@ -1,4 +1,4 @@
-#include "framework/cvode_integrator.h"
+#include "hpomdp/framework/cvode_integrator.h"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>

@@ -3,7 +3,7 @@
 #include <memory>
 #include <vector>
 
-#include "framework/integrator.h"
+#include "hpomdp/framework/integrator.h"
 
 namespace hpomdp {
 

@@ -1,9 +1,9 @@
-#include "framework/diagram.h"
+#include "hpomdp/framework/diagram.h"
 
 #include <functional>
 #include <stdexcept>
 
-#include "framework/leaf_system.h"
+#include "hpomdp/framework/leaf_system.h"
 
 namespace hpomdp {
 

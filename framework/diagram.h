@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "framework/system.h"
+#include "hpomdp/framework/system.h"
 
 namespace hpomdp {
 

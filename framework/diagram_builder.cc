@@ -1,4 +1,4 @@
-#include "framework/diagram_builder.h"
+#include "hpomdp/framework/diagram_builder.h"
 
 #include <algorithm>
 #include <functional>

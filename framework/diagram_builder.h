@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "framework/diagram.h"
+#include "hpomdp/framework/diagram.h"
 
 namespace hpomdp {
 

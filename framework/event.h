@@ -2,8 +2,8 @@
 
 #include <functional>
 
-#include "framework/event_status.h"
-#include "framework/state.h"
+#include "hpomdp/framework/event_status.h"
+#include "hpomdp/framework/state.h"
 
 namespace hpomdp {
 

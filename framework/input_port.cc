@@ -1,9 +1,9 @@
-#include "framework/input_port.h"
+#include "hpomdp/framework/input_port.h"
 
 #include <stdexcept>
 
-#include "framework/context.h"
-#include "framework/system.h"
+#include "hpomdp/framework/context.h"
+#include "hpomdp/framework/system.h"
 
 namespace hpomdp {
 

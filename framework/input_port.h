@@ -5,7 +5,7 @@
 #include <string>
 #include <type_traits>
 
-#include "framework/abstract_value.h"
+#include "hpomdp/framework/abstract_value.h"
 
 namespace hpomdp {
 

@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "framework/witness_function.h"
+#include "hpomdp/framework/witness_function.h"
 
 namespace hpomdp {
 

@@ -1,4 +1,4 @@
-#include "framework/leaf_system.h"
+#include "hpomdp/framework/leaf_system.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "framework/event.h"
-#include "framework/system.h"
-#include "framework/witness_function.h"
+#include "hpomdp/framework/event.h"
+#include "hpomdp/framework/system.h"
+#include "hpomdp/framework/witness_function.h"
 
 namespace hpomdp {
 

@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "framework/abstract_value.h"
-#include "framework/input_port.h"
+#include "hpomdp/framework/abstract_value.h"
+#include "hpomdp/framework/input_port.h"
 
 namespace hpomdp {
 

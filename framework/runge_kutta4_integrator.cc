@@ -1,4 +1,4 @@
-#include "framework/runge_kutta4_integrator.h"
+#include "hpomdp/framework/runge_kutta4_integrator.h"
 
 #include <algorithm>
 #include <stdexcept>

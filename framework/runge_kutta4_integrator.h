@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "framework/integrator.h"
+#include "hpomdp/framework/integrator.h"
 
 namespace hpomdp {
 

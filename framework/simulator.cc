@@ -1,14 +1,14 @@
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "framework/cvode_integrator.h"
-#include "framework/diagram.h"
-#include "framework/leaf_system.h"
-#include "framework/runge_kutta4_integrator.h"
+#include "hpomdp/framework/cvode_integrator.h"
+#include "hpomdp/framework/diagram.h"
+#include "hpomdp/framework/leaf_system.h"
+#include "hpomdp/framework/runge_kutta4_integrator.h"
 
 namespace hpomdp {
 

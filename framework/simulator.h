@@ -8,10 +8,10 @@
 #include <utility>
 #include <vector>
 
-#include "framework/context.h"
-#include "framework/event.h"
-#include "framework/integrator.h"
-#include "framework/system.h"
+#include "hpomdp/framework/context.h"
+#include "hpomdp/framework/event.h"
+#include "hpomdp/framework/integrator.h"
+#include "hpomdp/framework/system.h"
 
 namespace hpomdp {
 

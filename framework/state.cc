@@ -1,4 +1,4 @@
-#include "framework/state.h"
+#include "hpomdp/framework/state.h"
 
 #include <stdexcept>
 

@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "framework/abstract_value.h"
+#include "hpomdp/framework/abstract_value.h"
 
 namespace hpomdp {
 

@@ -1,10 +1,10 @@
-#include "framework/system.h"
+#include "hpomdp/framework/system.h"
 
 #include <cctype>
 #include <sstream>
 #include <stdexcept>
 
-#include "framework/diagram.h"
+#include "hpomdp/framework/diagram.h"
 
 namespace hpomdp {
 

@@ -7,10 +7,10 @@
 #include <string_view>
 #include <vector>
 
-#include "framework/abstract_value.h"
-#include "framework/context.h"
-#include "framework/input_port.h"
-#include "framework/output_port.h"
+#include "hpomdp/framework/abstract_value.h"
+#include "hpomdp/framework/context.h"
+#include "hpomdp/framework/input_port.h"
+#include "hpomdp/framework/output_port.h"
 
 namespace hpomdp {
 

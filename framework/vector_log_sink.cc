@@ -1,6 +1,6 @@
-#include "framework/vector_log_sink.h"
+#include "hpomdp/framework/vector_log_sink.h"
 
-#include "framework/diagram_builder.h"
+#include "hpomdp/framework/diagram_builder.h"
 
 namespace hpomdp {
 

@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "framework/leaf_system.h"
+#include "hpomdp/framework/leaf_system.h"
 
 namespace hpomdp {
 

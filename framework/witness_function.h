@@ -4,7 +4,7 @@
 #include <string>
 #include <utility>
 
-#include "framework/event.h"
+#include "hpomdp/framework/event.h"
 
 namespace hpomdp {
 

@@ -10,5 +10,5 @@ hpomdp_add_library(planners
     direct_belief_planner.cc
     planner_block.cc
     blqr_controller.cc
-  PUBLIC_DEPS Eigen3::Eigen hpomdp::estimators
+  PUBLIC_DEPS Eigen3::Eigen hpomdp::framework hpomdp::systems hpomdp::estimators
   PRIVATE_DEPS PkgConfig::IPOPT Threads::Threads)

@@ -1,4 +1,4 @@
-#include "planners/belief_dynamics.h"
+#include "hpomdp/planners/belief_dynamics.h"
 
 #include <stdexcept>
 

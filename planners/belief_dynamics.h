@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "planners/belief_vector.h"
+#include "hpomdp/planners/belief_vector.h"
 
 namespace hpomdp {
 

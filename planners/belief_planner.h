@@ -3,8 +3,8 @@
 #include <Eigen/Dense>
 #include <string>
 
-#include "estimators/hybrid_belief.h"
-#include "planners/belief_plan.h"
+#include "hpomdp/estimators/hybrid_belief.h"
+#include "hpomdp/planners/belief_plan.h"
 
 namespace hpomdp {
 

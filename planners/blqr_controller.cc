@@ -1,4 +1,4 @@
-#include "planners/blqr_controller.h"
+#include "hpomdp/planners/blqr_controller.h"
 
 #include <stdexcept>
 

@@ -2,10 +2,10 @@
 
 #include <Eigen/Dense>
 
-#include "estimators/hybrid_model.h"
-#include "framework/leaf_system.h"
-#include "planners/blqr.h"
-#include "planners/planner_block.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
+#include "hpomdp/framework/leaf_system.h"
+#include "hpomdp/planners/blqr.h"
+#include "hpomdp/planners/planner_block.h"
 
 namespace hpomdp {
 

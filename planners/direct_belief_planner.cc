@@ -1,6 +1,6 @@
-#include "planners/direct_belief_planner.h"
+#include "hpomdp/planners/direct_belief_planner.h"
 
-#include "planners/belief_vector.h"
+#include "hpomdp/planners/belief_vector.h"
 
 namespace hpomdp {
 

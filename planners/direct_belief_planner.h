@@ -3,8 +3,8 @@
 #include <memory>
 #include <string>
 
-#include "planners/belief_planner.h"
-#include "planners/direct_planner.h"
+#include "hpomdp/planners/belief_planner.h"
+#include "hpomdp/planners/direct_planner.h"
 
 namespace hpomdp {
 

@@ -1,4 +1,4 @@
-#include "planners/direct_planner.h"
+#include "hpomdp/planners/direct_planner.h"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>

@@ -4,9 +4,9 @@
 #include <memory>
 #include <vector>
 
-#include "planners/belief_dynamics.h"
-#include "planners/belief_plan.h"
-#include "planners/direct_transcription.h"
+#include "hpomdp/planners/belief_dynamics.h"
+#include "hpomdp/planners/belief_plan.h"
+#include "hpomdp/planners/direct_transcription.h"
 
 namespace hpomdp {
 

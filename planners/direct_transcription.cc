@@ -1,4 +1,4 @@
-#include "planners/direct_transcription.h"
+#include "hpomdp/planners/direct_transcription.h"
 
 #include <chrono>
 #include <functional>

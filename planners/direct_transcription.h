@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/belief_dynamics.h"
+#include "hpomdp/planners/belief_dynamics.h"
 
 namespace hpomdp {
 

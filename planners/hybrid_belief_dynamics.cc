@@ -1,8 +1,8 @@
-#include "planners/hybrid_belief_dynamics.h"
+#include "hpomdp/planners/hybrid_belief_dynamics.h"
 
 #include <stdexcept>
 
-#include "estimators/autodiff.h"
+#include "hpomdp/framework/math/autodiff.h"
 
 namespace hpomdp {
 

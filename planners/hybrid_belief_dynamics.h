@@ -3,9 +3,9 @@
 #include <memory>
 #include <string>
 
-#include "estimators/hybrid_model.h"
-#include "estimators/mlo_belief_step.h"
-#include "planners/belief_dynamics.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
+#include "hpomdp/estimators/mlo_belief_step.h"
+#include "hpomdp/planners/belief_dynamics.h"
 
 namespace hpomdp {
 

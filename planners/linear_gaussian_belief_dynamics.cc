@@ -1,4 +1,4 @@
-#include "planners/linear_gaussian_belief_dynamics.h"
+#include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
 
 #include <stdexcept>
 #include <string>

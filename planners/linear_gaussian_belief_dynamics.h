@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <memory>
 
-#include "planners/belief_dynamics.h"
+#include "hpomdp/planners/belief_dynamics.h"
 
 namespace hpomdp {
 

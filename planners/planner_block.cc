@@ -1,4 +1,4 @@
-#include "planners/planner_block.h"
+#include "hpomdp/planners/planner_block.h"
 
 #include <chrono>
 #include <stdexcept>

@@ -4,10 +4,10 @@
 #include <memory>
 #include <string>
 
-#include "estimators/hybrid_belief.h"
-#include "framework/leaf_system.h"
-#include "planners/belief_plan.h"
-#include "planners/belief_planner.h"
+#include "hpomdp/estimators/hybrid_belief.h"
+#include "hpomdp/framework/leaf_system.h"
+#include "hpomdp/planners/belief_plan.h"
+#include "hpomdp/planners/belief_planner.h"
 
 namespace hpomdp {
 

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The README's test command (and CI's): installs what hpomdp needs, builds it
 # three ways and runs every test.
+#   0. Layering: every include goes down the folder stack (scripts/check-layering.sh).
 #   1. Release build, warnings as errors: all tests (ctest).
-#   2. AddressSanitizer + UndefinedBehaviorSanitizer build: all tests again.
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer build: all tests again but those labelled
+#      `long` (the many-seed closed-loop runs and the golden-output check, run once above).
 #   3. Install, then build and run examples/consumer against the installed
 #      CMake package (find_package(hpomdp)).
 set -euo pipefail
@@ -14,6 +16,9 @@ stamp() { printf '\n== %s (%ds elapsed)\n' "$1" "$SECONDS"; }
 
 stamp "install dependencies"
 bash "$root/scripts/install-deps.sh"
+
+stamp "layering"
+bash "$root/scripts/check-layering.sh"
 
 stamp "release build"
 cmake -S "$root" -B "$build/release" -DCMAKE_BUILD_TYPE=Release -DHPOMDP_WERROR=ON
@@ -31,7 +36,7 @@ cmake --build "$build/asan" -j"$jobs"
 stamp "sanitizer tests"
 ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
 UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
-  ctest --test-dir "$build/asan" --output-on-failure -j"$jobs"
+  ctest --test-dir "$build/asan" --output-on-failure -j"$jobs" --label-exclude long
 asan_done=$SECONDS
 
 stamp "install and build the out-of-tree consumer"

@@ -1,4 +1,4 @@
-# systems: plant and primitive blocks.
+# systems: the hybrid model (hybrid/: guard sets, modes, mode graph), plant and primitive blocks.
 hpomdp_add_library(systems
   SOURCES
     adder.cc
@@ -14,4 +14,6 @@ hpomdp_add_library(systems
     hybrid_plant.cc
     noisy_sensor.cc
     continuous_hybrid_plant.cc
-  PUBLIC_DEPS hpomdp::framework hpomdp::estimators)
+    hybrid/guard_set.cc
+    hybrid/hybrid_model.cc
+  PUBLIC_DEPS Eigen3::Eigen hpomdp::framework)

@@ -1,9 +1,9 @@
-#include "systems/adder.h"
+#include "hpomdp/systems/adder.h"
 
 #include <stdexcept>
 #include <string>
 
-#include "systems/indexed_port_name.h"
+#include "hpomdp/systems/indexed_port_name.h"
 
 namespace hpomdp {
 

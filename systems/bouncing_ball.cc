@@ -1,4 +1,4 @@
-#include "systems/bouncing_ball.h"
+#include "hpomdp/systems/bouncing_ball.h"
 
 #include <cmath>
 #include <stdexcept>

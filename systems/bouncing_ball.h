@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "framework/leaf_system.h"
+#include "hpomdp/framework/leaf_system.h"
 
 namespace hpomdp {
 

@@ -1,4 +1,4 @@
-#include "systems/constant_vector_source.h"
+#include "hpomdp/systems/constant_vector_source.h"
 
 #include <stdexcept>
 #include <string>

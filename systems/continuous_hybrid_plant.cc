@@ -1,4 +1,4 @@
-#include "systems/continuous_hybrid_plant.h"
+#include "hpomdp/systems/continuous_hybrid_plant.h"
 
 #include <cmath>
 #include <sstream>

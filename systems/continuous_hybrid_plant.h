@@ -4,8 +4,8 @@
 #include <memory>
 #include <vector>
 
-#include "estimators/hybrid_model.h"
-#include "framework/leaf_system.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
+#include "hpomdp/framework/leaf_system.h"
 
 namespace hpomdp {
 

@@ -1,11 +1,11 @@
-#include "systems/demultiplexer.h"
+#include "hpomdp/systems/demultiplexer.h"
 
 #include <array>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-#include "systems/indexed_port_name.h"
+#include "hpomdp/systems/indexed_port_name.h"
 
 namespace hpomdp {
 

@@ -1,4 +1,4 @@
-#include "systems/gain.h"
+#include "hpomdp/systems/gain.h"
 
 #include <cmath>
 #include <stdexcept>

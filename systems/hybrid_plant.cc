@@ -1,19 +1,13 @@
-#include "systems/hybrid_plant.h"
+#include "hpomdp/systems/hybrid_plant.h"
 
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
-#include "systems/random_source.h"
+#include "hpomdp/framework/math/cholesky.h"
+#include "hpomdp/systems/random_source.h"
 
 namespace hpomdp {
-
-Eigen::MatrixXd CovarianceFactor(const Eigen::MatrixXd& S) {
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
-  // Round-off can leave a zero eigenvalue slightly negative: clamp it.
-  const Eigen::VectorXd root = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
-  return eig.eigenvectors() * root.asDiagonal();
-}
 
 HybridPlant::HybridPlant(HybridModel model, Eigen::VectorXd initial_state,
                          HybridPlantOptions options)

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "estimators/hybrid_model.h"
-#include "framework/leaf_system.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
+#include "hpomdp/framework/leaf_system.h"
 
 namespace hpomdp {
 
@@ -55,9 +55,5 @@ class HybridPlant final : public LeafSystem {
   std::vector<Eigen::MatrixXd> noise_factors_;  // V_q = F F'
   int noise_index_ = 0;  // per-context scratch for the standard normal draws
 };
-
-/// A factor F with F F' = S for a symmetric positive semi-definite S (from
-/// its eigen-decomposition, so a singular S is fine).
-Eigen::MatrixXd CovarianceFactor(const Eigen::MatrixXd& S);
 
 }  // namespace hpomdp

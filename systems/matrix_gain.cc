@@ -1,4 +1,4 @@
-#include "systems/matrix_gain.h"
+#include "hpomdp/systems/matrix_gain.h"
 
 #include <stdexcept>
 #include <string>

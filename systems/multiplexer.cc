@@ -1,9 +1,9 @@
-#include "systems/multiplexer.h"
+#include "hpomdp/systems/multiplexer.h"
 
 #include <stdexcept>
 #include <string>
 
-#include "systems/indexed_port_name.h"
+#include "hpomdp/systems/indexed_port_name.h"
 
 namespace hpomdp {
 

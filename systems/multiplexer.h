@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "framework/leaf_system.h"
+#include "hpomdp/framework/leaf_system.h"
 
 namespace hpomdp {
 

@@ -1,10 +1,10 @@
-#include "systems/noisy_sensor.h"
+#include "hpomdp/systems/noisy_sensor.h"
 
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
-#include "systems/random_source.h"
+#include "hpomdp/systems/random_source.h"
 
 namespace hpomdp {
 

@@ -1,4 +1,4 @@
-#include "systems/pass_through.h"
+#include "hpomdp/systems/pass_through.h"
 
 #include <stdexcept>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "framework/leaf_system.h"
+#include "hpomdp/framework/leaf_system.h"
 
 namespace hpomdp {
 

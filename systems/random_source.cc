@@ -1,4 +1,4 @@
-#include "systems/random_source.h"
+#include "hpomdp/systems/random_source.h"
 
 #include <cmath>
 #include <stdexcept>

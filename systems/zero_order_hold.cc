@@ -1,4 +1,4 @@
-#include "systems/zero_order_hold.h"
+#include "hpomdp/systems/zero_order_hold.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -9,8 +9,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "estimators/hybrid_belief_update.h"
-#include "estimators/mlo_belief_step.h"
+#include "hpomdp/estimators/hybrid_belief_update.h"
+#include "hpomdp/estimators/mlo_belief_step.h"
 #include "tests/estimators/walled_domain.h"
 #include "tests/systems/allocation_counter.h"
 

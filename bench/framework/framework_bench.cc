@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "framework/leaf_system.h"
-#include "framework/simulator.h"
+#include "hpomdp/framework/leaf_system.h"
+#include "hpomdp/framework/simulator.h"
 #include "tests/systems/accumulator_loop.h"
 #include "tests/systems/allocation_counter.h"
 

@@ -6,9 +6,9 @@
 #include <Eigen/Eigenvalues>
 #include <memory>
 
-#include "planners/blqr.h"
-#include "planners/direct_planner.h"
-#include "planners/hybrid_belief_dynamics.h"
+#include "hpomdp/planners/blqr.h"
+#include "hpomdp/planners/direct_planner.h"
+#include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "tests/planners/walled_model.h"
 
 namespace hpomdp {

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "framework/diagram_builder.h"
-#include "framework/leaf_system.h"
-#include "framework/simulator.h"
+#include "hpomdp/framework/diagram_builder.h"
+#include "hpomdp/framework/leaf_system.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace {
 

@@ -1,2 +1,11 @@
-hpomdp_add_test(closed_loop_test SOURCES closed_loop_test.cc LIBS hpomdp::diagrams)
+hpomdp_add_test(closed_loop_test SOURCES closed_loop_test.cc LIBS hpomdp::diagrams LABELS long)
 hpomdp_add_test(experiment_test SOURCES experiment_test.cc LIBS hpomdp::diagrams)
+
+# Behaviour identity of the walled experiment (see golden_check.cmake). About 20 s in the release
+# build; labelled long, so the sanitizer pass skips it.
+add_test(NAME walled_golden_outputs
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:hpomdp>
+    -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/walled_golden_outputs
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_check.cmake)
+set_tests_properties(walled_golden_outputs PROPERTIES LABELS long TIMEOUT 600)

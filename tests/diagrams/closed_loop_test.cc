@@ -1,10 +1,10 @@
-#include "diagrams/closed_loop.h"
+#include "hpomdp/diagrams/closed_loop.h"
 
 #include <gtest/gtest.h>
 
-#include "diagrams/episode.h"
-#include "diagrams/experiment.h"
-#include "diagrams/scenario.h"
+#include "hpomdp/diagrams/episode.h"
+#include "hpomdp/diagrams/experiment.h"
+#include "hpomdp/diagrams/scenario.h"
 
 namespace hpomdp {
 namespace {

@@ -1,10 +1,10 @@
-#include "diagrams/experiment.h"
+#include "hpomdp/diagrams/experiment.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "diagrams/scenario.h"
+#include "hpomdp/diagrams/scenario.h"
 
 namespace hpomdp {
 namespace {

@@ -1,7 +1,5 @@
 hpomdp_add_test(normal_distribution_test SOURCES normal_distribution_test.cc
   LIBS hpomdp::estimators)
-hpomdp_add_test(guard_set_test SOURCES guard_set_test.cc LIBS hpomdp::estimators)
-hpomdp_add_test(hybrid_model_test SOURCES hybrid_model_test.cc LIBS hpomdp::estimators)
 hpomdp_add_test(hybrid_belief_test SOURCES hybrid_belief_test.cc LIBS hpomdp::estimators)
 hpomdp_add_test(gaussian_region_mass_test SOURCES gaussian_region_mass_test.cc
   LIBS hpomdp::estimators)

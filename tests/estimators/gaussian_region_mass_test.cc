@@ -1,4 +1,4 @@
-#include "estimators/gaussian_region_mass.h"
+#include "hpomdp/estimators/gaussian_region_mass.h"
 
 #include <cmath>
 #include <limits>
@@ -7,7 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
-#include "estimators/normal_distribution.h"
+#include "hpomdp/estimators/normal_distribution.h"
 
 namespace hpomdp {
 namespace {

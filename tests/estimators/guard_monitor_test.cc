@@ -1,4 +1,4 @@
-#include "estimators/guard_monitor.h"
+#include "hpomdp/estimators/guard_monitor.h"
 
 #include <gtest/gtest.h>
 
@@ -11,10 +11,10 @@
 
 #include <Eigen/Dense>
 
-#include "estimators/hybrid_belief.h"
-#include "framework/diagram.h"
-#include "framework/diagram_builder.h"
-#include "framework/simulator.h"
+#include "hpomdp/estimators/hybrid_belief.h"
+#include "hpomdp/framework/diagram.h"
+#include "hpomdp/framework/diagram_builder.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
 namespace {

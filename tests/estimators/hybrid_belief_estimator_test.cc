@@ -1,4 +1,4 @@
-#include "estimators/hybrid_belief_estimator.h"
+#include "hpomdp/estimators/hybrid_belief_estimator.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include <Eigen/Dense>
 
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
 namespace {

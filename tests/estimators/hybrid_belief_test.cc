@@ -1,4 +1,4 @@
-#include "estimators/hybrid_belief.h"
+#include "hpomdp/estimators/hybrid_belief.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "estimators/hybrid_belief_update.h"
+#include "hpomdp/estimators/hybrid_belief_update.h"
 
 #include <cmath>
 #include <iostream>

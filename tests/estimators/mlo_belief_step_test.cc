@@ -1,4 +1,4 @@
-#include "estimators/mlo_belief_step.h"
+#include "hpomdp/estimators/mlo_belief_step.h"
 
 #include <cmath>
 #include <random>
@@ -6,7 +6,7 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
-#include "estimators/hybrid_belief_update.h"
+#include "hpomdp/estimators/hybrid_belief_update.h"
 #include "tests/estimators/walled_domain.h"
 
 namespace hpomdp {

@@ -1,10 +1,10 @@
-#include "estimators/mode_transition.h"
+#include "hpomdp/estimators/mode_transition.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "estimators/normal_distribution.h"
+#include "hpomdp/estimators/normal_distribution.h"
 #include "tests/estimators/walled_domain.h"
 
 namespace hpomdp {

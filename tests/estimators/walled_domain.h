@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "estimators/hybrid_model.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp::testing {
 

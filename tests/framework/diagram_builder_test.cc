@@ -1,11 +1,11 @@
-#include "framework/diagram_builder.h"
+#include "hpomdp/framework/diagram_builder.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 #include "tests/framework/test_systems.h"
 
 namespace hpomdp {

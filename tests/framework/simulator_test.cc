@@ -1,4 +1,4 @@
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
-#include "framework/diagram_builder.h"
-#include "framework/leaf_system.h"
-#include "framework/vector_log_sink.h"
-#include "systems/bouncing_ball.h"
+#include "hpomdp/framework/diagram_builder.h"
+#include "hpomdp/framework/leaf_system.h"
+#include "hpomdp/framework/vector_log_sink.h"
+#include "hpomdp/systems/bouncing_ball.h"
 #include "tests/framework/test_systems.h"
 
 namespace hpomdp {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/leaf_system.h"
+#include "hpomdp/framework/leaf_system.h"
 
 namespace hpomdp::test {
 

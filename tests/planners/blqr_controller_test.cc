@@ -1,4 +1,4 @@
-#include "planners/blqr_controller.h"
+#include "hpomdp/planners/blqr_controller.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include <Eigen/Dense>
 
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
 namespace {

@@ -1,4 +1,4 @@
-#include "planners/blqr.h"
+#include "hpomdp/planners/blqr.h"
 
 #include <gtest/gtest.h>
 

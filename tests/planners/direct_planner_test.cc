@@ -1,13 +1,13 @@
-#include "planners/direct_planner.h"
+#include "hpomdp/planners/direct_planner.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 #include <thread>
 
-#include "planners/belief_vector.h"
-#include "planners/direct_transcription.h"
-#include "planners/linear_gaussian_belief_dynamics.h"
+#include "hpomdp/planners/belief_vector.h"
+#include "hpomdp/planners/direct_transcription.h"
+#include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
 
 namespace hpomdp {
 namespace {

@@ -1,13 +1,13 @@
-#include "planners/hybrid_belief_dynamics.h"
+#include "hpomdp/planners/hybrid_belief_dynamics.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "planners/belief_vector.h"
-#include "planners/direct_planner.h"
-#include "planners/linear_gaussian_belief_dynamics.h"
+#include "hpomdp/planners/belief_vector.h"
+#include "hpomdp/planners/direct_planner.h"
+#include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
 #include "tests/planners/walled_model.h"
 
 namespace hpomdp {

@@ -1,10 +1,10 @@
-#include "planners/linear_gaussian_belief_dynamics.h"
+#include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "planners/belief_vector.h"
+#include "hpomdp/planners/belief_vector.h"
 
 namespace hpomdp {
 namespace {

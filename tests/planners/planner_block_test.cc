@@ -1,4 +1,4 @@
-#include "planners/planner_block.h"
+#include "hpomdp/planners/planner_block.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 
 #include <Eigen/Dense>
 
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
 namespace {

@@ -3,5 +3,7 @@ foreach(block adder constant_vector_source demultiplexer gain matrix_gain multip
               hybrid_plant noisy_sensor bouncing_ball)
   hpomdp_add_test(${block}_test SOURCES ${block}_test.cc LIBS hpomdp::systems)
 endforeach()
+hpomdp_add_test(guard_set_test SOURCES guard_set_test.cc LIBS hpomdp::systems)
+hpomdp_add_test(hybrid_model_test SOURCES hybrid_model_test.cc LIBS hpomdp::systems)
 hpomdp_add_test(continuous_hybrid_plant_test SOURCES continuous_hybrid_plant_test.cc
   LIBS hpomdp::systems)

@@ -10,9 +10,9 @@
 #include <memory>
 #include <string>
 
-#include "framework/diagram_builder.h"
-#include "framework/leaf_system.h"
-#include "systems/pass_through.h"
+#include "hpomdp/framework/diagram_builder.h"
+#include "hpomdp/framework/leaf_system.h"
+#include "hpomdp/systems/pass_through.h"
 
 namespace hpomdp::test {
 

@@ -1,4 +1,4 @@
-#include "systems/adder.h"
+#include "hpomdp/systems/adder.h"
 
 #include <gtest/gtest.h>
 

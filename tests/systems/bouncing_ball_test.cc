@@ -1,10 +1,10 @@
-#include "systems/bouncing_ball.h"
+#include "hpomdp/systems/bouncing_ball.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
 namespace {

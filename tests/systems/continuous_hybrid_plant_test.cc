@@ -1,4 +1,4 @@
-#include "systems/continuous_hybrid_plant.h"
+#include "hpomdp/systems/continuous_hybrid_plant.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 
 #include <Eigen/Dense>
 
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
 namespace {

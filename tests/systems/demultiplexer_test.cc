@@ -1,11 +1,11 @@
-#include "systems/demultiplexer.h"
+#include "hpomdp/systems/demultiplexer.h"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-#include "framework/diagram_builder.h"
-#include "systems/multiplexer.h"
+#include "hpomdp/framework/diagram_builder.h"
+#include "hpomdp/systems/multiplexer.h"
 
 namespace hpomdp {
 namespace {

@@ -1,10 +1,10 @@
-#include "systems/hybrid_plant.h"
+#include "hpomdp/systems/hybrid_plant.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
 namespace {

@@ -1,4 +1,4 @@
-#include "systems/multiplexer.h"
+#include "hpomdp/systems/multiplexer.h"
 
 #include <gtest/gtest.h>
 

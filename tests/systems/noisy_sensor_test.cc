@@ -1,10 +1,10 @@
-#include "systems/noisy_sensor.h"
+#include "hpomdp/systems/noisy_sensor.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
 namespace {

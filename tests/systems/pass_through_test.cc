@@ -1,13 +1,13 @@
-#include "systems/pass_through.h"
+#include "hpomdp/systems/pass_through.h"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
 
-#include "framework/diagram_builder.h"
-#include "systems/adder.h"
-#include "systems/constant_vector_source.h"
+#include "hpomdp/framework/diagram_builder.h"
+#include "hpomdp/systems/adder.h"
+#include "hpomdp/systems/constant_vector_source.h"
 
 namespace hpomdp {
 namespace {

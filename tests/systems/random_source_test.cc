@@ -1,4 +1,4 @@
-#include "systems/random_source.h"
+#include "hpomdp/systems/random_source.h"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "framework/diagram_builder.h"
-#include "framework/simulator.h"
-#include "framework/vector_log_sink.h"
+#include "hpomdp/framework/diagram_builder.h"
+#include "hpomdp/framework/simulator.h"
+#include "hpomdp/framework/vector_log_sink.h"
 
 namespace hpomdp {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "framework/simulator.h"
+#include "hpomdp/framework/simulator.h"
 #include "tests/systems/accumulator_loop.h"
 #include "tests/systems/allocation_counter.h"
 

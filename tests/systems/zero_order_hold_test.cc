@@ -1,17 +1,17 @@
-#include "systems/zero_order_hold.h"
+#include "hpomdp/systems/zero_order_hold.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "framework/diagram_builder.h"
-#include "framework/simulator.h"
-#include "framework/vector_log_sink.h"
-#include "systems/adder.h"
-#include "systems/constant_vector_source.h"
-#include "systems/gain.h"
-#include "systems/pass_through.h"
+#include "hpomdp/framework/diagram_builder.h"
+#include "hpomdp/framework/simulator.h"
+#include "hpomdp/framework/vector_log_sink.h"
+#include "hpomdp/systems/adder.h"
+#include "hpomdp/systems/constant_vector_source.h"
+#include "hpomdp/systems/gain.h"
+#include "hpomdp/systems/pass_through.h"
 
 namespace hpomdp {
 namespace {

@@ -1,4 +1,4 @@
-#include "estimators/guard_set.h"
+#include "hpomdp/systems/hybrid/guard_set.h"
 
 #include <limits>
 

@@ -14,8 +14,8 @@
 
 #include <Eigen/Core>
 
-#include "estimators/autodiff.h"
-#include "estimators/guard_set.h"
+#include "hpomdp/framework/math/autodiff.h"
+#include "hpomdp/systems/hybrid/guard_set.h"
 
 namespace hpomdp {
 

@@ -1,4 +1,4 @@
-#include "estimators/hybrid_model.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 #include <Eigen/Eigenvalues>
 #include <stdexcept>

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Fails when an include breaks the layering (docs/design.md): a folder may include only folders
+# before it in framework -> systems -> estimators -> planners -> diagrams, every project header is
+# included as "hpomdp/<folder>/...", and test helpers ("tests/...") only from tests/ and bench/.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+order=(framework systems estimators planners diagrams)
+rank() { local i; for i in "${!order[@]}"; do [ "${order[$i]}" = "$1" ] && echo "$i" && return; done; echo -1; }
+
+status=0
+while IFS= read -r file; do
+  top=${file%%/*}
+  here=$(rank "$top")
+  while IFS= read -r line; do
+    inc=$(sed -E 's/^#include "([^"]+)".*/\1/' <<<"${line#*:}")
+    lineno=${line%%:*}
+    case $inc in
+      hpomdp/*)
+        dep=${inc#hpomdp/}; dep=${dep%%/*}
+        there=$(rank "$dep")
+        if [ "$there" -lt 0 ]; then
+          echo "$file:$lineno: \"$inc\" names no library folder"; status=1
+        elif [ "$here" -ge 0 ] && [ "$there" -gt "$here" ]; then
+          echo "$file:$lineno: $top/ must not include the later folder $dep/ (\"$inc\")"; status=1
+        fi ;;
+      tests/*)
+        if [ "$here" -ge 0 ]; then
+          echo "$file:$lineno: library code must not include test helpers (\"$inc\")"; status=1
+        fi ;;
+      *)
+        # Same-folder relative includes are not used: every project header goes through hpomdp/.
+        if [ -e "$inc" ] || [ -e "$(dirname "$file")/$inc" ]; then
+          echo "$file:$lineno: include \"$inc\" as \"hpomdp/$inc\""; status=1
+        fi ;;
+    esac
+  done < <(grep -n '^#include "' "$file" || true)
+done < <(git ls-files '*.h' '*.cc' | grep -v '^examples/')
+[ $status -eq 0 ] && echo "check-layering: every include goes down the stack"
+exit $status

@@ -1,0 +1,57 @@
+# Behaviour identity: runs `hpomdp run walled --runs 20 --seed 1` and compares its outputs with the
+# committed ones in golden/walled_seed1: every CSV log byte for byte, and summary.json with the timing
+# fields (plan_time_s, total_time_s) removed. A refactoring must pass this unchanged; a change that
+# is meant to change results regenerates the folder in the same commit and says why.
+#   cmake -DTOOL=<hpomdp> -DGOLDEN=<dir> -DOUT=<dir> -P golden_check.cmake
+foreach(var TOOL GOLDEN OUT)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "golden_check: -D${var}=... is required")
+  endif()
+endforeach()
+
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${TOOL} run walled --runs 20 --seed 1 --threads 2 --out ${OUT} --no-progress
+  RESULT_VARIABLE status OUTPUT_QUIET)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "golden_check: hpomdp run exited with ${status}")
+endif()
+
+file(GLOB expected RELATIVE ${GOLDEN} ${GOLDEN}/*.csv)
+file(GLOB actual RELATIVE ${OUT} ${OUT}/*.csv)
+list(SORT expected)
+list(SORT actual)
+if(NOT expected STREQUAL actual)
+  message(FATAL_ERROR "golden_check: CSV files differ: expected ${expected}, got ${actual}")
+endif()
+set(failures "")
+foreach(csv IN LISTS expected)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${GOLDEN}/${csv} ${OUT}/${csv}
+    RESULT_VARIABLE differs)
+  if(differs)
+    list(APPEND failures ${csv})
+  endif()
+endforeach()
+
+# summary.json without the fields that time the work.
+function(strip_timing path result)
+  file(READ ${path} json)
+  string(JSON count LENGTH "${json}" planners)
+  math(EXPR last "${count} - 1")
+  foreach(i RANGE ${last})
+    string(JSON planner MEMBER "${json}" planners ${i})
+    foreach(field plan_time_s total_time_s)
+      string(JSON json REMOVE "${json}" planners ${planner} ${field})
+    endforeach()
+  endforeach()
+  set(${result} "${json}" PARENT_SCOPE)
+endfunction()
+strip_timing(${GOLDEN}/summary.json expected_summary)
+strip_timing(${OUT}/summary.json actual_summary)
+if(NOT expected_summary STREQUAL actual_summary)
+  list(APPEND failures summary.json)
+endif()
+
+if(failures)
+  message(FATAL_ERROR "golden_check: outputs differ from ${GOLDEN}: ${failures}")
+endif()
+message(STATUS "golden_check: ${expected} and summary.json match ${GOLDEN}")
