@@ -33,8 +33,16 @@ if(HPOMDP_BUILD_TESTS)
 endif()
 if(HPOMDP_BUILD_BENCH)
   find_package(benchmark REQUIRED)
+else()
+  find_package(benchmark QUIET)
 endif()
-set(HPOMDP_HAVE_BENCHMARKING OFF)
+# hpomdp::benchmarking (framework/benchmarking) is built, installed and exported whenever Google
+# Benchmark is found, benches or not: the allocation tests use its counter too.
+if(benchmark_FOUND)
+  set(HPOMDP_HAVE_BENCHMARKING ON)
+else()
+  set(HPOMDP_HAVE_BENCHMARKING OFF)
+endif()
 
 # ---- common compile options, applied to every hpomdp target ----
 add_library(hpomdp_options INTERFACE)
@@ -59,11 +67,16 @@ foreach(folder framework systems estimators planners diagrams)
   endif()
 endforeach()
 
-# hpomdp_add_library(NAME SOURCES... PUBLIC_DEPS... PRIVATE_DEPS...) makes hpomdp_NAME (alias
-# hpomdp::NAME) from the sources of the calling folder, installing its headers (subfolders too)
-# under include/hpomdp/NAME.
+# hpomdp_add_library(NAME SOURCES... PUBLIC_DEPS... PRIVATE_DEPS... [EXCLUDE_DIRS...]) makes
+# hpomdp_NAME (alias hpomdp::NAME) from the sources of the calling folder, installing its headers
+# (subfolders too, but EXCLUDE_DIRS, which belong to targets of their own) under
+# include/hpomdp/NAME.
 function(hpomdp_add_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS;EXCLUDE_DIRS" ${ARGN})
+  set(excluded)
+  foreach(dir ${ARG_EXCLUDE_DIRS})
+    list(APPEND excluded PATTERN ${dir} EXCLUDE)
+  endforeach()
   add_library(hpomdp_${name} ${ARG_SOURCES})
   add_library(hpomdp::${name} ALIAS hpomdp_${name})
   set_target_properties(hpomdp_${name} PROPERTIES EXPORT_NAME ${name}
@@ -78,7 +91,7 @@ function(hpomdp_add_library name)
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hpomdp/${name}
-    FILES_MATCHING PATTERN "*.h")
+    FILES_MATCHING PATTERN "*.h" ${excluded})
 endfunction()
 
 add_subdirectory(framework)

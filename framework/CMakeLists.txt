@@ -15,4 +15,9 @@ hpomdp_add_library(framework
     vector_log_sink.cc
     math/cholesky.cc
   PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS SUNDIALS::cvode)
+  PRIVATE_DEPS SUNDIALS::cvode
+  EXCLUDE_DIRS benchmarking)
+# Its headers are installed by its own target (hpomdp_add_library leaves the folder out).
+if(HPOMDP_HAVE_BENCHMARKING)
+  add_subdirectory(benchmarking)
+endif()

@@ -1,9 +1,9 @@
 // One hybrid belief update on the walled domain (2-D, 4 modes, L = 1) with the three transition
 // estimators, and the templated MLO step in double and AutoDiff.
 //
-// Heap allocations are counted by tests/systems/allocation_counter.h (malloc & co. replaced on glibc): each benchmark
-// reports `allocs_per_iter` = allocations inside the timed loop / iterations (0 means no allocation
-// per update).
+// Heap allocations are counted by hpomdp::benchmarking's AllocationCounter (malloc & co. replaced
+// on glibc): each benchmark reports `allocs_per_iter` = allocations inside the timed loop /
+// iterations (0 means no allocation per update).
 
 #include <random>
 
@@ -11,8 +11,8 @@
 
 #include "hpomdp/estimators/hybrid_belief_update.h"
 #include "hpomdp/estimators/mlo_belief_step.h"
+#include "hpomdp/framework/benchmarking/allocation_counter.h"
 #include "tests/estimators/walled_domain.h"
-#include "tests/systems/allocation_counter.h"
 
 namespace hpomdp {
 namespace {
@@ -36,7 +36,7 @@ void RunUpdate(benchmark::State& state, MassEstimator est, int samples) {
   const Eigen::VectorXd z = Eigen::Vector2d(-1.95, -1.7);
   std::mt19937_64 rng(1);
   update.Update(belief, u, z, &ws, &next, &rng);  // warm-up
-  test::AllocationCounter allocations;
+  benchmarking::AllocationCounter allocations;
   for (auto _ : state) {
     update.Update(belief, u, z, &ws, &next, &rng);
     benchmark::DoNotOptimize(next.mean(0).data());
@@ -69,7 +69,7 @@ void BM_Posterior(benchmark::State& state) {
   HybridBelief next = belief;
   const Eigen::VectorXd z = Eigen::Vector2d(-1.95, -1.7);
   update.CalcPosterior(belief, z, &ws, &next);
-  test::AllocationCounter allocations;
+  benchmarking::AllocationCounter allocations;
   for (auto _ : state) {
     update.CalcPosterior(belief, z, &ws, &next);
     benchmark::DoNotOptimize(next.mean(0).data());
@@ -102,7 +102,7 @@ void RunMlo(benchmark::State& state, MassEstimator est) {
   cov << seed(p[2], 2), seed(p[3], 3), seed(p[3], 3), seed(p[4], 4);
   u << seed(p[5], 5), seed(p[6], 6);
   step.Calc(mu, cov, u, &ws);  // warm-up
-  test::AllocationCounter allocations;
+  benchmarking::AllocationCounter allocations;
   for (auto _ : state) {
     step.Calc(mu, cov, u, &ws);
     benchmark::DoNotOptimize(ws.next_mean.data());

@@ -1,5 +1,6 @@
 // Framework overhead: the cost of one periodic discrete step of a diagram of
-// trivial blocks, and of a CVODE simulation with witness-located events.
+// trivial blocks, of a CVODE simulation with witness-located events, and of one
+// CalcTimeDerivatives.
 //
 //   build-sys/bench/framework/framework_bench
 
@@ -7,47 +8,35 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 
+#include "hpomdp/framework/benchmarking/system_benchmark.h"
 #include "hpomdp/framework/leaf_system.h"
 #include "hpomdp/framework/simulator.h"
 #include "tests/systems/accumulator_loop.h"
-#include "tests/systems/allocation_counter.h"
 
 namespace hpomdp {
 namespace {
 
 // 1. An accumulator x[k+1] = u[k] + 1 fed back through a chain of N
-// PassThrough blocks (period 1, so one simulator step per unit of time).
-// Counters: time per step, time per block per step (N + 1 blocks), heap
-// allocations per step in the timed steady-state steps.
+// PassThrough blocks (period 1, so one simulator step per unit of time), timed
+// by hpomdp::benchmarking. Counters: time per step, time per block per step
+// (N + 1 blocks), heap allocations per step in the timed steady-state steps.
 void BM_DiscreteStep(benchmark::State& state) {
   const int num_pass_through = static_cast<int>(state.range(0));
   const int size = static_cast<int>(state.range(1));
   test::AccumulatorLoop loop = test::MakeAccumulatorLoop(num_pass_through, size);
   Simulator simulator(*loop.diagram);
-  double t = 10.0;
-  simulator.AdvanceTo(t);  // warm-up: initialization and first steps
-  constexpr int kStepsPerIteration = 1000;
-  int64_t allocations = 0;
-  for (auto _ : state) {
-    t += kStepsPerIteration;
-    test::g_allocations.store(0, std::memory_order_relaxed);
-    test::g_count_allocations.store(true, std::memory_order_relaxed);
-    simulator.AdvanceTo(t);
-    test::g_count_allocations.store(false, std::memory_order_relaxed);
-    allocations += test::g_allocations.load(std::memory_order_relaxed);
-  }
+  const int64_t steps = benchmarking::BenchmarkPeriodicSteps(state, &simulator);
   // The loop computes what it should: x counts the updates, one per step.
   const Context& context =
       loop.diagram->GetSubsystemContext(*loop.accumulator, simulator.get_context());
-  if (context.get_discrete_state(0)(0) != t) state.SkipWithError("accumulator count is wrong");
-  const double steps = static_cast<double>(state.iterations()) * kStepsPerIteration;
+  if (context.get_discrete_state(0)(0) != simulator.get_context().get_time()) {
+    state.SkipWithError("accumulator count is wrong");
+  }
   using benchmark::Counter;
-  state.counters["per_step"] = Counter(steps, Counter::kIsRate | Counter::kInvert);
-  state.counters["per_block_step"] =
-      Counter(steps * (num_pass_through + 1), Counter::kIsRate | Counter::kInvert);
-  state.counters["allocs_per_step"] = static_cast<double>(allocations) / steps;
-  state.counters["malloc_counted"] = test::kCountsMalloc ? 1 : 0;
+  state.counters["per_block_step"] = Counter(static_cast<double>(steps) * (num_pass_through + 1),
+                                             Counter::kIsRate | Counter::kInvert);
 }
 BENCHMARK(BM_DiscreteStep)
     ->ArgNames({"N", "size"})
@@ -122,6 +111,15 @@ void BM_BouncingBallTenBounces(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(steps);
 }
 BENCHMARK(BM_BouncingBallTenBounces)->Unit(benchmark::kMicrosecond);
+
+// 3. One CalcTimeDerivatives of the ball (the framework's overhead around a
+// two-line derivative), with its allocations per call.
+void BM_BouncingBallDerivatives(benchmark::State& state) {
+  const BouncingBall ball(1.0);
+  const std::unique_ptr<Context> context = ball.CreateDefaultContext();
+  benchmarking::BenchmarkTimeDerivatives(state, ball, *context);
+}
+BENCHMARK(BM_BouncingBallDerivatives);
 
 }  // namespace
 }  // namespace hpomdp

@@ -5,9 +5,9 @@
 
 #include <memory>
 
+#include "hpomdp/framework/benchmarking/allocation_counter.h"
 #include "hpomdp/framework/simulator.h"
 #include "tests/systems/accumulator_loop.h"
-#include "tests/systems/allocation_counter.h"
 
 namespace hpomdp {
 namespace {
@@ -21,7 +21,7 @@ TEST_P(SteadyStateAllocationTest, ThousandDiscreteStepsAllocateNothing) {
   simulator.AdvanceTo(10.0);  // warm-up: initialization and first steps
   int64_t allocations = 0;
   {
-    test::AllocationCounter counter;
+    benchmarking::AllocationCounter counter;
     simulator.AdvanceTo(1010.0);
     allocations = counter.count();
   }
@@ -39,18 +39,18 @@ TEST(AllocationCounterTest, CountsOperatorNewAndEigenAllocations) {
   // The counter itself must see allocations, or the test above proves nothing.
   int64_t allocations = 0;
   {
-    test::AllocationCounter counter;
+    benchmarking::AllocationCounter counter;
     auto p = std::make_unique<int>(3);
     allocations = counter.count();
     EXPECT_EQ(*p, 3);
   }
   EXPECT_EQ(allocations, 1);
-  if (!test::kCountsMalloc) {
+  if (!benchmarking::CountsMalloc()) {
     GTEST_SKIP() << "malloc is not counted in this build (AddressSanitizer or not glibc); "
                     "Eigen's allocations are invisible to the steady-state test here";
   }
   {
-    test::AllocationCounter counter;
+    benchmarking::AllocationCounter counter;
     Eigen::VectorXd v(1000);  // Eigen allocates with std::malloc
     v.setZero();
     allocations = counter.count();
