@@ -2,3 +2,6 @@
 set(framework_test_libs hpomdp::framework hpomdp::systems GTest::gmock)
 hpomdp_add_test(simulator_test SOURCES simulator_test.cc LIBS ${framework_test_libs})
 hpomdp_add_test(diagram_builder_test SOURCES diagram_builder_test.cc LIBS ${framework_test_libs})
+foreach(class context leaf_system diagram)
+  hpomdp_add_test(${class}_test SOURCES ${class}_test.cc LIBS ${framework_test_libs})
+endforeach()
