@@ -41,6 +41,7 @@ HybridPlant::HybridPlant(HybridModel model, Eigen::VectorXd initial_state,
   DeclareDiscreteState(initial_state);
   DeclareAbstractState(std::mt19937_64(options_.seed));
   noise_index_ = DeclareCacheEntry(Eigen::VectorXd(Eigen::VectorXd::Zero(n)));
+  correlated_noise_index_ = DeclareCacheEntry(Eigen::VectorXd(Eigen::VectorXd::Zero(n)));
   DeclareVectorOutputPort("state", n, &HybridPlant::CalcState, kDiscreteStateTicket);
   DeclareVectorOutputPort("mode", 1, &HybridPlant::CalcMode, kDiscreteStateTicket);
   DeclarePeriodicUnrestrictedUpdateEvent(options_.period, options_.offset, &HybridPlant::Step);
@@ -84,7 +85,11 @@ EventStatus HybridPlant::Step(const Context& context, State* state) const {
   auto& generator = state->get_mutable_abstract_state<std::mt19937_64>(0);
   auto& noise = get_mutable_cache_value<Eigen::VectorXd>(context, noise_index_);
   DrawStandardNormals(&generator, noise);
-  next += noise_factors_[q] * noise;
+  // F * noise into scratch, then added: the sum rounds as the plain `next += F * noise` did,
+  // without its temporary.
+  auto& correlated = get_mutable_cache_value<Eigen::VectorXd>(context, correlated_noise_index_);
+  correlated.noalias() = noise_factors_[q] * noise;
+  next += correlated;
   if (options_.domain_lower.size() > 0) {
     next = next.cwiseMax(options_.domain_lower).cwiseMin(options_.domain_upper);
   }

@@ -53,7 +53,9 @@ class HybridPlant final : public LeafSystem {
   HybridModel model_;
   HybridPlantOptions options_;
   std::vector<Eigen::MatrixXd> noise_factors_;  // V_q = F F'
-  int noise_index_ = 0;  // per-context scratch for the standard normal draws
+  // Per-context scratch: the standard normal draws and their product with F.
+  int noise_index_ = 0;
+  int correlated_noise_index_ = 0;
 };
 
 }  // namespace hpomdp

@@ -22,6 +22,8 @@ NoisySensor::NoisySensor(HybridModel model, NoisySensorOptions options)
   DeclareAbstractState(std::mt19937_64(options_.seed));
   noise_index_ =
       DeclareCacheEntry(Eigen::VectorXd(Eigen::VectorXd::Zero(model_.num_outputs())));
+  correlated_noise_index_ =
+      DeclareCacheEntry(Eigen::VectorXd(Eigen::VectorXd::Zero(model_.num_outputs())));
   DeclareVectorOutputPort("z", model_.num_outputs(), &NoisySensor::CalcMeasurement,
                           kDiscreteStateTicket);
   DeclarePeriodicUnrestrictedUpdateEvent(options_.period, options_.offset, &NoisySensor::Sample);
@@ -43,7 +45,11 @@ EventStatus NoisySensor::Sample(const Context& context, State* state) const {
   model_.CalcObservation(q, x, &z);
   auto& noise = get_mutable_cache_value<Eigen::VectorXd>(context, noise_index_);
   DrawStandardNormals(&state->get_mutable_abstract_state<std::mt19937_64>(0), noise);
-  z += noise_factors_[q].matrixL() * noise;
+  // L * noise into scratch, then added: the sum rounds as the plain `z += L * noise` did,
+  // without its temporary.
+  auto& correlated = get_mutable_cache_value<Eigen::VectorXd>(context, correlated_noise_index_);
+  correlated.noalias() = noise_factors_[q].matrixL() * noise;
+  z += correlated;
   return EventStatus::Succeeded();
 }
 

@@ -37,7 +37,9 @@ class NoisySensor final : public LeafSystem {
   HybridModel model_;
   NoisySensorOptions options_;
   std::vector<Eigen::LLT<Eigen::MatrixXd>> noise_factors_;  // W_q = L L'
-  int noise_index_ = 0;  // per-context scratch for the standard normal draws
+  // Per-context scratch: the standard normal draws and their product with L.
+  int noise_index_ = 0;
+  int correlated_noise_index_ = 0;
 };
 
 }  // namespace hpomdp
