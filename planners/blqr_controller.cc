@@ -43,7 +43,11 @@ EventStatus BlqrController::Update(const Context& context, DiscreteValues* next)
   }
   blqr_.ComputeGains(ws.A, ws.B, &ws.gains);
   const auto& belief = belief_input().Eval<HybridBelief>(context);
-  blqr_.CalcControl(ws.gains, 0, belief.MixtureMean(), plan.means[t0], plan.controls[t0], &u);
+  // HybridBelief::MixtureMean(), summed in the same order, into the workspace (no temporary).
+  ws.mean.resize(belief.num_states());
+  ws.mean.setZero();
+  for (int l = 0; l < belief.num_components(); ++l) ws.mean += belief.weight(l) * belief.mean(l);
+  blqr_.CalcControl(ws.gains, 0, ws.mean, plan.means[t0], plan.controls[t0], &u);
   return EventStatus::Succeeded();
 }
 

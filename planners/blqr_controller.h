@@ -37,6 +37,7 @@ class BlqrController final : public LeafSystem {
   struct Workspace {
     std::vector<Eigen::MatrixXd> A, B;
     BlqrGains gains;
+    Eigen::VectorXd mean;  // the belief's mixture mean
   };
 
   EventStatus Update(const Context& context, DiscreteValues* next) const;
