@@ -1,0 +1,169 @@
+// Counts heap allocations in the steady-state step of the closed loop of
+// diagrams/closed_loop.cc, the planner aside: plant, sensor, belief estimator
+// and B-LQR controller, the controller tracking a fixed plan given on its plan
+// input. A count, not a timing: deterministic for a given build.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <memory>
+
+#include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/estimators/hybrid_belief_estimator.h"
+#include "hpomdp/framework/benchmarking/allocation_counter.h"
+#include "hpomdp/framework/diagram_builder.h"
+#include "hpomdp/framework/simulator.h"
+#include "hpomdp/planners/blqr_controller.h"
+#include "hpomdp/systems/hybrid_plant.h"
+#include "hpomdp/systems/noisy_sensor.h"
+
+namespace hpomdp {
+namespace {
+
+struct PlanlessLoop {
+  std::unique_ptr<Diagram> diagram;
+  const HybridPlant* plant = nullptr;
+  const HybridBeliefEstimator* estimator = nullptr;
+  const BlqrController* controller = nullptr;
+};
+
+// The blocks, options and wiring of BuildClosedLoop, with the controller's
+// plan input exported as the diagram's input 0 instead of fed by the planner.
+PlanlessLoop BuildPlanlessLoop(const Scenario& scenario) {
+  DiagramBuilder builder;
+  BlqrControllerOptions control;
+  control.offset = 0.2;
+  control.Q = scenario.Q;
+  control.R = scenario.R;
+  control.Q_final = scenario.Q;
+  control.u_lower = scenario.u_lower;
+  control.u_upper = scenario.u_upper;
+  auto* controller = builder.AddNamedSystem<BlqrController>("blqr", scenario.model, control);
+  HybridPlantOptions plant_options;
+  plant_options.offset = 0.4;
+  plant_options.domain_lower = scenario.domain_lower;
+  plant_options.domain_upper = scenario.domain_upper;
+  auto* plant = builder.AddNamedSystem<HybridPlant>("plant", scenario.plant_model,
+                                                    scenario.true_start, plant_options);
+  NoisySensorOptions sensor_options;
+  sensor_options.offset = 0.6;
+  auto* sensor = builder.AddNamedSystem<NoisySensor>("sensor", scenario.plant_model,
+                                                     sensor_options);
+  HybridBeliefEstimatorOptions estimator_options;
+  estimator_options.offset = 0.8;
+  estimator_options.update.transition.epsilon = scenario.epsilon;
+  estimator_options.domain_lower = scenario.domain_lower;
+  estimator_options.domain_upper = scenario.domain_upper;
+  auto* estimator = builder.AddNamedSystem<HybridBeliefEstimator>(
+      "estimator", scenario.model, InitialBelief(scenario), estimator_options);
+
+  builder.ExportInput(controller->plan_input(), "plan");
+  builder.Connect(estimator->belief_output(), controller->belief_input());
+  builder.Connect(controller->control_output(), plant->control_input());
+  builder.Connect(plant->state_output(), sensor->state_input());
+  builder.Connect(plant->mode_output(), sensor->mode_input());
+  builder.Connect(controller->control_output(), estimator->control_input());
+  builder.Connect(sensor->measurement_output(), estimator->measurement_input());
+  PlanlessLoop loop;
+  loop.diagram = builder.Build("planless_loop");
+  loop.plant = plant;
+  loop.estimator = estimator;
+  loop.controller = controller;
+  return loop;
+}
+
+// A straight-line plan of the scenario's horizon from the belief mean to the
+// goal, each step's mode weight on the mode active at its mean.
+PlannerStatus StraightLinePlan(const Scenario& scenario) {
+  PlannerStatus status;
+  BeliefPlan& plan = status.plan;
+  const int T = scenario.horizon;
+  const Eigen::VectorXd step = (scenario.goal - scenario.belief_mean) / T;
+  for (int t = 0; t <= T; ++t) {
+    plan.times.push_back(t);
+    plan.means.push_back(scenario.belief_mean + t * step);
+    plan.covariances.push_back(scenario.belief_covariance);
+    Eigen::VectorXd weights = Eigen::VectorXd::Zero(scenario.model.num_modes());
+    weights(scenario.model.ActiveMode(plan.means.back())) = 1.0;
+    plan.mode_weights.push_back(weights);
+    if (t < T) plan.controls.push_back(step);
+  }
+  plan.goal = scenario.goal;
+  status.has_plan = true;
+  return status;
+}
+
+// Heap allocations in 100 steady-state periods of the loop, after a warm-up of
+// 10, counted per block: the blocks' events are at offsets 0.2 (controller),
+// 0.4 (plant), 0.6 (sensor) and 0.8 (estimator) of each period, so the
+// simulator is advanced through one window around each event at a time.
+struct LoopAllocations {
+  int64_t controller = 0, plant = 0, sensor = 0, estimator = 0, between = 0;
+  int64_t unrestricted_updates = 0;
+  Eigen::VectorXd state_before, state_after, control;
+};
+
+LoopAllocations CountLoopAllocations() {
+  const Scenario scenario = MakeWalledScenario();
+  const PlanlessLoop loop = BuildPlanlessLoop(scenario);
+  Simulator simulator(*loop.diagram);
+  loop.diagram->get_input_port(0).FixValue(&simulator.get_mutable_context(),
+                                           StraightLinePlan(scenario));
+  simulator.AdvanceTo(10.1);  // warm-up: initialization and first steps of every block
+  LoopAllocations counts;
+  counts.state_before =
+      loop.diagram->GetSubsystemContext(*loop.plant, simulator.get_context()).get_discrete_state(0);
+  const int64_t updates_before = simulator.num_unrestricted_updates();
+  benchmarking::AllocationCounter counter;
+  counter.Pause();
+  auto count_until = [&](double t, int64_t* total) {
+    const int64_t before = counter.count();
+    counter.Resume();
+    simulator.AdvanceTo(t);
+    counter.Pause();
+    *total += counter.count() - before;
+  };
+  for (int k = 10; k < 110; ++k) {
+    count_until(k + 0.3, &counts.controller);
+    count_until(k + 0.5, &counts.plant);
+    count_until(k + 0.7, &counts.sensor);
+    count_until(k + 0.9, &counts.estimator);
+    count_until(k + 1.1, &counts.between);  // no event
+  }
+  counts.unrestricted_updates = simulator.num_unrestricted_updates() - updates_before;
+  counts.state_after =
+      loop.diagram->GetSubsystemContext(*loop.plant, simulator.get_context()).get_discrete_state(0);
+  counts.control = loop.diagram->GetSubsystemContext(*loop.controller, simulator.get_context())
+                       .get_discrete_state(0);
+  return counts;
+}
+
+TEST(ClosedLoopAllocationTest, PlantAndSensorStepsAllocateNothing) {
+  const LoopAllocations counts = CountLoopAllocations();
+  EXPECT_EQ(counts.plant, 0) << "100 plant steps";
+  EXPECT_EQ(counts.sensor, 0) << "100 sensor samples";
+  EXPECT_EQ(counts.between, 0) << "100 simulator steps without an event";
+  // The loop ran: plant, sensor and estimator updated once per period each, the
+  // plant moved, and the controller acted on the belief.
+  EXPECT_EQ(counts.unrestricted_updates, 300);
+  EXPECT_NE(counts.state_after, counts.state_before);
+  EXPECT_GT(counts.control.norm(), 0.0);
+}
+
+// Disabled until the math the two blocks call stops allocating (see the
+// report of issue 7): Blqr::ComputeGains and Blqr::CalcControl
+// (planners/blqr.cc) build their Require messages eagerly and make local
+// matrices and product temporaries on every call; TruncateGaussianToBox
+// (estimators/gaussian_truncation.cc) makes local vectors whenever a wall
+// truncates the belief. The blocks themselves (BlqrController's mixture mean,
+// the estimator's workspace) allocate nothing. Run it with
+// --gtest_also_run_disabled_tests.
+TEST(ClosedLoopAllocationTest, DISABLED_EstimatorAndControllerStepsAllocateNothing) {
+  const LoopAllocations counts = CountLoopAllocations();
+  EXPECT_EQ(counts.controller, 0) << "100 controller updates";
+  EXPECT_EQ(counts.estimator, 0) << "100 belief updates";
+}
+
+}  // namespace
+}  // namespace hpomdp
