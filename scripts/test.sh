@@ -6,7 +6,8 @@
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer build: all tests again but those labelled
 #      `long` (the many-seed closed-loop runs and the golden-output check, run once above).
 #   3. Install, then build and run examples/consumer against the installed
-#      CMake package (find_package(hpomdp)).
+#      CMake package (find_package(hpomdp)), and run briefly its microbenchmark
+#      of a user-written block (hpomdp::benchmarking).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=${HPOMDP_JOBS:-2}
@@ -46,6 +47,7 @@ cmake -S "$root/examples/consumer" -B "$build/consumer" -DCMAKE_PREFIX_PATH="$bu
   -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build/consumer" -j"$jobs"
 "$build/consumer/consumer"
+"$build/consumer/consumer_bench" --benchmark_min_time=0.01
 
 printf '\nTimes: release build+tests %ds, sanitizer build+tests %ds, consumer %ds; total %ds\n' \
   "$release_done" "$((asan_done - release_done))" "$((SECONDS - asan_done))" "$SECONDS"

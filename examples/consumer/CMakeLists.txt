@@ -9,3 +9,11 @@ find_package(hpomdp REQUIRED)
 
 add_executable(consumer main.cc)
 target_link_libraries(consumer PRIVATE hpomdp::framework)
+
+# Microbenchmarks of the user's own blocks (damped_oscillator.h) with hpomdp::benchmarking, which
+# hpomdp installs when it was built with Google Benchmark. Linking it links its allocation
+# counter's malloc replacement once; consumer_bench has its own main (BENCHMARK_MAIN).
+if(TARGET hpomdp::benchmarking)
+  add_executable(consumer_bench bench.cc)
+  target_link_libraries(consumer_bench PRIVATE hpomdp::benchmarking)
+endif()
