@@ -21,18 +21,19 @@ int64_t BenchmarkPeriodicSteps(benchmark::State& state, Simulator* simulator,
   }
   const double span = options.steps_per_iteration * options.period;
   int64_t iterations = 0;
-  bool terminated = false;
   AllocationCounter allocations;
   allocations.Pause();
   for (auto _ : state) {
     ++iterations;
     const double t = start + static_cast<double>(iterations) * span;
     allocations.Resume();
-    terminated = simulator->AdvanceTo(t).reached_termination();
+    const bool terminated = simulator->AdvanceTo(t).reached_termination();
     allocations.Pause();
-    if (terminated) break;
+    if (terminated) {
+      state.SkipWithError("the simulation terminated while timed");
+      break;
+    }
   }
-  if (terminated) state.SkipWithError("the simulation terminated while timed");
   const double steps = static_cast<double>(iterations) * options.steps_per_iteration;
   using benchmark::Counter;
   state.counters["per_step"] = Counter(steps, Counter::kIsRate | Counter::kInvert);
