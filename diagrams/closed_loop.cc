@@ -2,7 +2,6 @@
 
 #include "hpomdp/estimators/mode_transition.h"
 #include "hpomdp/framework/diagram_builder.h"
-#include "hpomdp/planners/direct_belief_planner.h"
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 
@@ -37,8 +36,7 @@ std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario)
   options.u_upper = scenario.u_upper;
   options.x_lower = scenario.domain_lower;
   options.x_upper = scenario.domain_upper;
-  auto planner = std::make_shared<DirectPlanner>(dynamics, options);
-  return std::make_shared<DirectBeliefPlanner>(planner);
+  return std::make_shared<DirectPlanner>(dynamics, options);
 }
 
 ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner) {

@@ -7,7 +7,6 @@ hpomdp_add_library(planners
     direct_transcription.cc
     direct_planner.cc
     blqr.cc
-    direct_belief_planner.cc
     planner_block.cc
     blqr_controller.cc
   PUBLIC_DEPS Eigen3::Eigen hpomdp::framework hpomdp::systems hpomdp::estimators

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hpomdp/planners/belief_vector.h"
+
 namespace hpomdp {
 
 namespace {
@@ -217,21 +219,31 @@ BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& mean, const Eigen::MatrixX
   return Plan(MakeBeliefVector(mean, cov), goal);
 }
 
+BeliefPlan DirectPlanner::Plan(const HybridBelief& belief, const Eigen::VectorXd& goal,
+                               const BeliefPlan* previous, int steps_elapsed) const {
+  const Eigen::VectorXd mean = belief.MixtureMean();
+  const Eigen::MatrixXd cov = belief.MixtureCovariance();
+  if (previous == nullptr) return Plan(mean, cov, goal);
+  Eigen::VectorXd b0(BeliefVectorSize(static_cast<int>(mean.size())));
+  PackBelief<double>(mean, cov, b0);
+  return WarmStart(b0, goal, *previous, steps_elapsed);
+}
+
 BeliefPlan DirectPlanner::PlanFromControls(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
                                            const std::vector<Eigen::VectorXd>& guess) const {
   const int m = problem_.dynamics().control_size();
-  const int M = problem_.num_segments(), delta = problem_.segment_length();
+  const int M = problem_.num_segments(), steps_per_segment = problem_.steps_per_segment();
   std::vector<Eigen::VectorXd> controls(M, Eigen::VectorXd::Zero(m));
   for (int i = 0; i < M; ++i) {
-    for (int k = 0; k < delta; ++k) {
-      const std::size_t t = static_cast<std::size_t>(i * delta + k);
+    for (int k = 0; k < steps_per_segment; ++k) {
+      const std::size_t t = static_cast<std::size_t>(i * steps_per_segment + k);
       if (t >= guess.size()) break;
       if (guess[t].size() != m) {
         throw std::invalid_argument("DirectPlanner: control guess at step " + std::to_string(t) +
                                     " has size " + std::to_string(guess[t].size()) +
                                     ", expected " + std::to_string(m));
       }
-      controls[i] += guess[t] / delta;
+      controls[i] += guess[t] / steps_per_segment;
     }
   }
   return Solve(b0, goal, std::move(controls));
@@ -256,7 +268,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
   const DirectPlannerOptions& o = problem_.options();
   const BeliefDynamics& dyn = problem_.dynamics();
   const int n = dyn.state_size(), m = dyn.control_size(), nb = dyn.belief_size();
-  const int M = problem_.num_segments(), delta = problem_.segment_length();
+  const int M = problem_.num_segments(), steps_per_segment = problem_.steps_per_segment();
   DirectTranscription::Workspace ws = problem_.MakeWorkspace(b0, goal);
 
   // Initial point: controls clamped to their bounds, knot beliefs rolled out
@@ -343,7 +355,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     plan.covariances.push_back(cov);
     plan.mode_weights.push_back(weights);
     if (t == o.horizon) break;
-    const Eigen::VectorXd& u = plan.segment_controls[t / delta];
+    const Eigen::VectorXd& u = plan.segment_controls[t / steps_per_segment];
     plan.controls.push_back(u);
     dyn.Calc(b, u, ws.step.get());
     b = ws.step->next;

@@ -2,10 +2,14 @@
 
 #include <Eigen/Dense>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "hpomdp/estimators/hybrid_belief.h"
 #include "hpomdp/planners/belief_dynamics.h"
 #include "hpomdp/planners/belief_plan.h"
+#include "hpomdp/planners/belief_planner.h"
+#include "hpomdp/planners/direct_planner_options.h"
 #include "hpomdp/planners/direct_transcription.h"
 
 namespace hpomdp {
@@ -14,14 +18,19 @@ namespace hpomdp {
 /// solved with Ipopt (C++ TNLP interface, exact first derivatives, sparse
 /// Jacobian, limited-memory quasi-Newton Hessian). Decision variables: the
 /// control u_i of each segment and the knot beliefs b_1..b_M; constraints
-/// b_{i+1} = Phi(b_i, u_i), Phi = delta steps of the belief dynamics.
+/// b_{i+1} = Phi(b_i, u_i), Phi = steps_per_segment steps of the belief
+/// dynamics.
 /// Cost: sum_{i=1..M} e_i' Q e_i + sum_{i=0..M-1} u_i' R u_i + e_M' Q_T e_M
 /// + s_M' Lambda s_M, e_i = mu_i - goal.
+///
+/// As a BeliefPlanner (paper section 4.2) it plans from the belief's mixture
+/// mean and covariance, and warm starts a replan from the remaining controls of
+/// the previous plan.
 ///
 /// The planner holds no mutable state: one object may plan on several threads
 /// at once. (Ipopt 3.11's only linear solver here, MUMPS, is not thread-safe, so
 /// the Ipopt solves themselves are serialized by a process-wide lock.)
-class DirectPlanner {
+class DirectPlanner final : public BeliefPlanner {
  public:
   /// Throws std::invalid_argument naming the option when a size or value is bad.
   DirectPlanner(std::shared_ptr<const BeliefDynamics> dynamics, DirectPlannerOptions options);
@@ -30,6 +39,14 @@ class DirectPlanner {
   const DirectPlannerOptions& options() const { return problem_.options(); }
   /// The nonlinear program being solved.
   const DirectTranscription& transcription() const { return problem_; }
+
+  /// Plans from N(belief's mixture mean, mixture covariance): with no
+  /// `previous` plan by Plan(mean, cov, goal), otherwise by WarmStart from
+  /// `previous` after `steps_elapsed` of its steps.
+  BeliefPlan Plan(const HybridBelief& belief, const Eigen::VectorXd& goal,
+                  const BeliefPlan* previous, int steps_elapsed) const override;
+  /// "direct".
+  std::string name() const override { return "direct"; }
 
   /// Plans from belief vector b0 to the goal mean, starting from the straight
   /// line to the goal: knot means on the line, each segment's control one

@@ -69,7 +69,7 @@ DirectTranscription::DirectTranscription(std::shared_ptr<const BeliefDynamics> d
                                 std::to_string(o.num_segments) + ")");
   }
   M_ = o.num_segments;
-  delta_ = o.horizon / o.num_segments;
+  steps_per_segment_ = o.horizon / o.num_segments;
   RequireSize(o.Q, n_, n_, "Q");
   RequireSize(o.R, m_, m_, "R");
   RequireSymmetric(o.Q, "Q");
@@ -193,7 +193,7 @@ void DirectTranscription::CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b
                                       bool derivatives, Workspace* ws) const {
   ws->cur = b;
   if (!derivatives) {
-    for (int k = 0; k < delta_; ++k) {
+    for (int k = 0; k < steps_per_segment_; ++k) {
       dynamics_->Calc(ws->cur, u, ws->step.get());
       ws->cur = ws->step->next;
     }
@@ -202,7 +202,7 @@ void DirectTranscription::CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b
   // Phi_b = Fb_{d-1} ... Fb_0, Phi_u = sum_k Fb_{d-1} ... Fb_{k+1} Fu_k.
   ws->Jb.setIdentity();
   ws->Ju.setZero();
-  for (int k = 0; k < delta_; ++k) {
+  for (int k = 0; k < steps_per_segment_; ++k) {
     dynamics_->CalcDiff(ws->cur, u, ws->step.get());
     ws->tmp_b.noalias() = ws->step->Fb * ws->Jb;
     ws->Jb = ws->tmp_b;

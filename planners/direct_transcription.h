@@ -6,69 +6,15 @@
 #include <vector>
 
 #include "hpomdp/planners/belief_dynamics.h"
+#include "hpomdp/planners/direct_planner_options.h"
 
 namespace hpomdp {
-
-/// How Ipopt gets the Hessian of the Lagrangian.
-enum class DirectPlannerHessian {
-  /// Ipopt's limited-memory BFGS (hessian_approximation limited-memory): the
-  /// default; robust on the hybrid problems, whose constraint curvature (times
-  /// large multipliers from Lambda) matters.
-  kLimitedMemory,
-  /// The objective's exact (constant, block-diagonal) Hessian with the
-  /// constraints' curvature left out: a Gauss-Newton model. Converges in one
-  /// or two iterations on linear-Gaussian problems; stalls on the walled domain.
-  kGaussNewton,
-};
-
-/// Options of the direct belief-space planner (paper appendix A).
-struct DirectPlannerOptions {
-  /// Horizon T in steps; must be a multiple of num_segments.
-  int horizon = 20;
-  /// Number of segments M; each holds one control over delta = T / M steps.
-  int num_segments = 5;
-  /// Knot mean-error weight Q (n x n, symmetric).
-  Eigen::MatrixXd Q;
-  /// Knot control weight R (m x m, symmetric positive definite).
-  Eigen::MatrixXd R;
-  /// Terminal mean-error weight: 1x1 (scalar times identity) or n x n.
-  Eigen::MatrixXd Q_T;
-  /// Final covariance weight on s = vec(Sigma_T) (all n^2 entries, column by
-  /// column, as in the paper): 1x1 (scalar times identity) or n^2 x n^2.
-  Eigen::MatrixXd Lambda;
-  /// Control bounds (size m each); empty means unbounded.
-  Eigen::VectorXd u_lower, u_upper;
-  /// Bounds on the knot means (the state domain, size n each); empty means unbounded.
-  Eigen::VectorXd x_lower, x_upper;
-  /// Ipopt's tol (scaled NLP error) and constr_viol_tol.
-  double tolerance = 1e-6;
-  double constraint_tolerance = 1e-7;
-  /// Ipopt's acceptable_tol and acceptable_iter: a solve stops "acceptable"
-  /// after that many consecutive iterates within acceptable_tolerance. The
-  /// limited-memory Hessian often stalls just short of tolerance (its line
-  /// search then fails at an optimal point), so this is what ends such solves;
-  /// the plan's status says "Solved_To_Acceptable_Level".
-  double acceptable_tolerance = 1e-4;
-  int acceptable_iterations = 5;
-  /// Hessian model (see DirectPlannerHessian).
-  DirectPlannerHessian hessian = DirectPlannerHessian::kLimitedMemory;
-  /// Ipopt's max_iter.
-  int max_iterations = 500;
-  /// Ipopt's print_level (0: silent).
-  int print_level = 0;
-  /// Runs Ipopt's first-order derivative checker before solving (testing aid).
-  bool derivative_test = false;
-  /// Further Ipopt options in Ipopt's options-file syntax, one "name value" per
-  /// line (read after the options above, so they override them). No options
-  /// file is ever read from the working directory.
-  std::string ipopt_options;
-};
 
 /// The nonlinear program of the direct transcription over M segments (paper
 /// appendix A), independent of the solver. Decision variables, segment by
 /// segment: x = [u_0, b_1, u_1, b_2, ..., u_{M-1}, b_M] (u_i the control held
 /// over segment i, b_{i+1} the knot belief at its end); b_0 is fixed.
-/// Constraints g_i = b_{i+1} - Phi(b_i, u_i) = 0, Phi = delta steps of the
+/// Constraints g_i = b_{i+1} - Phi(b_i, u_i) = 0, Phi = steps_per_segment steps of the
 /// belief dynamics (Jacobians chained through the steps).
 /// Objective sum_{i=1..M} e_i' Q e_i + sum_{i=0..M-1} u_i' R u_i + e_M' Q_T e_M
 /// + s_M' Lambda s_M, with e_i = mu_i - goal and s_M = vec(Sigma_M).
@@ -96,7 +42,8 @@ class DirectTranscription {
   const BeliefDynamics& dynamics() const { return *dynamics_; }
   const DirectPlannerOptions& options() const { return options_; }
   int num_segments() const { return M_; }
-  int segment_length() const { return delta_; }
+  /// Steps of the belief dynamics per segment, T / M.
+  int steps_per_segment() const { return steps_per_segment_; }
   int num_variables() const { return M_ * (m_ + nb_); }
   int num_constraints() const { return M_ * nb_; }
   /// Nonzeros of the constraint Jacobian: M (nb m + nb) + (M - 1) nb^2.
@@ -147,7 +94,7 @@ class DirectTranscription {
  private:
   std::shared_ptr<const BeliefDynamics> dynamics_;
   DirectPlannerOptions options_;
-  int n_, m_, nb_, M_, delta_;
+  int n_, m_, nb_, M_, steps_per_segment_;
   Eigen::MatrixXd Q_T_;         // n x n
   Eigen::MatrixXd Lambda_tri_;  // weight on the covariance part of the belief vector
 };

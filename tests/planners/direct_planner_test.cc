@@ -325,6 +325,62 @@ TEST(DirectPlanner, WarmStartFromThePreviousPlanReconvergesFaster) {
   EXPECT_LT(warm.stats.iterations, cold.stats.iterations);
 }
 
+// Two components 2 apart along x with equal weights: by hand the mixture mean is
+// (5, 4) and the mixture covariance diag(7.5, 6) + diag(2^2, 0) = diag(11.5, 6).
+HybridBelief TwoComponentBelief() {
+  const Eigen::MatrixXd S = Eigen::Vector2d(7.5, 6.0).asDiagonal();
+  return HybridBelief(Eigen::Vector2d(0.5, 0.5), {Eigen::Vector2d(3.0, 4.0), Eigen::Vector2d(7.0, 4.0)},
+                      {S, S}, Eigen::VectorXd::Ones(1));
+}
+
+// As a BeliefPlanner, the first plan is made from the belief's mixture moments:
+// it is the normal-equations optimum of the LQ problem from N((5, 4), diag(11.5, 6)).
+TEST(DirectPlanner, AsABeliefPlannerPlansFromTheMixtureMoments) {
+  auto dyn = MakeLinear2d();
+  DirectPlannerOptions o = Options2d(12, 3);
+  o.hessian = DirectPlannerHessian::kGaussNewton;
+  const auto planner = std::make_shared<const DirectPlanner>(dyn, o);
+  const BeliefPlanner& as_belief_planner = *planner;
+  EXPECT_EQ(as_belief_planner.name(), "direct");
+  const Eigen::Vector2d goal(0.0, -1.0);
+  const BeliefPlan plan = as_belief_planner.Plan(TwoComponentBelief(), goal, nullptr, 0);
+  const LqOptimum ref = SolveLinearQuadratic(*dyn, o, Eigen::Vector2d(5.0, 4.0),
+                                             Eigen::Vector2d(11.5, 6.0).asDiagonal(), goal);
+  ASSERT_EQ(plan.segment_controls.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT((plan.segment_controls[i] - ref.u[i]).norm(), 1e-6) << "segment " << i;
+  }
+  EXPECT_NEAR(plan.cost, ref.cost, 1e-10 * ref.cost);
+  EXPECT_LT((plan.means[0] - Eigen::Vector2d(5.0, 4.0)).norm(), 1e-12);
+  EXPECT_LT((plan.covariances[0] - Eigen::Matrix2d(Eigen::Vector2d(11.5, 6.0).asDiagonal())).norm(),
+            1e-12);
+}
+
+// Given the previous plan, the BeliefPlanner call is WarmStart from the
+// belief's moments with the previous plan's remaining controls.
+TEST(DirectPlanner, AsABeliefPlannerWarmStartsFromThePreviousPlan) {
+  auto dyn = MakeLinear2d();
+  const DirectPlanner planner(dyn, Options2d(20, 5));
+  const BeliefPlanner& as_belief_planner = planner;
+  const Eigen::Vector2d goal(0.0, -1.0);
+  const HybridBelief belief = TwoComponentBelief();
+  const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 6.0).asDiagonal();
+  const Eigen::VectorXd b0 = MakeBeliefVector(Eigen::Vector2d(5.0, 4.0), cov);
+  const BeliefPlan cold = as_belief_planner.Plan(belief, goal, nullptr, 0);
+  const BeliefPlan warm = as_belief_planner.Plan(belief, goal, &cold, 0);
+  const BeliefPlan by_hand = planner.WarmStart(b0, goal, cold, 0);
+  EXPECT_EQ(warm.stats.iterations, by_hand.stats.iterations);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_LT((warm.segment_controls[i] - by_hand.segment_controls[i]).norm(), 1e-12);
+    EXPECT_LT((warm.segment_controls[i] - cold.segment_controls[i]).norm(), 1e-5);
+  }
+  EXPECT_LT(warm.stats.iterations, cold.stats.iterations);
+  // Past the old plan's end there is no guess left: the same as from zero controls.
+  const BeliefPlan late = as_belief_planner.Plan(belief, goal, &cold, 20);
+  const BeliefPlan from_zero = planner.PlanFromControls(b0, goal, {});
+  EXPECT_EQ(late.stats.iterations, from_zero.stats.iterations);
+}
+
 // One planner used from two threads on different problems gives the same
 // plans as serial calls.
 TEST(DirectPlanner, ConcurrentPlansOnOnePlannerMatchSerialPlans) {
