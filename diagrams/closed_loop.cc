@@ -49,7 +49,7 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
   planner_options.period = kPeriod;
   planner_options.offset = 0.0;
   planner_options.goal = scenario.goal;
-  planner_options.delta = scenario.delta;
+  planner_options.replan_threshold = scenario.replan_threshold;
   planner_options.goal_radius = scenario.goal_radius;
   planner_options.max_covariance = scenario.max_covariance;
   auto* planner_block = builder.AddSystem(
@@ -100,6 +100,7 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
   builder.Connect(estimator->belief_output(), planner_block->belief_input());
   builder.Connect(estimator->belief_output(), controller->belief_input());
   builder.Connect(planner_block->plan_output(), controller->plan_input());
+  builder.Connect(planner_block->plan_step_output(), controller->plan_step_input());
   builder.Connect(controller->control_output(), plant->control_input());
   builder.Connect(plant->state_output(), sensor->state_input());
   builder.Connect(plant->mode_output(), sensor->mode_input());
@@ -110,6 +111,7 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
   builder.ExportOutput(estimator->belief_output(), "belief");
   builder.ExportOutput(controller->control_output(), "u");
   builder.ExportOutput(planner_block->plan_output(), "plan");
+  builder.ExportOutput(planner_block->status_output(), "planner_status");
 
   loop.diagram = builder.Build(scenario.name + "_closed_loop");
   loop.plant = plant;

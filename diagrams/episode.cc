@@ -55,9 +55,9 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
   for (int k = 0; k < scenario.max_steps; ++k) {
     const SimulatorStatus status = simulator.AdvanceTo(static_cast<double>(k + 1));
     if (k == 0) {
-      const auto& planner = loop.planner->GetStatus(d.GetSubsystemContext(*loop.planner, root));
-      result.first_plan = planner.plan;
-      result.first_plan_time_s = planner.first_plan_time_s;
+      const Context& planner = d.GetSubsystemContext(*loop.planner, root);
+      result.first_plan = loop.planner->GetPlan(planner);
+      result.first_plan_time_s = loop.planner->GetStatus(planner).first_plan_time_s;
     }
     if (status.reached_termination()) {
       result.terminated = true;

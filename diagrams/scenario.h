@@ -37,8 +37,9 @@ struct Scenario {
   double epsilon = 1e-6;
 
   // ---- execution ----
-  /// Replanning threshold delta (see PlannerBlock::Deviation).
-  double delta = 1.0;
+  /// Replan when the belief deviates from the plan by more than this (state
+  /// units; see PlannerBlock::Deviation). The paper's delta.
+  double replan_threshold = 1.0;
   /// The paper's termination test: belief mean within goal_radius, max
   /// covariance eigenvalue below max_covariance.
   double goal_radius = 0.2;

@@ -16,7 +16,8 @@ BlqrController::BlqrController(HybridModel model, BlqrControllerOptions options)
   const int n = model_.num_states();
   const int m = model_.num_inputs();
   DeclareAbstractInputPort("belief", HybridBelief(1, n, model_.num_modes()));
-  DeclareAbstractInputPort("plan", PlannerStatus{});
+  DeclareAbstractInputPort("plan", BeliefPlan{});
+  DeclareVectorInputPort("plan_step", 1);
   DeclareDiscreteState(Eigen::VectorXd::Zero(m));
   workspace_index_ = DeclareCacheEntry(Workspace{});
   DeclareVectorOutputPort("u", m, &BlqrController::CalcControl, kDiscreteStateTicket);
@@ -24,14 +25,13 @@ BlqrController::BlqrController(HybridModel model, BlqrControllerOptions options)
 }
 
 EventStatus BlqrController::Update(const Context& context, DiscreteValues* next) const {
-  const auto& status = plan_input().Eval<PlannerStatus>(context);
+  const auto& plan = plan_input().Eval<BeliefPlan>(context);
+  const int t0 = static_cast<int>(plan_step_input().Eval(context)(0));
   Eigen::VectorXd& u = next->get_mutable_value(0);
-  if (!status.has_plan || status.step >= status.plan.horizon()) {
+  if (t0 < 0 || t0 >= plan.horizon()) {
     u.setZero();
     return EventStatus::Succeeded();
   }
-  const BeliefPlan& plan = status.plan;
-  const int t0 = status.step;
   const int remaining = plan.horizon() - t0;
   auto& ws = get_mutable_cache_value<Workspace>(context, workspace_index_);
   ws.A.resize(remaining);

@@ -14,21 +14,30 @@ PlannerBlock::PlannerBlock(std::shared_ptr<const BeliefPlanner> planner, int num
                                 std::to_string(options_.goal.size()) + ", expected " +
                                 std::to_string(num_states));
   }
-  if (!(options_.period > 0) || !(options_.offset >= 0) || !(options_.delta > 0) ||
+  if (!(options_.period > 0) || !(options_.offset >= 0) || !(options_.replan_threshold > 0) ||
       !(options_.goal_radius > 0) || !(options_.max_covariance > 0)) {
     throw std::invalid_argument(
-        "PlannerBlock: period, delta, goal_radius and max_covariance must be > 0, offset >= 0");
+        "PlannerBlock: period, replan_threshold, goal_radius and max_covariance must be > 0, "
+        "offset >= 0");
   }
   DeclareAbstractInputPort("belief", HybridBelief(1, num_states, num_modes));
+  DeclareAbstractState(BeliefPlan{});
   DeclareAbstractState(PlannerStatus{});
-  DeclareAbstractOutputPort("plan", PlannerStatus{}, &PlannerBlock::CalcPlan,
+  DeclareAbstractOutputPort("plan", BeliefPlan{}, &PlannerBlock::CalcPlan, kAbstractStateTicket);
+  DeclareVectorOutputPort("plan_step", 1, &PlannerBlock::CalcPlanStep, kAbstractStateTicket);
+  DeclareAbstractOutputPort("status", PlannerStatus{}, &PlannerBlock::CalcStatus,
                             kAbstractStateTicket);
   DeclarePeriodicUnrestrictedUpdateEvent(options_.period, options_.offset, &PlannerBlock::Update);
 }
 
+const BeliefPlan& PlannerBlock::GetPlan(const Context& context) const {
+  ValidateContext(context);
+  return context.get_abstract_state<BeliefPlan>(0);
+}
+
 const PlannerStatus& PlannerBlock::GetStatus(const Context& context) const {
   ValidateContext(context);
-  return context.get_abstract_state<PlannerStatus>(0);
+  return context.get_abstract_state<PlannerStatus>(1);
 }
 
 double PlannerBlock::Deviation(const HybridBelief& belief, const BeliefPlan& plan, int step) {
@@ -47,10 +56,11 @@ bool PlannerBlock::GoalReached(const HybridBelief& belief) const {
   return (mean - options_.goal).norm() <= options_.goal_radius && largest < options_.max_covariance;
 }
 
-void PlannerBlock::Replan(const HybridBelief& belief, PlannerStatus* status) const {
+void PlannerBlock::Replan(const HybridBelief& belief, BeliefPlan* plan,
+                          PlannerStatus* status) const {
   const auto start = std::chrono::steady_clock::now();
-  BeliefPlan plan = planner_->Plan(belief, options_.goal, status->has_plan ? &status->plan : nullptr,
-                                   status->step);
+  BeliefPlan next =
+      planner_->Plan(belief, options_.goal, status->has_plan ? plan : nullptr, status->step);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!status->has_plan) {
@@ -59,14 +69,15 @@ void PlannerBlock::Replan(const HybridBelief& belief, PlannerStatus* status) con
     ++status->replans;
   }
   status->total_plan_time_s += seconds;
-  status->plan = std::move(plan);
+  *plan = std::move(next);
   status->has_plan = true;
   status->step = 0;
 }
 
 EventStatus PlannerBlock::Update(const Context& context, State* state) const {
   const auto& belief = belief_input().Eval<HybridBelief>(context);
-  auto& status = state->get_mutable_abstract_state<PlannerStatus>(0);
+  auto& plan = state->get_mutable_abstract_state<BeliefPlan>(0);
+  auto& status = state->get_mutable_abstract_state<PlannerStatus>(1);
   if (GoalReached(belief)) {
     status.terminated = true;
     return EventStatus::ReachedTermination("goal reached: belief within " +
@@ -76,18 +87,18 @@ EventStatus PlannerBlock::Update(const Context& context, State* state) const {
   }
   if (!status.has_plan) {
     try {
-      Replan(belief, &status);
+      Replan(belief, &plan, &status);
     } catch (const std::runtime_error& e) {
       return EventStatus::Failed(std::string("the first plan failed: ") + e.what());
     }
     return EventStatus::Succeeded();
   }
   ++status.step;
-  const bool used_up = status.step >= status.plan.horizon();
-  if (!used_up) status.last_deviation = Deviation(belief, status.plan, status.step);
-  if (used_up || status.last_deviation > options_.delta) {
+  const bool used_up = status.step >= plan.horizon();
+  if (!used_up) status.last_deviation = Deviation(belief, plan, status.step);
+  if (used_up || status.last_deviation > options_.replan_threshold) {
     try {
-      Replan(belief, &status);
+      Replan(belief, &plan, &status);
     } catch (const std::runtime_error& e) {
       ++status.failed_replans;
       status.last_failure = e.what();
@@ -96,8 +107,16 @@ EventStatus PlannerBlock::Update(const Context& context, State* state) const {
   return EventStatus::Succeeded();
 }
 
-void PlannerBlock::CalcPlan(const Context& context, PlannerStatus* status) const {
-  *status = context.get_abstract_state<PlannerStatus>(0);
+void PlannerBlock::CalcPlan(const Context& context, BeliefPlan* plan) const {
+  *plan = context.get_abstract_state<BeliefPlan>(0);
+}
+
+void PlannerBlock::CalcPlanStep(const Context& context, Eigen::VectorXd* step) const {
+  (*step)(0) = context.get_abstract_state<PlannerStatus>(1).step;
+}
+
+void PlannerBlock::CalcStatus(const Context& context, PlannerStatus* status) const {
+  *status = context.get_abstract_state<PlannerStatus>(1);
 }
 
 }  // namespace hpomdp

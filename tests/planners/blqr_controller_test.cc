@@ -43,9 +43,22 @@ BlqrControllerOptions Options() {
   return options;
 }
 
+// What the controller reads on "plan" and "plan_step": a plan and the index of its step due now.
+struct PlanAndStep {
+  BeliefPlan plan;  // empty: no plan yet
+  int step = 0;
+};
+
+// Fixes the controller's "plan" and "plan_step" inputs to `status`.
+void FixPlan(const BlqrController& controller, const PlanAndStep& status, Context* context) {
+  controller.plan_input().FixValue(context, status.plan);
+  const Eigen::VectorXd step = Eigen::VectorXd::Constant(1, status.step);
+  controller.plan_step_input().FixValue(context, step);
+}
+
 // A plan of horizon 4 whose most likely mode at step t is modes[t].
-PlannerStatus MakeStatus(const std::vector<int>& modes, int step) {
-  PlannerStatus status;
+PlanAndStep MakeStatus(const std::vector<int>& modes, int step) {
+  PlanAndStep status;
   BeliefPlan& plan = status.plan;
   for (int t = 0; t <= kHorizon; ++t) {
     plan.times.push_back(t);
@@ -55,7 +68,6 @@ PlannerStatus MakeStatus(const std::vector<int>& modes, int step) {
     if (t < kHorizon) plan.controls.push_back(Eigen::Vector2d(0.1 * t - 0.2, 0.05 * t));
   }
   plan.mode_names = {"slow", "fast"};
-  status.has_plan = true;
   status.step = step;
   return status;
 }
@@ -76,7 +88,7 @@ Eigen::Matrix2d FirstGain(const std::vector<Eigen::Matrix2d>& A, const std::vect
 }
 
 // u = u_nom_s - K (mean - mean_nom_s) with K from the remaining steps s..T-1.
-Eigen::Vector2d ExpectedControl(const PlannerStatus& status, const Eigen::Vector2d& mean,
+Eigen::Vector2d ExpectedControl(const PlanAndStep& status, const Eigen::Vector2d& mean,
                                 const BlqrControllerOptions& o) {
   const int s = status.step;
   std::vector<Eigen::Matrix2d> A, B;
@@ -94,10 +106,10 @@ HybridBelief Belief(const Eigen::Vector2d& mean) {
 }
 
 // Runs the controller's first update (t = 0) with the given inputs; returns its output.
-Eigen::Vector2d ControlAfterFirstUpdate(const BlqrController& controller, const PlannerStatus& status,
+Eigen::Vector2d ControlAfterFirstUpdate(const BlqrController& controller, const PlanAndStep& status,
                                         const HybridBelief& belief) {
   Simulator simulator(controller);
-  controller.plan_input().FixValue(&simulator.get_mutable_context(), status);
+  FixPlan(controller, status, &simulator.get_mutable_context());
   controller.belief_input().FixValue(&simulator.get_mutable_context(), belief);
   simulator.AdvanceTo(0.5);
   return controller.control_output().Eval(simulator.get_context());
@@ -109,7 +121,7 @@ TEST(BlqrControllerTest, OneModeControlIsNominalMinusRiccatiGainTimesDeviation) 
   const std::vector<int> all_slow(kHorizon + 1, 0);
   const Eigen::Vector2d mean_offset(0.4, -0.7);
   for (int step = 0; step < kHorizon; ++step) {
-    const PlannerStatus status = MakeStatus(all_slow, step);
+    const PlanAndStep status = MakeStatus(all_slow, step);
     const Eigen::Vector2d mean = Eigen::Vector2d(status.plan.means[step]) + mean_offset;
     const Eigen::Vector2d u = ControlAfterFirstUpdate(controller, status, Belief(mean));
     const Eigen::Vector2d expected = ExpectedControl(status, mean, options);
@@ -120,7 +132,7 @@ TEST(BlqrControllerTest, OneModeControlIsNominalMinusRiccatiGainTimesDeviation) 
     EXPECT_NEAR((on_plan - status.plan.controls[step]).lpNorm<Eigen::Infinity>(), 0.0, 1e-15);
   }
   // The gain really is state feedback: the deviation changed the control.
-  const PlannerStatus status = MakeStatus(all_slow, 0);
+  const PlanAndStep status = MakeStatus(all_slow, 0);
   EXPECT_GT((ExpectedControl(status, Eigen::Vector2d(status.plan.means[0]) + mean_offset, options) -
              status.plan.controls[0]).norm(), 0.1);
 }
@@ -129,12 +141,12 @@ TEST(BlqrControllerTest, LinearizesWithTheMostLikelyModeAtEachStep) {
   const BlqrControllerOptions options = Options();
   BlqrController controller(TwoModes(), options);
   const std::vector<int> modes = {0, 1, 1, 0, 0};
-  const PlannerStatus status = MakeStatus(modes, 0);
+  const PlanAndStep status = MakeStatus(modes, 0);
   const Eigen::Vector2d mean(1.8, 0.6);
   const Eigen::Vector2d u = ControlAfterFirstUpdate(controller, status, Belief(mean));
   EXPECT_NEAR((u - ExpectedControl(status, mean, options)).lpNorm<Eigen::Infinity>(), 0.0, 1e-12);
   // Using "slow" everywhere would give a different control.
-  const PlannerStatus slow = MakeStatus(std::vector<int>(kHorizon + 1, 0), 0);
+  const PlanAndStep slow = MakeStatus(std::vector<int>(kHorizon + 1, 0), 0);
   EXPECT_GT((u - ExpectedControl(slow, mean, options)).norm(), 1e-3);
 }
 
@@ -143,7 +155,7 @@ TEST(BlqrControllerTest, ControlLimitsAreRespected) {
   options.u_lower = Eigen::Vector2d(-0.5, -0.2);
   options.u_upper = Eigen::Vector2d(0.5, 0.2);
   BlqrController controller(TwoModes(), options);
-  const PlannerStatus status = MakeStatus(std::vector<int>(kHorizon + 1, 0), 1);
+  const PlanAndStep status = MakeStatus(std::vector<int>(kHorizon + 1, 0), 1);
   for (const Eigen::Vector2d& offset :
        {Eigen::Vector2d(3.0, -4.0), Eigen::Vector2d(-3.0, 4.0), Eigen::Vector2d(0.05, 0.02)}) {
     const Eigen::Vector2d mean = Eigen::Vector2d(status.plan.means[1]) + offset;
@@ -163,10 +175,10 @@ TEST(BlqrControllerTest, ControlLimitsAreRespected) {
 
 TEST(BlqrControllerTest, ZeroControlWithoutAPlanOrPastItsEnd) {
   BlqrController controller(TwoModes(), Options());
-  PlannerStatus none;  // has_plan = false
+  PlanAndStep none;  // an empty plan: none yet
   EXPECT_EQ(ControlAfterFirstUpdate(controller, none, Belief(Eigen::Vector2d(5.0, 5.0))),
             Eigen::Vector2d::Zero());
-  PlannerStatus used_up = MakeStatus(std::vector<int>(kHorizon + 1, 0), kHorizon);
+  PlanAndStep used_up = MakeStatus(std::vector<int>(kHorizon + 1, 0), kHorizon);
   EXPECT_EQ(ControlAfterFirstUpdate(controller, used_up, Belief(Eigen::Vector2d(5.0, 5.0))),
             Eigen::Vector2d::Zero());
   // Before the first update the output is zero too.
@@ -178,9 +190,9 @@ TEST(BlqrControllerTest, HoldsTheControlBetweenUpdates) {
   const BlqrControllerOptions options = Options();
   BlqrController controller(TwoModes(), options);  // period 1, offset 0
   Simulator simulator(controller);
-  const PlannerStatus status = MakeStatus(std::vector<int>(kHorizon + 1, 0), 0);
+  const PlanAndStep status = MakeStatus(std::vector<int>(kHorizon + 1, 0), 0);
   const Eigen::Vector2d mean1(1.5, 0.5), mean2(0.0, -1.0);
-  controller.plan_input().FixValue(&simulator.get_mutable_context(), status);
+  FixPlan(controller, status, &simulator.get_mutable_context());
   controller.belief_input().FixValue(&simulator.get_mutable_context(), Belief(mean1));
   simulator.AdvanceTo(0.5);
   const Eigen::Vector2d u1 = controller.control_output().Eval(simulator.get_context());

@@ -69,7 +69,7 @@ PlannerBlockOptions Options() {
   options.period = 1.0;
   options.offset = 0.5;  // updates at 0.5, 1.5, 2.5, ...
   options.goal = Eigen::Vector2d(10.0, 10.0);
-  options.delta = 0.5;
+  options.replan_threshold = 0.5;
   options.goal_radius = 0.2;
   options.max_covariance = 1.0;
   return options;
@@ -98,6 +98,7 @@ struct Harness {
     simulator->AdvanceTo(0.5 + k + 0.25);
   }
   const PlannerStatus& status() const { return block.GetStatus(simulator->get_context()); }
+  const BeliefPlan& plan() const { return block.GetPlan(simulator->get_context()); }
 
   std::shared_ptr<FakePlanner> planner;
   PlannerBlock block;
@@ -121,48 +122,70 @@ TEST(PlannerBlockTest, FirstPlanHappensAtTheFirstUpdate) {
   EXPECT_TRUE(s.has_plan);
   EXPECT_EQ(s.step, 0);
   EXPECT_EQ(s.replans, 0);
-  EXPECT_EQ(s.plan.horizon(), kHorizon);
-  EXPECT_EQ(s.plan.means[0], kStart);
+  EXPECT_EQ(h.plan().horizon(), kHorizon);
+  EXPECT_EQ(h.plan().means[0], kStart);
   EXPECT_GE(s.first_plan_time_s, 0.0);
   EXPECT_EQ(s.total_plan_time_s, s.first_plan_time_s);
-  // The output port publishes the same status.
-  const auto& out = h.block.plan_output().Eval<PlannerStatus>(h.simulator->get_context());
-  EXPECT_TRUE(out.has_plan);
-  EXPECT_EQ(out.plan.means[3], s.plan.means[3]);
-  EXPECT_EQ(out.plan.controls[2], Eigen::Vector2d(3.0, -1.0));
 }
 
-TEST(PlannerBlockTest, ReplansWhenTheDeviationExceedsDeltaAndNotOtherwise) {
+TEST(PlannerBlockTest, PublishesThePlanItsStepAndTheStatusOnSeparatePorts) {
+  Harness h(std::make_shared<FakePlanner>());
+  const Context& context = h.simulator->get_context();
+  // Before the first update: an empty plan, step 0, no plan in the status.
+  EXPECT_EQ(h.block.plan_output().Eval<BeliefPlan>(context).horizon(), 0);
+  EXPECT_EQ(h.block.plan_step_output().Eval(context), Eigen::VectorXd::Zero(1));
+  EXPECT_FALSE(h.block.status_output().Eval<PlannerStatus>(context).has_plan);
+  h.Update(0, Gaussian(kStart, kStartCov));
+  const BeliefPlan first = h.plan();
+  h.Update(1, PlannedBelief(first, 1));
+  h.Update(2, PlannedBelief(first, 2));
+  // "plan" carries the plan the fake made first: MakePlan(kStart, 1).
+  const auto& plan = h.block.plan_output().Eval<BeliefPlan>(context);
+  EXPECT_EQ(plan.cost, 1.0);
+  EXPECT_EQ(plan.means[3], Eigen::Vector2d(kStart + 3 * Eigen::Vector2d(0.5, -0.25)));
+  EXPECT_EQ(plan.controls[2], Eigen::Vector2d(3.0, -1.0));
+  // "plan_step" the step due now, "status" the bookkeeping.
+  EXPECT_EQ(h.block.plan_step_output().Eval(context), Eigen::VectorXd::Constant(1, 2.0));
+  const auto& status = h.block.status_output().Eval<PlannerStatus>(context);
+  EXPECT_TRUE(status.has_plan);
+  EXPECT_EQ(status.step, 2);
+  EXPECT_EQ(status.replans, 0);
+  EXPECT_EQ(h.block.get_output_port(0).get_name(), "plan");
+  EXPECT_EQ(h.block.get_output_port(1).get_name(), "plan_step");
+  EXPECT_EQ(h.block.get_output_port(2).get_name(), "status");
+}
+
+TEST(PlannerBlockTest, ReplansWhenTheDeviationExceedsTheThresholdAndNotOtherwise) {
   Harness h(std::make_shared<FakePlanner>());
   h.Update(0, Gaussian(kStart, kStartCov));
-  const BeliefPlan first = h.status().plan;
-  const double delta = Options().delta;
-  // Step 1: the mean is off by 0.9 delta, the covariance as planned: keep the plan.
-  h.Update(1, PlannedBelief(first, 1, Eigen::Vector2d(0.0, 0.9 * delta)));
+  const BeliefPlan first = h.plan();
+  const double threshold = Options().replan_threshold;
+  // Step 1: the mean is off by 0.9 threshold, the covariance as planned: keep the plan.
+  h.Update(1, PlannedBelief(first, 1, Eigen::Vector2d(0.0, 0.9 * threshold)));
   EXPECT_EQ(h.planner->calls, 1);
   EXPECT_EQ(h.status().step, 1);
-  EXPECT_NEAR(h.status().last_deviation, 0.9 * delta, 1e-12);
-  // Step 2: the mean is as planned, the covariance is off by 0.9 delta in Frobenius norm: keep.
+  EXPECT_NEAR(h.status().last_deviation, 0.9 * threshold, 1e-12);
+  // Step 2: the mean is as planned, the covariance is off by 0.9 threshold in Frobenius norm: keep.
   const Eigen::Matrix2d unit = Eigen::Matrix2d::Identity() / std::sqrt(2.0);  // Frobenius norm 1
-  h.Update(2, PlannedBelief(first, 2, Eigen::Vector2d::Zero(), 0.9 * delta * unit));
+  h.Update(2, PlannedBelief(first, 2, Eigen::Vector2d::Zero(), 0.9 * threshold * unit));
   EXPECT_EQ(h.planner->calls, 1);
   EXPECT_EQ(h.status().step, 2);
-  EXPECT_NEAR(h.status().last_deviation, 0.9 * delta, 1e-12);
-  // Step 3: the covariance is off by 1.1 delta: replan from this belief.
-  const HybridBelief off = PlannedBelief(first, 3, Eigen::Vector2d::Zero(), 1.1 * delta * unit);
+  EXPECT_NEAR(h.status().last_deviation, 0.9 * threshold, 1e-12);
+  // Step 3: the covariance is off by 1.1 threshold: replan from this belief.
+  const HybridBelief off = PlannedBelief(first, 3, Eigen::Vector2d::Zero(), 1.1 * threshold * unit);
   h.Update(3, off);
   ASSERT_EQ(h.planner->calls, 2);
   EXPECT_TRUE(h.planner->had_previous[1]);
   EXPECT_EQ(h.planner->previous_costs[1], 1.0);  // the first plan was handed over
   EXPECT_EQ(h.planner->elapsed[1], 3);
-  EXPECT_NEAR(h.status().last_deviation, 1.1 * delta, 1e-12);
+  EXPECT_NEAR(h.status().last_deviation, 1.1 * threshold, 1e-12);
   EXPECT_EQ(h.status().replans, 1);
   EXPECT_EQ(h.status().step, 0);
-  EXPECT_EQ(h.status().plan.cost, 2.0);
-  EXPECT_EQ(h.status().plan.means[0], off.MixtureMean());
-  // Step 1 of the new plan: the mean is off by 1.1 delta: replan again.
-  const BeliefPlan second = h.status().plan;
-  h.Update(4, PlannedBelief(second, 1, Eigen::Vector2d(-1.1 * delta, 0.0)));
+  EXPECT_EQ(h.plan().cost, 2.0);
+  EXPECT_EQ(h.plan().means[0], off.MixtureMean());
+  // Step 1 of the new plan: the mean is off by 1.1 threshold: replan again.
+  const BeliefPlan second = h.plan();
+  h.Update(4, PlannedBelief(second, 1, Eigen::Vector2d(-1.1 * threshold, 0.0)));
   EXPECT_EQ(h.planner->calls, 3);
   EXPECT_EQ(h.planner->elapsed[2], 1);
   EXPECT_EQ(h.status().replans, 2);
@@ -172,7 +195,7 @@ TEST(PlannerBlockTest, ReplansWhenTheDeviationExceedsDeltaAndNotOtherwise) {
 TEST(PlannerBlockTest, ReplansWhenThePlanIsUsedUp) {
   Harness h(std::make_shared<FakePlanner>());
   h.Update(0, Gaussian(kStart, kStartCov));
-  const BeliefPlan first = h.status().plan;
+  const BeliefPlan first = h.plan();
   for (int t = 1; t < kHorizon; ++t) {  // exactly on the plan: no replan
     h.Update(t, PlannedBelief(first, t));
     EXPECT_EQ(h.planner->calls, 1) << "step " << t;
@@ -185,22 +208,22 @@ TEST(PlannerBlockTest, ReplansWhenThePlanIsUsedUp) {
   EXPECT_EQ(h.planner->elapsed[1], kHorizon);
   EXPECT_EQ(h.status().replans, 1);
   EXPECT_EQ(h.status().step, 0);
-  EXPECT_EQ(h.status().plan.means[0], first.means[kHorizon]);
+  EXPECT_EQ(h.plan().means[0], first.means[kHorizon]);
 }
 
 TEST(PlannerBlockTest, AFailedReplanKeepsTheOldPlanAndIsCounted) {
   Harness h(std::make_shared<FakePlanner>(std::set<int>{2}));
   h.Update(0, Gaussian(kStart, kStartCov));
-  const BeliefPlan first = h.status().plan;
-  h.Update(1, PlannedBelief(first, 1, Eigen::Vector2d(2.0, 0.0)));  // deviation 2 > delta: replan throws
+  const BeliefPlan first = h.plan();
+  h.Update(1, PlannedBelief(first, 1, Eigen::Vector2d(2.0, 0.0)));  // deviation 2 > threshold: replan throws
   EXPECT_EQ(h.planner->calls, 2);
   EXPECT_EQ(h.status().failed_replans, 1);
   EXPECT_NE(h.status().last_failure.find("did not converge on call 2"), std::string::npos)
       << h.status().last_failure;
   EXPECT_EQ(h.status().replans, 0);
   EXPECT_TRUE(h.status().has_plan);
-  EXPECT_EQ(h.status().plan.cost, 1.0);  // still the first plan
-  EXPECT_EQ(h.status().plan.means[2], first.means[2]);
+  EXPECT_EQ(h.plan().cost, 1.0);  // still the first plan
+  EXPECT_EQ(h.plan().means[2], first.means[2]);
   EXPECT_EQ(h.status().step, 1);
   // Back on the plan at step 2: it is followed, no new attempt.
   h.Update(2, PlannedBelief(first, 2));
@@ -211,7 +234,7 @@ TEST(PlannerBlockTest, AFailedReplanKeepsTheOldPlanAndIsCounted) {
   EXPECT_EQ(h.planner->calls, 3);
   EXPECT_EQ(h.status().replans, 1);
   EXPECT_EQ(h.status().failed_replans, 1);
-  EXPECT_EQ(h.status().plan.cost, 3.0);
+  EXPECT_EQ(h.plan().cost, 3.0);
   EXPECT_EQ(h.status().step, 0);
 }
 
