@@ -4,6 +4,7 @@ hpomdp_add_library(diagrams
     closed_loop.cc
     episode.cc
     experiment.cc
+    experiment_summary.cc
     scenario.cc
     svg_figure.cc
   PUBLIC_DEPS hpomdp::planners hpomdp::systems hpomdp::estimators hpomdp::framework

@@ -36,14 +36,8 @@ uint64_t RunSeed(uint64_t seed, int run);
 PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
                        const ExperimentOptions& options);
 
-/// summary.json of DESIGN.md for the given planners' runs.
-std::string SummaryJson(const Scenario& scenario, uint64_t seed,
-                        const std::vector<PlannerRuns>& results);
-
-/// The per-step CSV log of one run.
+/// The per-step CSV log of one run. (The summary of the runs, with
+/// summary.json and the results table, is in experiment_summary.h.)
 std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run);
-
-/// The results table printed by `hpomdp run`.
-std::string ResultsTable(const Scenario& scenario, const std::vector<PlannerRuns>& results);
 
 }  // namespace hpomdp

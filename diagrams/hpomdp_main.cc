@@ -11,6 +11,7 @@
 
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/experiment.h"
+#include "hpomdp/diagrams/experiment_summary.h"
 #include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/diagrams/svg_figure.h"
 #include "hpomdp/framework/simulator.h"
@@ -81,8 +82,9 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
                 TrajectoryFigureSvg(scenario, p.planner, p.runs.front()));
     }
   }
-  WriteFile(std::filesystem::path(out_dir) / "summary.json", SummaryJson(scenario, seed, results));
-  std::cout << ResultsTable(scenario, results);
+  const ExperimentSummary summary = SummarizeExperiment(scenario, seed, results);
+  WriteFile(std::filesystem::path(out_dir) / "summary.json", SummaryJson(summary));
+  std::cout << ResultsTable(summary);
   std::cout << "wrote " << out_dir << "/summary.json, per-run CSV logs and figures\n";
   return 0;
 }

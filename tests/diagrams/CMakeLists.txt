@@ -1,5 +1,7 @@
 hpomdp_add_test(closed_loop_test SOURCES closed_loop_test.cc LIBS hpomdp::diagrams LABELS long)
 hpomdp_add_test(experiment_test SOURCES experiment_test.cc LIBS hpomdp::diagrams)
+hpomdp_add_test(experiment_summary_test SOURCES experiment_summary_test.cc LIBS hpomdp::diagrams
+  nlohmann_json::nlohmann_json)
 
 # Behaviour identity of the walled experiment (see golden_check.cmake). About 20 s in the release
 # build; labelled long, so the sanitizer pass skips it.

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hpomdp/diagrams/experiment.h"
+#include "hpomdp/diagrams/scenario.h"
+
+namespace hpomdp {
+
+/// Median, mean and largest of a set of values (all zero for an empty set).
+struct SummaryStats {
+  double median = 0.0;
+  double mean = 0.0;
+  double max = 0.0;
+};
+
+/// One planner's figures over its runs (the means are over the runs; all zero
+/// when there are none).
+struct PlannerSummary {
+  std::string planner;
+  int runs = 0;
+  int successes = 0;
+  /// successes / runs.
+  double success_rate = 0.0;
+  /// Runs in which the paper's termination test held before the step limit.
+  int terminated = 0;
+  /// Wall time of the first plan of a run, and of all planning in a run (s).
+  SummaryStats plan_time_s;
+  SummaryStats total_time_s;
+  /// Mean of the true final state minus the goal, and mean of its norm.
+  Eigen::VectorXd final_error_mean;
+  double final_error_mean_norm = 0.0;
+  /// Mean of the largest eigenvalue of the final belief covariance.
+  double final_max_cov_eig_mean = 0.0;
+  double replans_mean = 0.0;
+  double failed_replans_mean = 0.0;
+  double steps_mean = 0.0;
+  /// Most likely modes along the first run's first plan, repeats removed.
+  std::vector<std::string> mode_sequence;
+};
+
+/// The summary of an experiment, computed once by SummarizeExperiment; the
+/// printed results table and summary.json are both rendered from it.
+struct ExperimentSummary {
+  std::string scenario;
+  uint64_t seed = 0;
+  /// Runs per planner (those of the first planner).
+  int runs = 0;
+  /// In the order the planners ran.
+  std::vector<PlannerSummary> planners;
+};
+
+/// The summary of the given planners' runs on `scenario`, seeded with `seed`.
+ExperimentSummary SummarizeExperiment(const Scenario& scenario, uint64_t seed,
+                                      const std::vector<PlannerRuns>& results);
+
+/// summary.json of DESIGN.md.
+std::string SummaryJson(const ExperimentSummary& summary);
+
+/// The results table printed by `hpomdp run`.
+std::string ResultsTable(const ExperimentSummary& summary);
+
+}  // namespace hpomdp
