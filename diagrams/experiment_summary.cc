@@ -51,7 +51,8 @@ PlannerSummary SummarizePlanner(const Scenario& scenario, const PlannerRuns& p) 
   s.total_time_s = Summarize(total_times);
   s.final_error_mean = error_sum / count;
   s.final_error_mean_norm = error_norm / count;
-  s.final_max_cov_eig_mean = Mean(runs, [](const EpisodeResult& r) { return r.final_max_cov_eig; });
+  s.final_max_cov_eig_mean =
+      Mean(runs, [](const EpisodeResult& r) { return r.final_max_cov_eig; });
   s.replans_mean = Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.replans); });
   s.failed_replans_mean =
       Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.failed_replans); });
@@ -139,7 +140,8 @@ std::string ResultsTable(const ExperimentSummary& summary) {
   using S = PlannerSummary;
   row("runs", [](const S& s) { return std::to_string(s.runs); });
   row("successes", [](const S& s) { return std::to_string(s.successes); });
-  row("first plan time, median (s)", [](const S& s) { return Format("%.4f", s.plan_time_s.median); });
+  row("first plan time, median (s)",
+      [](const S& s) { return Format("%.4f", s.plan_time_s.median); });
   row("total planning time, mean (s)",
       [](const S& s) { return Format("%.4f", s.total_time_s.mean); });
   row("final error, mean", [](const S& s) { return VectorText(s.final_error_mean); });

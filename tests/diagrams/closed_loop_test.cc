@@ -5,6 +5,7 @@
 #include "hpomdp/diagrams/episode.h"
 #include "hpomdp/diagrams/experiment.h"
 #include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
 namespace {
@@ -65,6 +66,28 @@ TEST(ClosedLoopTest, DiagramWiringIsComplete) {
   for (const char* block : {"planner", "blqr", "plant", "sensor", "estimator", "guard_monitor"}) {
     EXPECT_NE(dot.find(block), std::string::npos) << block;
   }
+}
+
+// The diagram exports the planner block's "plan" and "status" (as "planner_status"); after the
+// first step they are the block's plan and bookkeeping, and the controller follows that plan.
+TEST(ClosedLoopTest, ExportsThePlanAndThePlannerStatus) {
+  const Scenario scenario = MakeWalledScenario();
+  const ClosedLoop loop = BuildClosedLoop(scenario, MakeDirectPlanner(scenario));
+  Simulator simulator(*loop.diagram);
+  simulator.Initialize();
+  simulator.AdvanceTo(0.5);  // planner (t = 0) and controller (t = 0.2) have run once
+  const Context& root = simulator.get_context();
+  const Context& planner = loop.diagram->GetSubsystemContext(*loop.planner, root);
+  const auto& plan = loop.diagram->GetOutputPort("plan").Eval<BeliefPlan>(root);
+  const auto& status = loop.diagram->GetOutputPort("planner_status").Eval<PlannerStatus>(root);
+  ASSERT_EQ(plan.horizon(), scenario.horizon);
+  EXPECT_EQ(plan.cost, loop.planner->GetPlan(planner).cost);
+  EXPECT_TRUE(status.has_plan);
+  EXPECT_EQ(status.step, 0);
+  EXPECT_EQ(status.replans, 0);
+  // At step 0 the belief is the plan's start, so the B-LQR applies the nominal control.
+  const Eigen::VectorXd u = loop.diagram->GetOutputPort("u").Eval(root);
+  EXPECT_LT((u - plan.controls[0]).norm(), 1e-9);
 }
 
 TEST(ClosedLoopTest, UnknownScenarioNamesTheKnownOnes) {

@@ -130,8 +130,9 @@ TEST(ExperimentSummaryTest, TableAndJsonRenderTheSameSummary) {
   const auto j = nlohmann::json::parse(SummaryJson(summary));
   EXPECT_EQ(j["planners"]["other"]["steps"]["mean"].get<double>(), 42.5);
   EXPECT_EQ(j["planners"]["other"]["final_error"]["mean"][0].get<double>(), 1.25);
-  EXPECT_NE(Row(table, "scenario walled").find("direct"), std::string::npos) << table;
-  EXPECT_LT(Row(table, "scenario walled").find("direct"), Row(table, "scenario walled").find("other"));
+  const std::string header = Row(table, "scenario walled");
+  EXPECT_NE(header.find("other"), std::string::npos) << table;
+  EXPECT_LT(header.find("direct"), header.find("other")) << table;
   EXPECT_NE(Row(table, "steps, mean").find("11.0"), std::string::npos) << table;
   EXPECT_NE(Row(table, "steps, mean").find("42.5"), std::string::npos) << table;
   EXPECT_NE(Row(table, "final error, mean").find("[0.100, -0.100]"), std::string::npos) << table;
