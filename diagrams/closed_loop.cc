@@ -2,7 +2,6 @@
 
 #include "hpomdp/estimators/mode_transition.h"
 #include "hpomdp/framework/diagram_builder.h"
-#include "hpomdp/planners/direct_belief_planner.h"
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 
@@ -37,8 +36,7 @@ std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario)
   options.u_upper = scenario.u_upper;
   options.x_lower = scenario.domain_lower;
   options.x_upper = scenario.domain_upper;
-  auto planner = std::make_shared<DirectPlanner>(dynamics, options);
-  return std::make_shared<DirectBeliefPlanner>(planner);
+  return std::make_shared<DirectPlanner>(dynamics, options);
 }
 
 ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner) {
@@ -51,7 +49,7 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
   planner_options.period = kPeriod;
   planner_options.offset = 0.0;
   planner_options.goal = scenario.goal;
-  planner_options.delta = scenario.delta;
+  planner_options.replan_threshold = scenario.replan_threshold;
   planner_options.goal_radius = scenario.goal_radius;
   planner_options.max_covariance = scenario.max_covariance;
   auto* planner_block = builder.AddSystem(
@@ -102,6 +100,7 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
   builder.Connect(estimator->belief_output(), planner_block->belief_input());
   builder.Connect(estimator->belief_output(), controller->belief_input());
   builder.Connect(planner_block->plan_output(), controller->plan_input());
+  builder.Connect(planner_block->plan_step_output(), controller->plan_step_input());
   builder.Connect(controller->control_output(), plant->control_input());
   builder.Connect(plant->state_output(), sensor->state_input());
   builder.Connect(plant->mode_output(), sensor->mode_input());
@@ -112,6 +111,7 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
   builder.ExportOutput(estimator->belief_output(), "belief");
   builder.ExportOutput(controller->control_output(), "u");
   builder.ExportOutput(planner_block->plan_output(), "plan");
+  builder.ExportOutput(planner_block->status_output(), "planner_status");
 
   loop.diagram = builder.Build(scenario.name + "_closed_loop");
   loop.plant = plant;
