@@ -3,10 +3,14 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace hpomdp {
 
 namespace {
+
+constexpr int kMaxStates = 32;
+using StackVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates, 1>;
 
 double Pdf(double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi); }
 double Cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
@@ -18,6 +22,10 @@ int TruncateGaussianToBox(const Eigen::VectorXd& lower, const Eigen::VectorXd& u
   const int n = static_cast<int>(mean->size());
   if (lower.size() != n || upper.size() != n || cov->rows() != n || cov->cols() != n) {
     throw std::invalid_argument("TruncateGaussianToBox: sizes disagree");
+  }
+  if (n > kMaxStates) {
+    throw std::invalid_argument("TruncateGaussianToBox: at most 32 states, got " +
+                                std::to_string(n));
   }
   if ((lower.array() > upper.array()).any()) {
     throw std::invalid_argument("TruncateGaussianToBox: lower exceeds upper");
@@ -50,9 +58,10 @@ int TruncateGaussianToBox(const Eigen::VectorXd& lower, const Eigen::VectorXd& u
     const double new_var = var * v;
     // The truncation as a measurement of x_i: the other coordinates move
     // through their covariance with x_i.
-    const Eigen::VectorXd gain = cov->col(i) / var;
+    // Both vectors live on the stack (at most kMaxStates entries): no heap in a step.
+    const StackVector gain = cov->col(i) / var;
     *mean += gain * (new_mean - (*mean)(i));
-    const Eigen::VectorXd column = cov->col(i);
+    const StackVector column = cov->col(i);
     *cov -= (1.0 - new_var / var) * (column * column.transpose()) / var;
     *cov = 0.5 * (*cov + cov->transpose());  // round-off only
     ++changed;

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hpomdp/framework/math/cholesky.h"
+
 namespace hpomdp {
 
 namespace {
@@ -48,47 +50,66 @@ Blqr::Blqr(Eigen::MatrixXd Q, Eigen::MatrixXd R, Eigen::MatrixXd Q_final, Eigen:
   }
 }
 
-void Blqr::ComputeGains(const std::vector<Eigen::MatrixXd>& A,
-                        const std::vector<Eigen::MatrixXd>& B, BlqrGains* gains) const {
+// The size checks of the per-step calls build their messages only on failure.
+void Blqr::CheckGainInputs(const std::vector<Eigen::MatrixXd>& A,
+                           const std::vector<Eigen::MatrixXd>& B, const BlqrGains* gains) const {
   const int n = state_size(), m = control_size();
   const int T = static_cast<int>(A.size());
-  Require(gains != nullptr, "null gains");
-  Require(static_cast<int>(B.size()) == T,
-          "got " + std::to_string(T) + " A matrices but " + std::to_string(B.size()) +
-              " B matrices");
-  for (int t = 0; t < T; ++t) {
-    Require(A[t].rows() == n && A[t].cols() == n,
-            "A[" + std::to_string(t) + "] is " + Dims(A[t]) + ", expected " + Dims(Q_));
-    Require(B[t].rows() == n && B[t].cols() == m,
-            "B[" + std::to_string(t) + "] is " + Dims(B[t]) + ", expected " + std::to_string(n) +
-                "x" + std::to_string(m));
+  if (gains == nullptr) Require(false, "null gains");
+  if (static_cast<int>(B.size()) != T) {
+    Require(false, "got " + std::to_string(T) + " A matrices but " + std::to_string(B.size()) +
+                       " B matrices");
   }
+  for (int t = 0; t < T; ++t) {
+    if (A[t].rows() != n || A[t].cols() != n) {
+      Require(false, "A[" + std::to_string(t) + "] is " + Dims(A[t]) + ", expected " + Dims(Q_));
+    }
+    if (B[t].rows() != n || B[t].cols() != m) {
+      Require(false, "B[" + std::to_string(t) + "] is " + Dims(B[t]) + ", expected " +
+                         std::to_string(n) + "x" + std::to_string(m));
+    }
+  }
+}
+
+void Blqr::ComputeGains(const std::vector<Eigen::MatrixXd>& A,
+                        const std::vector<Eigen::MatrixXd>& B, BlqrGains* gains) const {
+  CheckGainInputs(A, B, gains);
+  const int n = state_size(), m = control_size();
+  const int T = static_cast<int>(A.size());
   gains->K.resize(T);
   gains->P.resize(T + 1);
   gains->P[T] = Q_final_;
-  Eigen::MatrixXd PB(n, m), PA(n, n), S(m, m), BtPA(m, n), AmBK(n, n);
-  Eigen::LLT<Eigen::MatrixXd> llt(m);
+  BlqrGains& g = *gains;
+  g.PB_.resize(n, m);
+  g.PA_.resize(n, n);
+  g.S_.resize(m, m);
+  g.BtPA_.resize(m, n);
+  g.AmBK_.resize(n, n);
+  g.AtP_.resize(n, n);
   for (int t = T - 1; t >= 0; --t) {
     const Eigen::MatrixXd& P = gains->P[t + 1];
-    PB.noalias() = P * B[t];
-    PA.noalias() = P * A[t];
-    S = R_;
-    S.noalias() += B[t].transpose() * PB;
-    llt.compute(S);
-    if (llt.info() != Eigen::Success) {
+    g.PB_.noalias() = P * B[t];
+    g.PA_.noalias() = P * A[t];
+    g.S_ = R_;
+    g.S_.noalias() += B[t].transpose() * g.PB_;
+    g.llt_.compute(g.S_);
+    if (g.llt_.info() != Eigen::Success) {
       throw std::runtime_error("Blqr: R + B' P B is not positive definite at step " +
                                std::to_string(t));
     }
-    BtPA.noalias() = B[t].transpose() * PA;
-    gains->K[t] = llt.solve(BtPA);
-    AmBK = A[t];
-    AmBK.noalias() -= B[t] * gains->K[t];
+    g.BtPA_.noalias() = B[t].transpose() * g.PA_;
+    gains->K[t].resize(m, n);
+    gains->K[t] = g.BtPA_;
+    g.llt_.solveInPlace(gains->K[t]);
+    g.AmBK_ = A[t];
+    g.AmBK_.noalias() -= B[t] * gains->K[t];
     Eigen::MatrixXd& Pt = gains->P[t];
     Pt.resize(n, n);
     Pt = Q_;
-    Pt.noalias() += A[t].transpose() * P * AmBK;
+    g.AtP_.noalias() = A[t].transpose() * P;
+    Pt.noalias() += g.AtP_ * g.AmBK_;
     // Round-off makes Pt slightly asymmetric; the exact recursion is symmetric.
-    Pt = 0.5 * (Pt + Pt.transpose()).eval();
+    SymmetrizeInPlace(&Pt);
   }
 }
 
@@ -96,15 +117,21 @@ void Blqr::CalcControl(const BlqrGains& gains, int t, const Eigen::Ref<const Eig
                        const Eigen::Ref<const Eigen::VectorXd>& mu_nom,
                        const Eigen::Ref<const Eigen::VectorXd>& u_nom, Eigen::VectorXd* u) const {
   const int n = state_size(), m = control_size();
-  Require(t >= 0 && t < gains.horizon(),
-          "step " + std::to_string(t) + " is outside the gains' horizon [0, " +
-              std::to_string(gains.horizon()) + ")");
-  Require(mu.size() == n && mu_nom.size() == n && u_nom.size() == m && u != nullptr,
-          "CalcControl: mean, nominal mean (size " + std::to_string(n) +
-              ") or nominal control (size " + std::to_string(m) + ") has the wrong size");
+  if (t < 0 || t >= gains.horizon()) {
+    Require(false, "step " + std::to_string(t) + " is outside the gains' horizon [0, " +
+                       std::to_string(gains.horizon()) + ")");
+  }
+  if (mu.size() != n || mu_nom.size() != n || u_nom.size() != m || u == nullptr) {
+    Require(false, "CalcControl: mean, nominal mean (size " + std::to_string(n) +
+                       ") or nominal control (size " + std::to_string(m) +
+                       ") has the wrong size");
+  }
+  if (n > kMaxStates) Require(false, "CalcControl: at most 32 states");
   u->resize(m);
   *u = u_nom;
-  u->noalias() -= gains.K[t] * (mu - mu_nom);
+  // The deviation on the stack: a heap temporary per control otherwise.
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates, 1> deviation = mu - mu_nom;
+  u->noalias() -= gains.K[t] * deviation;
   for (int j = 0; j < m; ++j) {
     if (u_lower_.size()) (*u)(j) = std::max((*u)(j), u_lower_(j));
     if (u_upper_.size()) (*u)(j) = std::min((*u)(j), u_upper_(j));

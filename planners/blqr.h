@@ -6,11 +6,17 @@
 namespace hpomdp {
 
 /// Time-varying gains of a finite-horizon discrete LQR: K_t, t = 0..T-1, and
-/// the cost-to-go matrices P_t, t = 0..T (P_T = Q_final).
+/// the cost-to-go matrices P_t, t = 0..T (P_T = Q_final). Also holds the
+/// recursion's scratch, so recomputing gains of the same sizes allocates nothing.
 struct BlqrGains {
   std::vector<Eigen::MatrixXd> K;
   std::vector<Eigen::MatrixXd> P;
   int horizon() const { return static_cast<int>(K.size()); }
+
+ private:
+  friend class Blqr;
+  Eigen::MatrixXd PB_, PA_, S_, BtPA_, AmBK_, AtP_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 
 /// The math of the belief-space LQR (B-LQR, paper 4.4): a time-varying
@@ -44,6 +50,10 @@ class Blqr {
                    const Eigen::Ref<const Eigen::VectorXd>& u_nom, Eigen::VectorXd* u) const;
 
  private:
+  // Largest state size CalcControl handles without the heap.
+  static constexpr int kMaxStates = 32;
+  void CheckGainInputs(const std::vector<Eigen::MatrixXd>& A, const std::vector<Eigen::MatrixXd>& B,
+                       const BlqrGains* gains) const;
   Eigen::MatrixXd Q_, R_, Q_final_;
   Eigen::VectorXd u_lower_, u_upper_;
 };

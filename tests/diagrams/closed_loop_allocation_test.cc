@@ -29,7 +29,8 @@ struct PlanlessLoop {
 };
 
 // The blocks, options and wiring of BuildClosedLoop, with the controller's
-// plan input exported as the diagram's input 0 instead of fed by the planner.
+// plan and plan-step inputs exported as the diagram's inputs 0 and 1 instead of
+// fed by the planner.
 PlanlessLoop BuildPlanlessLoop(const Scenario& scenario) {
   DiagramBuilder builder;
   BlqrControllerOptions control;
@@ -59,6 +60,7 @@ PlanlessLoop BuildPlanlessLoop(const Scenario& scenario) {
       "estimator", scenario.model, InitialBelief(scenario), estimator_options);
 
   builder.ExportInput(controller->plan_input(), "plan");
+  builder.ExportInput(controller->plan_step_input(), "plan_step");
   builder.Connect(estimator->belief_output(), controller->belief_input());
   builder.Connect(controller->control_output(), plant->control_input());
   builder.Connect(plant->state_output(), sensor->state_input());
@@ -75,9 +77,8 @@ PlanlessLoop BuildPlanlessLoop(const Scenario& scenario) {
 
 // A straight-line plan of the scenario's horizon from the belief mean to the
 // goal, each step's mode weight on the mode active at its mean.
-PlannerStatus StraightLinePlan(const Scenario& scenario) {
-  PlannerStatus status;
-  BeliefPlan& plan = status.plan;
+BeliefPlan StraightLinePlan(const Scenario& scenario) {
+  BeliefPlan plan;
   const int T = scenario.horizon;
   const Eigen::VectorXd step = (scenario.goal - scenario.belief_mean) / T;
   for (int t = 0; t <= T; ++t) {
@@ -90,8 +91,7 @@ PlannerStatus StraightLinePlan(const Scenario& scenario) {
     if (t < T) plan.controls.push_back(step);
   }
   plan.goal = scenario.goal;
-  status.has_plan = true;
-  return status;
+  return plan;
 }
 
 // Heap allocations in 100 steady-state periods of the loop, after a warm-up of
@@ -110,6 +110,10 @@ LoopAllocations CountLoopAllocations() {
   Simulator simulator(*loop.diagram);
   loop.diagram->get_input_port(0).FixValue(&simulator.get_mutable_context(),
                                            StraightLinePlan(scenario));
+  // The controller tracks the plan from its first step at every update: the
+  // same work every period.
+  loop.diagram->get_input_port(1).FixValue(&simulator.get_mutable_context(),
+                                           Eigen::VectorXd::Zero(1).eval());
   simulator.AdvanceTo(10.1);  // warm-up: initialization and first steps of every block
   LoopAllocations counts;
   counts.state_before =
@@ -151,15 +155,9 @@ TEST(ClosedLoopAllocationTest, PlantAndSensorStepsAllocateNothing) {
   EXPECT_GT(counts.control.norm(), 0.0);
 }
 
-// Disabled until the math the two blocks call stops allocating (see the
-// report of issue 7): Blqr::ComputeGains and Blqr::CalcControl
-// (planners/blqr.cc) build their Require messages eagerly and make local
-// matrices and product temporaries on every call; TruncateGaussianToBox
-// (estimators/gaussian_truncation.cc) makes local vectors whenever a wall
-// truncates the belief. The blocks themselves (BlqrController's mixture mean,
-// the estimator's workspace) allocate nothing. Run it with
-// --gtest_also_run_disabled_tests.
-TEST(ClosedLoopAllocationTest, DISABLED_EstimatorAndControllerStepsAllocateNothing) {
+// The estimator's update (with the wall truncation) and the controller's Riccati
+// recursion and feedback run on preallocated storage too.
+TEST(ClosedLoopAllocationTest, EstimatorAndControllerStepsAllocateNothing) {
   const LoopAllocations counts = CountLoopAllocations();
   EXPECT_EQ(counts.controller, 0) << "100 controller updates";
   EXPECT_EQ(counts.estimator, 0) << "100 belief updates";
