@@ -61,9 +61,12 @@ endforeach()
 
 # hpomdp_add_library(NAME SOURCES... PUBLIC_DEPS... PRIVATE_DEPS...) makes hpomdp_NAME (alias
 # hpomdp::NAME) from the sources of the calling folder, installing its headers (subfolders too)
-# under include/hpomdp/NAME.
+# under include/hpomdp/NAME (or include/hpomdp/INCLUDE_SUBDIR when given).
 function(hpomdp_add_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "INCLUDE_SUBDIR" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  if(NOT ARG_INCLUDE_SUBDIR)
+    set(ARG_INCLUDE_SUBDIR ${name})
+  endif()
   add_library(hpomdp_${name} ${ARG_SOURCES})
   add_library(hpomdp::${name} ALIAS hpomdp_${name})
   set_target_properties(hpomdp_${name} PROPERTIES EXPORT_NAME ${name}
@@ -77,7 +80,7 @@ function(hpomdp_add_library name)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hpomdp/${name}
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hpomdp/${ARG_INCLUDE_SUBDIR}
     FILES_MATCHING PATTERN "*.h")
 endfunction()
 
