@@ -17,3 +17,4 @@ hpomdp_add_library(systems
     hybrid/guard_set.cc
     hybrid/hybrid_model.cc
   PUBLIC_DEPS Eigen3::Eigen hpomdp::framework)
+add_subdirectory(insertion)

@@ -7,3 +7,4 @@ hpomdp_add_test(guard_set_test SOURCES guard_set_test.cc LIBS hpomdp::systems)
 hpomdp_add_test(hybrid_model_test SOURCES hybrid_model_test.cc LIBS hpomdp::systems)
 hpomdp_add_test(continuous_hybrid_plant_test SOURCES continuous_hybrid_plant_test.cc
   LIBS hpomdp::systems)
+hpomdp_add_test(insertion_scene_test SOURCES insertion_scene_test.cc LIBS hpomdp::insertion Threads::Threads)
