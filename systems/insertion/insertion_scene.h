@@ -89,6 +89,8 @@ class InsertionScene final : public LeafSystem {
   double edge_y() const { return edge_y_; }
   /// The wing as boxes (cm), as given to Bullet.
   const std::vector<Eigen::AlignedBox3d>& wing_boxes() const { return world_.wing_boxes; }
+  /// Everything the per-context Bullet world is built from.
+  const InsertionWorldDescription& world_description() const { return world_; }
   /// Bullet internal steps per update.
   int internal_steps_per_update() const { return num_internal_steps_; }
 
