@@ -150,12 +150,14 @@ TEST(InsertionSceneTest, ContactNamesMatchWhereTheGearIs) {
 TEST(InsertionSceneTest, TheGearDropsIntoTheHoleOnlyWithinTheTolerance) {
   const InsertionScene scene;
   const InsertionSceneOptions& o = scene.options();
+  Eigen::Vector3d force;
   auto insert = [&](double offset, Eigen::Vector3d* final_pose, InsertionContact* contact) {
     SceneRun run(scene);
     run.Place(Eigen::Vector3d(o.hole_center.x() + offset, o.hole_center.y(), 0.5));
     for (int k = 0; k < 5; ++k) run.Step(Eigen::Vector3d(0.0, 0.0, -0.5));
     *final_pose = run.pose();
     *contact = run.contact();
+    force = run.force();
     return run.seated();
   };
   Eigen::Vector3d p;
@@ -163,6 +165,8 @@ TEST(InsertionSceneTest, TheGearDropsIntoTheHoleOnlyWithinTheTolerance) {
   EXPECT_TRUE(insert(0.0, &p, &contact));
   EXPECT_NEAR(p.z(), -o.wing_thickness, 1e-3);  // on the hole's floor
   EXPECT_EQ(contact, InsertionContact::kSurface);
+  // The floor holds the hand's spring: the target is 0.5 cm below it.
+  EXPECT_NEAR(force.z(), 0.5 * HandStiffnessNewtonPerCm(o), 1e-3);
   EXPECT_TRUE(insert(0.15, &p, &contact));  // inside the 0.2 cm tolerance
   EXPECT_FALSE(insert(1.0, &p, &contact));  // 1 cm off: on the top face
   EXPECT_NEAR(p.z(), 0.0, 1e-3);
