@@ -67,12 +67,16 @@ foreach(folder framework systems estimators planners diagrams)
   endif()
 endforeach()
 
-# hpomdp_add_library(NAME SOURCES... PUBLIC_DEPS... PRIVATE_DEPS... [EXCLUDE_DIRS...]) makes
-# hpomdp_NAME (alias hpomdp::NAME) from the sources of the calling folder, installing its headers
-# (subfolders too, but EXCLUDE_DIRS, which belong to targets of their own) under
-# include/hpomdp/NAME.
+# hpomdp_add_library(NAME SOURCES... PUBLIC_DEPS... PRIVATE_DEPS... [EXCLUDE_DIRS...]
+#                     [INCLUDE_SUBDIR dir]) makes hpomdp_NAME (alias hpomdp::NAME) from the sources
+# of the calling folder, installing its headers (subfolders too, but EXCLUDE_DIRS, which belong to
+# targets of their own) under include/hpomdp/NAME, or include/hpomdp/INCLUDE_SUBDIR when given.
 function(hpomdp_add_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS;EXCLUDE_DIRS" ${ARGN})
+  cmake_parse_arguments(ARG "" "INCLUDE_SUBDIR" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS;EXCLUDE_DIRS"
+    ${ARGN})
+  if(NOT ARG_INCLUDE_SUBDIR)
+    set(ARG_INCLUDE_SUBDIR ${name})
+  endif()
   set(excluded)
   foreach(dir ${ARG_EXCLUDE_DIRS})
     list(APPEND excluded PATTERN ${dir} EXCLUDE)
@@ -90,7 +94,7 @@ function(hpomdp_add_library name)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hpomdp/${name}
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hpomdp/${ARG_INCLUDE_SUBDIR}
     FILES_MATCHING PATTERN "*.h" ${excluded})
 endfunction()
 

@@ -16,4 +16,7 @@ hpomdp_add_library(systems
     continuous_hybrid_plant.cc
     hybrid/guard_set.cc
     hybrid/hybrid_model.cc
-  PUBLIC_DEPS Eigen3::Eigen hpomdp::framework)
+  PUBLIC_DEPS Eigen3::Eigen hpomdp::framework
+  EXCLUDE_DIRS insertion)
+# The Bullet scene is a target of its own (hpomdp::insertion), so only it links Bullet.
+add_subdirectory(insertion)

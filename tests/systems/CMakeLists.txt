@@ -11,3 +11,4 @@ if(TARGET hpomdp::benchmarking)
   hpomdp_add_test(steady_state_allocation_test SOURCES steady_state_allocation_test.cc
     LIBS hpomdp::systems hpomdp::benchmarking)
 endif()
+hpomdp_add_test(insertion_scene_test SOURCES insertion_scene_test.cc LIBS hpomdp::insertion Threads::Threads)
