@@ -5,6 +5,7 @@ hpomdp_add_library(estimators
     hybrid_belief.cc
     gaussian_region_mass.cc
     mode_transition.cc
+    filter_math.cc
     hybrid_belief_update.cc
     mlo_belief_step.cc
     hybrid_belief_estimator.cc

@@ -147,31 +147,32 @@ GaussianRegionMass::GaussianRegionMass(int num_states, RegionMassOptions options
 }
 
 template <class Scalar>
+RegionMassWorkspace<Scalar>::RegionMassWorkspace(int n, int capacity)
+    : cov_(MatrixX<Scalar>::Zero(capacity, capacity)),
+      chol_(MatrixX<Scalar>::Zero(capacity, capacity)),
+      mean_(VectorX<Scalar>::Zero(capacity)),
+      lo_(Eigen::VectorXd::Zero(capacity)),
+      hi_(Eigen::VectorXd::Zero(capacity)),
+      y_(VectorX<Scalar>::Zero(capacity)),
+      tmp_(VectorX<Scalar>::Zero(capacity)),
+      full_mean_(VectorX<Scalar>::Zero(n)),
+      full_cov_(MatrixX<Scalar>::Zero(n, n)),
+      x_double_(Eigen::VectorXd::Zero(n)),
+      index_(Eigen::VectorXi::Zero(capacity)),
+      capacity_(capacity) {}
+
+template <class Scalar>
 RegionMassWorkspace<Scalar> GaussianRegionMass::MakeWorkspace() const {
-  RegionMassWorkspace<Scalar> ws;
-  const int c = capacity_;
-  ws.cov = MatrixX<Scalar>::Zero(c, c);
-  ws.chol = MatrixX<Scalar>::Zero(c, c);
-  ws.mean = VectorX<Scalar>::Zero(c);
-  ws.lo = Eigen::VectorXd::Zero(c);
-  ws.hi = Eigen::VectorXd::Zero(c);
-  ws.y = VectorX<Scalar>::Zero(c);
-  ws.tmp = VectorX<Scalar>::Zero(c);
-  ws.full_mean = VectorX<Scalar>::Zero(n_);
-  ws.full_cov = MatrixX<Scalar>::Zero(n_, n_);
-  ws.x_double = Eigen::VectorXd::Zero(n_);
-  ws.index = Eigen::VectorXi::Zero(c);
-  ws.capacity = c;
-  return ws;
+  return RegionMassWorkspace<Scalar>(n_, capacity_);
 }
 
-// Genz's separation of variables: P(lo <= x <= hi), x ~ N(ws->mean, ws->cov) (leading r entries),
+// Genz's separation of variables: P(lo <= x <= hi), x ~ N(ws->mean_, ws->cov_) (leading r entries),
 // averaged over the columns of points (each a point in (0,1)^(r-1)).
 template <class Scalar>
 Scalar GaussianRegionMass::SovMass(int r, const Eigen::MatrixXd& points,
                                    RegionMassWorkspace<Scalar>* ws) const {
-  SemidefiniteCholesky(ws->cov, r, &ws->chol);
-  const auto& L = ws->chol;
+  SemidefiniteCholesky(ws->cov_, r, &ws->chol_);
+  const auto& L = ws->chol_;
   Scalar total(0.0);
   const Eigen::Index N = points.cols();
   // The first coordinate's limits do not depend on the sample: evaluate them once.
@@ -179,11 +180,11 @@ Scalar GaussianRegionMass::SovMass(int r, const Eigen::MatrixXd& points,
   {
     const Scalar& l00 = L(0, 0);
     if (ValueOf(l00) > 0.0) {
-      if (ws->lo(0) != -kInf) d0 = NormalCdf(Scalar((ws->lo(0) - ws->mean(0)) / l00));
-      if (ws->hi(0) != kInf) e0 = NormalCdf(Scalar((ws->hi(0) - ws->mean(0)) / l00));
+      if (ws->lo_(0) != -kInf) d0 = NormalCdf(Scalar((ws->lo_(0) - ws->mean_(0)) / l00));
+      if (ws->hi_(0) != kInf) e0 = NormalCdf(Scalar((ws->hi_(0) - ws->mean_(0)) / l00));
     } else {
-      const double v = ValueOf(ws->mean(0));
-      if (!(v >= ws->lo(0) && v <= ws->hi(0))) e0 = Scalar(0.0);
+      const double v = ValueOf(ws->mean_(0));
+      if (!(v >= ws->lo_(0) && v <= ws->hi_(0))) e0 = Scalar(0.0);
     }
   }
   const Scalar diff0 = e0 - d0;
@@ -191,16 +192,16 @@ Scalar GaussianRegionMass::SovMass(int r, const Eigen::MatrixXd& points,
   for (Eigen::Index s = 0; s < N; ++s) {
     Scalar f = diff0;
     if (r > 1) {
-      ws->y(0) = ValueOf(L(0, 0)) > 0.0
+      ws->y_(0) = ValueOf(L(0, 0)) > 0.0
                      ? NormalQuantileFast(ClampOpenUnit(Scalar(d0 + points(0, s) * diff0)))
                      : Scalar(0.0);
     }
     for (int i = 1; i < r; ++i) {
-      Scalar shift = ws->mean(i);
+      Scalar shift = ws->mean_(i);
       for (int j = 0; j < i; ++j) {
-        if (ValueOf(L(j, j)) > 0.0) shift += L(i, j) * ws->y(j);
+        if (ValueOf(L(j, j)) > 0.0) shift += L(i, j) * ws->y_(j);
       }
-      const double lo = ws->lo(i), hi = ws->hi(i);
+      const double lo = ws->lo_(i), hi = ws->hi_(i);
       const Scalar& lii = L(i, i);
       Scalar d(0.0), e(1.0);
       if (ValueOf(lii) > 0.0) {
@@ -216,9 +217,9 @@ Scalar GaussianRegionMass::SovMass(int r, const Eigen::MatrixXd& points,
       if (!(ValueOf(f) > 0.0)) break;
       if (i + 1 < r) {
         if (ValueOf(lii) > 0.0) {
-          ws->y(i) = NormalQuantileFast(ClampOpenUnit(Scalar(d + points(i, s) * diff)));
+          ws->y_(i) = NormalQuantileFast(ClampOpenUnit(Scalar(d + points(i, s) * diff)));
         } else {
-          ws->y(i) = Scalar(0.0);
+          ws->y_(i) = Scalar(0.0);
         }
       }
     }
@@ -232,12 +233,12 @@ template <class Scalar>
 Scalar GaussianRegionMass::LimitsMass(MassEstimator estimator, int r,
                                       RegionMassWorkspace<Scalar>* ws) const {
   if (r == 0) return Scalar(1.0);
-  if (r == 1) return ClampUnit(IntervalMass(ws->mean(0), ws->cov(0, 0), ws->lo(0), ws->hi(0)));
+  if (r == 1) return ClampUnit(IntervalMass(ws->mean_(0), ws->cov_(0, 0), ws->lo_(0), ws->hi_(0)));
   if (estimator == MassEstimator::kExact) {
     bool diagonal = true;
     for (int i = 0; i < r && diagonal; ++i) {
       for (int j = 0; j < i; ++j) {
-        if (!IsExactlyZero(ws->cov(i, j))) {
+        if (!IsExactlyZero(ws->cov_(i, j))) {
           diagonal = false;
           break;
         }
@@ -245,20 +246,20 @@ Scalar GaussianRegionMass::LimitsMass(MassEstimator estimator, int r,
     }
     // A zero variance forces zero covariances (PSD): treat that pair as independent too.
     if (!diagonal && r == 2 &&
-        (!(ValueOf(ws->cov(0, 0)) > 0.0) || !(ValueOf(ws->cov(1, 1)) > 0.0))) {
+        (!(ValueOf(ws->cov_(0, 0)) > 0.0) || !(ValueOf(ws->cov_(1, 1)) > 0.0))) {
       diagonal = true;
     }
     if (diagonal) {
       Scalar p(1.0);
       for (int i = 0; i < r; ++i) {
-        p *= IntervalMass(ws->mean(i), ws->cov(i, i), ws->lo(i), ws->hi(i));
+        p *= IntervalMass(ws->mean_(i), ws->cov_(i, i), ws->lo_(i), ws->hi_(i));
         if (!(ValueOf(p) > 0.0)) return Scalar(0.0);
       }
       return ClampUnit(p);
     }
     if (r == 2) {
-      return RectangleMass2(ws->mean(0), ws->mean(1), ws->cov(0, 0), ws->cov(1, 1), ws->cov(1, 0),
-                            ws->lo(0), ws->hi(0), ws->lo(1), ws->hi(1));
+      return RectangleMass2(ws->mean_(0), ws->mean_(1), ws->cov_(0, 0), ws->cov_(1, 1), ws->cov_(1, 0),
+                            ws->lo_(0), ws->hi_(0), ws->lo_(1), ws->hi_(1));
     }
     return SovMass(r, lattice_, ws);
   }
@@ -279,17 +280,17 @@ Scalar GaussianRegionMass::FixedSampleIndicatorMass(const GuardSet& region,
                                                     const MatrixX<Scalar>& cov,
                                                     RegionMassWorkspace<Scalar>* ws) const {
   for (int i = 0; i < n_; ++i)
-    for (int j = 0; j < n_; ++j) ws->cov(i, j) = cov(i, j);
-  SemidefiniteCholesky(ws->cov, n_, &ws->chol);
+    for (int j = 0; j < n_; ++j) ws->cov_(i, j) = cov(i, j);
+  SemidefiniteCholesky(ws->cov_, n_, &ws->chol_);
   int inside = 0;
   const int N = options_.num_samples;
   for (int s = 0; s < N; ++s) {
     for (int i = 0; i < n_; ++i) {
       double v = ValueOf(mean(i));
-      for (int j = 0; j <= i; ++j) v += ValueOf(ws->chol(i, j)) * base_normals_(j, s);
-      ws->x_double(i) = v;
+      for (int j = 0; j <= i; ++j) v += ValueOf(ws->chol_(i, j)) * base_normals_(j, s);
+      ws->x_double_(i) = v;
     }
-    if (region.Contains(ws->x_double)) ++inside;
+    if (region.Contains(ws->x_double_)) ++inside;
   }
   return Scalar(static_cast<double>(inside) / N);
 }
@@ -319,16 +320,16 @@ Scalar GaussianRegionMass::Mass(MassEstimator estimator, const GuardSet& region,
                                 std::to_string(cov.rows()) + "x" + std::to_string(cov.cols()) +
                                 ", expected " + std::to_string(n_));
   }
-  if (ws->capacity < capacity_) {
+  if (ws->capacity_ < capacity_) {
     throw std::logic_error("GaussianRegionMass::Mass: workspace made by another object");
   }
   // Coherent derivative sizes (AutoDiff): every entry gets the same number of directions.
   const int D = std::max(MaxDerivativeSize(mean), MaxDerivativeSize(cov));
-  ws->full_mean = mean;
-  ws->full_cov = cov;
+  ws->full_mean_ = mean;
+  ws->full_cov_ = cov;
   if (D > 0) {
-    MakeCoherentAll(&ws->full_mean, D);
-    MakeCoherentAll(&ws->full_cov, D);
+    MakeCoherentAll(&ws->full_mean_, D);
+    MakeCoherentAll(&ws->full_cov_, D);
   }
   return CoherentMass(estimator, region, ws);
 }
@@ -336,21 +337,21 @@ Scalar GaussianRegionMass::Mass(MassEstimator estimator, const GuardSet& region,
 template <class Scalar>
 Scalar GaussianRegionMass::CoherentMass(MassEstimator estimator, const GuardSet& region,
                                         RegionMassWorkspace<Scalar>* ws) const {
-  const VectorX<Scalar>& mean = ws->full_mean;
-  const MatrixX<Scalar>& cov = ws->full_cov;
+  const VectorX<Scalar>& mean = ws->full_mean_;
+  const MatrixX<Scalar>& cov = ws->full_cov_;
   switch (region.kind()) {
     case GuardKind::kBox: {
       // Coordinates unbounded on both sides are marginalized out (exact).
       int r = 0;
       for (int i = 0; i < n_; ++i) {
-        if (region.lower()(i) != -kInf || region.upper()(i) != kInf) ws->index(r++) = i;
+        if (region.lower()(i) != -kInf || region.upper()(i) != kInf) ws->index_(r++) = i;
       }
       for (int a = 0; a < r; ++a) {
-        const int i = ws->index(a);
-        ws->mean(a) = mean(i);
-        ws->lo(a) = region.lower()(i);
-        ws->hi(a) = region.upper()(i);
-        for (int b = 0; b < r; ++b) ws->cov(a, b) = cov(i, ws->index(b));
+        const int i = ws->index_(a);
+        ws->mean_(a) = mean(i);
+        ws->lo_(a) = region.lower()(i);
+        ws->hi_(a) = region.upper()(i);
+        for (int b = 0; b < r; ++b) ws->cov_(a, b) = cov(i, ws->index_(b));
       }
       return LimitsMass(estimator, r, ws);
     }
@@ -365,19 +366,19 @@ Scalar GaussianRegionMass::CoherentMass(MassEstimator estimator, const GuardSet&
       for (int a = 0; a < r; ++a) {
         Scalar v(0.0);
         for (int j = 0; j < n_; ++j) v += A(a, j) * mean(j);
-        ws->mean(a) = v;
-        ws->lo(a) = -kInf;
-        ws->hi(a) = region.b()(a);
+        ws->mean_(a) = v;
+        ws->lo_(a) = -kInf;
+        ws->hi_(a) = region.b()(a);
         for (int j = 0; j < n_; ++j) {
           Scalar t(0.0);
           for (int l = 0; l < n_; ++l) t += A(a, l) * cov(l, j);
-          ws->tmp(j) = t;  // row a of A cov (n <= capacity)
+          ws->tmp_(j) = t;  // row a of A cov (n <= capacity)
         }
         for (int b = 0; b <= a; ++b) {
           Scalar t(0.0);
-          for (int j = 0; j < n_; ++j) t += ws->tmp(j) * A(b, j);
-          ws->cov(a, b) = t;
-          ws->cov(b, a) = t;
+          for (int j = 0; j < n_; ++j) t += ws->tmp_(j) * A(b, j);
+          ws->cov_(a, b) = t;
+          ws->cov_(b, a) = t;
         }
       }
       return LimitsMass(estimator, r, ws);
@@ -401,20 +402,20 @@ void GaussianRegionMass::MonteCarloMasses(const std::vector<std::optional<GuardS
     throw std::invalid_argument("GaussianRegionMass::MonteCarloMasses: size mismatch");
   }
   for (int i = 0; i < n_; ++i)
-    for (int j = 0; j < n_; ++j) ws->cov(i, j) = cov(i, j);
-  SemidefiniteCholesky(ws->cov, n_, &ws->chol);
+    for (int j = 0; j < n_; ++j) ws->cov_(i, j) = cov(i, j);
+  SemidefiniteCholesky(ws->cov_, n_, &ws->chol_);
   masses->setZero();
   std::normal_distribution<double> normal(0.0, 1.0);
   const int N = options_.num_samples;
   for (int s = 0; s < N; ++s) {
-    for (int i = 0; i < n_; ++i) ws->tmp(i) = normal(*rng);
+    for (int i = 0; i < n_; ++i) ws->tmp_(i) = normal(*rng);
     for (int i = 0; i < n_; ++i) {
       double v = mean(i);
-      for (int j = 0; j <= i; ++j) v += ws->chol(i, j) * ws->tmp(j);
-      ws->x_double(i) = v;
+      for (int j = 0; j <= i; ++j) v += ws->chol_(i, j) * ws->tmp_(j);
+      ws->x_double_(i) = v;
     }
     for (size_t r = 0; r < regions.size(); ++r) {
-      if (regions[r] && regions[r]->Contains(ws->x_double)) (*masses)(r) += 1.0;
+      if (regions[r] && regions[r]->Contains(ws->x_double_)) (*masses)(r) += 1.0;
     }
   }
   *masses /= static_cast<double>(N);

@@ -58,20 +58,27 @@ struct RegionMassOptions {
   int lattice_points = 4096;
 };
 
-/// Buffers of GaussianRegionMass for one scalar type; make with GaussianRegionMass::MakeWorkspace.
+class GaussianRegionMass;
+
+/// Buffers of GaussianRegionMass for one scalar type, all private to it (the masses are return values;
+/// there are no diagnostics); made by GaussianRegionMass::MakeWorkspace and sized there, a copyable value.
 template <class Scalar>
-struct RegionMassWorkspace {
-  MatrixX<Scalar> cov;       // capacity x capacity: sub-covariance of the active coordinates
-  MatrixX<Scalar> chol;      // its semidefinite Cholesky factor
-  VectorX<Scalar> mean;      // capacity
-  Eigen::VectorXd lo, hi;    // capacity: limits (infinite allowed)
-  VectorX<Scalar> y;         // capacity: SOV conditional samples
-  VectorX<Scalar> tmp;       // capacity
-  VectorX<Scalar> full_mean;  // n: input mean with coherent derivative sizes
-  MatrixX<Scalar> full_cov;   // n x n: input covariance with coherent derivative sizes
-  Eigen::VectorXd x_double;  // n: a sample point for predicates
-  Eigen::VectorXi index;     // capacity
-  int capacity = 0;
+class RegionMassWorkspace {
+ private:
+  friend class GaussianRegionMass;
+  RegionMassWorkspace(int n, int capacity);
+
+  MatrixX<Scalar> cov_;        // capacity x capacity: sub-covariance of the active coordinates
+  MatrixX<Scalar> chol_;       // its semidefinite Cholesky factor
+  VectorX<Scalar> mean_;       // capacity
+  Eigen::VectorXd lo_, hi_;    // capacity: limits (infinite allowed)
+  VectorX<Scalar> y_;          // capacity: SOV conditional samples
+  VectorX<Scalar> tmp_;        // capacity
+  VectorX<Scalar> full_mean_;  // n: input mean with coherent derivative sizes
+  MatrixX<Scalar> full_cov_;   // n x n: input covariance with coherent derivative sizes
+  Eigen::VectorXd x_double_;   // n: a sample point for predicates
+  Eigen::VectorXi index_;      // capacity
+  int capacity_ = 0;
 };
 
 /// Gaussian mass of guard regions (see the file comment for the estimators).

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "hpomdp/estimators/filter_math.h"
 #include "hpomdp/estimators/hybrid_belief.h"
 #include "hpomdp/systems/hybrid/hybrid_model.h"
 #include "hpomdp/estimators/mode_transition.h"
@@ -31,26 +32,37 @@ struct BeliefUpdateOptions {
   Combine combine = Combine::kPosteriorModeWeights;
 };
 
-/// Buffers and diagnostics of one update; made once by HybridBeliefUpdate::MakeWorkspace(L). After
-/// Update() the public diagnostics describe the last update.
-struct BeliefUpdateWorkspace {
-  // ---- diagnostics of the last update ----
+class HybridBeliefUpdate;
+
+/// Diagnostics and buffers of one update, sized for one HybridBeliefUpdate and L components; made by
+/// HybridBeliefUpdate::MakeWorkspace(L) (a copyable value, e.g. a context's cache entry). After
+/// Update() the public members describe the last update; the buffers are private to the update.
+class BeliefUpdateWorkspace {
+ public:
   HybridBelief prior;                  ///< prior (eq. (5)); its mode probabilities are b_q_hat
   Eigen::VectorXd mode_masses;         ///< Q: mass of the prior mixture in each region
   Eigen::MatrixXd transition_matrix;   ///< Q x Q: eq. (4)
   Eigen::MatrixXd log_likelihoods;     ///< L x Q: log N(z; H_q(mu_l), C_q Sigma_l C_q' + W_q)
   int transition_fallback_rows = 0;    ///< rows of eq. (4) that used the self-loop fallback
 
-  // ---- internal buffers ----
-  RegionMassWorkspace<double> mass_ws;
-  Eigen::VectorXd masses_l;            // Q
-  Eigen::VectorXd x_q, mean_acc, z_hat, innov, tmp_n, tmp_k, log_joint;  // n, n, k, k, n, k, Q
-  Eigen::MatrixXd F_x, F_u, H, P_q, cov_acc, S, K, IKH, tmp_nn, tmp_kn, tmp_nk;
-  std::vector<Eigen::VectorXd> post_means;  // Q
-  std::vector<Eigen::MatrixXd> post_covs;   // Q
-  Eigen::MatrixXd S_chol;              // k x k Cholesky factor of S
-  Eigen::VectorXd tmp_q;               // Q
-  Eigen::MatrixXd joint;               // L x Q
+  /// Number of components L the workspace was made for.
+  int num_components() const { return static_cast<int>(log_likelihoods.rows()); }
+
+ private:
+  friend class HybridBeliefUpdate;
+  BeliefUpdateWorkspace(int n, int m, int k, int Q, int L, RegionMassWorkspace<double> mass_ws);
+
+  RegionMassWorkspace<double> mass_ws_;
+  FilterWorkspace<double> filter_;
+  Eigen::VectorXd masses_l_;                 // Q: region masses of one component
+  Eigen::VectorXd mode_weights_;             // Q: weights of the per-mode posteriors
+  Eigen::VectorXd z_hat_;                    // k
+  Eigen::MatrixXd F_x_, F_u_, H_;            // Jacobians of a nonlinear mode
+  std::vector<Eigen::VectorXd> mode_means_;  // Q: per-mode predicted / updated means
+  std::vector<Eigen::MatrixXd> mode_covs_;   // Q: per-mode predicted / updated covariances
+  Eigen::VectorXd mean_;                     // n: moment-matched mean
+  Eigen::MatrixXd cov_;                      // n x n: moment-matched covariance
+  Eigen::MatrixXd joint_;                    // L x Q: joint of component and mode
 };
 
 /// The hybrid belief update of paper section 4.1, as a pure function of (belief, u, z).
@@ -110,6 +122,22 @@ class HybridBeliefUpdate {
  private:
   void CheckBelief(const HybridBelief& belief, const char* what) const;
   static void EnsureShape(const HybridBelief& like, HybridBelief* out);
+  // eq. (5) for one component: every mode with b_q > 0, moment-matched into ws->mean_, ws->cov_.
+  void PredictComponent(const Eigen::VectorXd& mu, const Eigen::MatrixXd& Sigma,
+                        const Eigen::VectorXd& u, const Eigen::VectorXd& bq,
+                        BeliefUpdateWorkspace* ws) const;
+  // eq. (6) for component l: the EKF bank, its log-likelihoods and the moment match.
+  void UpdateComponent(int l, const Eigen::VectorXd& mu, const Eigen::MatrixXd& Sigma,
+                       const Eigen::VectorXd& z, const Eigen::VectorXd& bq_hat,
+                       BeliefUpdateWorkspace* ws) const;
+  // Innovation and log N(z; H_q(mu), S) of mode q; with `update`, the Joseph update into the bank.
+  double UpdateMode(int q, const Eigen::VectorXd& mu, const Eigen::MatrixXd& Sigma,
+                    const Eigen::VectorXd& z, bool update, BeliefUpdateWorkspace* ws) const;
+  // Weights w_q of component l's per-mode posteriors (BeliefUpdateOptions::combine).
+  void CalcCombineWeights(int l, const Eigen::VectorXd& bq_hat, BeliefUpdateWorkspace* ws) const;
+  // eq. (7) and the mixture weights from ws->log_likelihoods, in log space.
+  void CalcModePosterior(const HybridBelief& prior, BeliefUpdateWorkspace* ws,
+                         HybridBelief* posterior) const;
 
   // Per-mode data copied out of the model once (avoids variant look-ups in the hot loop).
   struct ModeData {

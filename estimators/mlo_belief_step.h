@@ -4,9 +4,12 @@
 /// One step of the hybrid belief dynamics under the maximum-likely observation (MLO), for planning.
 /// Templated on the scalar (double and AutoDiff instantiated), affine modes, one Gaussian (L = 1).
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "hpomdp/framework/math/autodiff.h"
+#include "hpomdp/estimators/filter_math.h"
 #include "hpomdp/estimators/gaussian_region_mass.h"
 #include "hpomdp/systems/hybrid/hybrid_model.h"
 #include "hpomdp/estimators/mode_transition.h"
@@ -19,10 +22,14 @@ struct MloOptions {
   TransitionOptions transition;
 };
 
-/// Buffers and outputs of MloBeliefStep::Calc for one scalar type (made once, sized for the model).
+class MloBeliefStep;
+
+/// Outputs of MloBeliefStep::Calc for one scalar type (double or AutoDiff), and its private buffers
+/// (the model data cast to Scalar, the per-mode bank); made by MloBeliefStep::MakeWorkspace<Scalar>()
+/// and sized there, a copyable value. After Calc the public members describe the last step.
 template <class Scalar>
-struct MloWorkspace {
-  // ---- outputs of the last Calc ----
+class MloWorkspace {
+ public:
   VectorX<Scalar> next_mean;             ///< n: posterior mean
   MatrixX<Scalar> next_covariance;       ///< n x n: posterior covariance (symmetric)
   VectorX<Scalar> mode_weights;          ///< Q: b_q = region masses of the input N(mean, cov)
@@ -33,18 +40,20 @@ struct MloWorkspace {
   VectorX<Scalar> prior_mean;            ///< n: eq. (5)
   MatrixX<Scalar> prior_covariance;      ///< n x n: eq. (5)
 
-  // ---- model data cast to Scalar, and internal buffers ----
-  VectorX<Scalar> in_mean, in_u;         // inputs with coherent derivative sizes
-  MatrixX<Scalar> in_cov;
-  int derivative_size = 0;               // derivative size the model data were made coherent with
-  std::vector<MatrixX<Scalar>> A, B, C, V, W;  // per mode
-  std::vector<VectorX<Scalar>> c, d;
-  RegionMassWorkspace<Scalar> mass_ws;
-  VectorX<Scalar> prior_masses, log_lik;
-  std::vector<VectorX<Scalar>> mean_q;   // per mode
-  std::vector<MatrixX<Scalar>> cov_q;    // per mode
-  VectorX<Scalar> tmp_n, tmp_k, innov;
-  MatrixX<Scalar> tmp_nn, tmp_kn, tmp_nk, S, S_chol, K, IKC;
+ private:
+  friend class MloBeliefStep;
+  MloWorkspace(const HybridModel& model, RegionMassWorkspace<Scalar> mass_ws);
+
+  VectorX<Scalar> in_mean_, in_u_;       // inputs with coherent derivative sizes
+  MatrixX<Scalar> in_cov_;
+  int derivative_size_ = 0;              // derivative size the model data were made coherent with
+  std::vector<MatrixX<Scalar>> A_, B_, C_, V_, W_;  // per mode
+  std::vector<VectorX<Scalar>> c_, d_;
+  RegionMassWorkspace<Scalar> mass_ws_;
+  FilterWorkspace<Scalar> filter_;
+  VectorX<Scalar> prior_masses_, log_lik_, z_q_;  // Q, Q, k
+  std::vector<VectorX<Scalar>> mean_q_;  // per mode
+  std::vector<MatrixX<Scalar>> cov_q_;   // per mode
 };
 
 /// MLO belief step: input N(mean, cov) and control u; the mode weights follow from the Gaussian itself
@@ -78,6 +87,24 @@ class MloBeliefStep {
             MloWorkspace<Scalar>* ws) const;
 
  private:
+  // Copies the inputs into ws with one derivative size, and gives the model data that size.
+  template <class Scalar>
+  void MakeCoherent(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
+                    const VectorX<Scalar>& u, MloWorkspace<Scalar>* ws) const;
+  // eq. (5): every mode with b_q != 0, moment-matched into ws->prior_mean, ws->prior_covariance.
+  template <class Scalar>
+  void CalcPrior(MloWorkspace<Scalar>* ws) const;
+  // eq. (4) on the prior and b_q_hat = Pi' b_q, normalized.
+  template <class Scalar>
+  void CalcModePrior(MloWorkspace<Scalar>* ws) const;
+  // Expected observation and the EKF bank of eq. (6); returns the largest log-likelihood of a mode
+  // with b_q_hat > 0 (for eq. (7)).
+  template <class Scalar>
+  double CalcPosterior(MloWorkspace<Scalar>* ws) const;
+  // eq. (7): b_q ∝ b_q_hat[q] N(z; ...), normalized after subtracting max_ll.
+  template <class Scalar>
+  void CalcModePosterior(double max_ll, MloWorkspace<Scalar>* ws) const;
+
   HybridModel model_;
   MloOptions options_;
   ModeTransition transition_;

@@ -5,6 +5,7 @@ hpomdp_add_test(gaussian_region_mass_test SOURCES gaussian_region_mass_test.cc
   LIBS hpomdp::estimators)
 hpomdp_add_test(hybrid_belief_update_test SOURCES hybrid_belief_update_test.cc
   LIBS hpomdp::estimators)
+hpomdp_add_test(filter_math_test SOURCES filter_math_test.cc LIBS hpomdp::estimators)
 hpomdp_add_test(mlo_belief_step_test SOURCES mlo_belief_step_test.cc LIBS hpomdp::estimators)
 hpomdp_add_test(mode_transition_test SOURCES mode_transition_test.cc LIBS hpomdp::estimators)
 hpomdp_add_test(hybrid_belief_estimator_test SOURCES hybrid_belief_estimator_test.cc

@@ -1,0 +1,131 @@
+#include "hpomdp/estimators/filter_math.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "hpomdp/framework/math/cholesky.h"
+
+namespace hpomdp {
+
+template <class Scalar>
+FilterWorkspace<Scalar>::FilterWorkspace(int n, int k)
+    : innov(VectorX<Scalar>::Zero(k)),
+      y(VectorX<Scalar>::Zero(k)),
+      HP(MatrixX<Scalar>::Zero(k, n)),
+      S(MatrixX<Scalar>::Zero(k, k)),
+      S_chol(MatrixX<Scalar>::Zero(k, k)),
+      K(MatrixX<Scalar>::Zero(n, k)),
+      IKH(MatrixX<Scalar>::Zero(n, n)),
+      nn(MatrixX<Scalar>::Zero(n, n)),
+      nk(MatrixX<Scalar>::Zero(n, k)),
+      dev(VectorX<Scalar>::Zero(n)) {}
+
+template <class Scalar>
+void PredictAffineMean(const MatrixX<Scalar>& A, const MatrixX<Scalar>& B, const VectorX<Scalar>& c,
+                       const VectorX<Scalar>& mu, const VectorX<Scalar>& u, VectorX<Scalar>* x) {
+  x->noalias() = A.lazyProduct(mu);
+  x->noalias() += B.lazyProduct(u);
+  *x += c;
+}
+
+template <class Scalar>
+void PredictCovariance(const MatrixX<Scalar>& F, const MatrixX<Scalar>& Sigma,
+                       const MatrixX<Scalar>& V, FilterWorkspace<Scalar>* fw, MatrixX<Scalar>* P) {
+  fw->nn.noalias() = F.lazyProduct(Sigma);
+  P->noalias() = fw->nn.lazyProduct(F.transpose());
+  *P += V;
+}
+
+template <class Scalar>
+void MomentMatch(ZeroWeightRule rule, const VectorX<Scalar>& w,
+                 const std::vector<VectorX<Scalar>>& means, const std::vector<MatrixX<Scalar>>& covs,
+                 FilterWorkspace<Scalar>* fw, VectorX<Scalar>* mean, MatrixX<Scalar>* cov) {
+  const int Q = static_cast<int>(w.size());
+  mean->setZero();
+  for (int q = 0; q < Q; ++q) {
+    if (!SkipsWeight(rule, w(q))) *mean += w(q) * means[q];
+  }
+  cov->setZero();
+  for (int q = 0; q < Q; ++q) {
+    if (SkipsWeight(rule, w(q))) continue;
+    fw->dev = means[q] - *mean;
+    *cov += w(q) * covs[q];
+    cov->noalias() += w(q) * fw->dev * fw->dev.transpose();
+  }
+  SymmetrizeInPlace(cov);
+}
+
+template <class Scalar>
+bool FactorInnovationCovariance(const MatrixX<Scalar>& H, const MatrixX<Scalar>& Sigma,
+                                const MatrixX<Scalar>& W, FilterWorkspace<Scalar>* fw) {
+  const int k = static_cast<int>(H.rows());
+  fw->HP.noalias() = H.lazyProduct(Sigma);
+  fw->S.noalias() = fw->HP.lazyProduct(H.transpose());
+  fw->S += W;
+  SymmetrizeInPlace(&fw->S);
+  SemidefiniteCholesky(fw->S, k, &fw->S_chol);
+  for (int i = 0; i < k; ++i) {
+    if (!(ValueOf(fw->S_chol(i, i)) > 0.0)) return false;
+  }
+  return true;
+}
+
+template <class Scalar>
+Scalar GaussianLogLikelihood(LogLikelihoodForm form, FilterWorkspace<Scalar>* fw) {
+  using std::log;
+  const int k = static_cast<int>(fw->innov.size());
+  const MatrixX<Scalar>& L = fw->S_chol;
+  for (int i = 0; i < k; ++i) {  // forward substitution L y = innov
+    Scalar v = fw->innov(i);
+    for (int j = 0; j < i; ++j) v -= L(i, j) * fw->y(j);
+    fw->y(i) = v / L(i, i);
+  }
+  if (form == LogLikelihoodForm::kWithoutConstant) {
+    Scalar ll = -0.5 * fw->y.squaredNorm();
+    for (int i = 0; i < k; ++i) ll -= log(L(i, i));
+    return ll;
+  }
+  Scalar maha(0.0), log_det(0.0);
+  for (int i = 0; i < k; ++i) maha += fw->y(i) * fw->y(i);
+  for (int i = 0; i < k; ++i) log_det += 2.0 * log(L(i, i));
+  return -0.5 * (maha + log_det + k * std::log(2.0 * std::numbers::pi));
+}
+
+template <class Scalar>
+void JosephUpdate(const VectorX<Scalar>& mu, const MatrixX<Scalar>& Sigma, const MatrixX<Scalar>& H,
+                  const MatrixX<Scalar>& W, FilterWorkspace<Scalar>* fw, VectorX<Scalar>* mean,
+                  MatrixX<Scalar>* cov) {
+  // K = Sigma H' S^{-1}: K' = S^{-1} (H Sigma).
+  CholeskySolveInPlace(fw->S_chol, static_cast<int>(H.rows()), &fw->HP);
+  fw->K = fw->HP.transpose();
+  *mean = mu;
+  mean->noalias() += fw->K.lazyProduct(fw->innov);
+  // Joseph form (I - K H) Sigma (I - K H)' + K W K'.
+  fw->IKH.setIdentity();
+  fw->IKH.noalias() -= fw->K.lazyProduct(H);
+  fw->nn.noalias() = fw->IKH.lazyProduct(Sigma);
+  cov->noalias() = fw->nn.lazyProduct(fw->IKH.transpose());
+  fw->nk.noalias() = fw->K.lazyProduct(W);
+  cov->noalias() += fw->nk.lazyProduct(fw->K.transpose());
+}
+
+#define HPOMDP_INSTANTIATE_FILTER_MATH(S)                                                           \
+  template struct FilterWorkspace<S>;                                                              \
+  template void PredictAffineMean<S>(const MatrixX<S>&, const MatrixX<S>&, const VectorX<S>&,      \
+                                     const VectorX<S>&, const VectorX<S>&, VectorX<S>*);           \
+  template void PredictCovariance<S>(const MatrixX<S>&, const MatrixX<S>&, const MatrixX<S>&,      \
+                                     FilterWorkspace<S>*, MatrixX<S>*);                            \
+  template void MomentMatch<S>(ZeroWeightRule, const VectorX<S>&, const std::vector<VectorX<S>>&, \
+                               const std::vector<MatrixX<S>>&, FilterWorkspace<S>*, VectorX<S>*,   \
+                               MatrixX<S>*);                                                       \
+  template bool FactorInnovationCovariance<S>(const MatrixX<S>&, const MatrixX<S>&,                \
+                                              const MatrixX<S>&, FilterWorkspace<S>*);             \
+  template S GaussianLogLikelihood<S>(LogLikelihoodForm, FilterWorkspace<S>*);                     \
+  template void JosephUpdate<S>(const VectorX<S>&, const MatrixX<S>&, const MatrixX<S>&,           \
+                                const MatrixX<S>&, FilterWorkspace<S>*, VectorX<S>*, MatrixX<S>*);
+
+HPOMDP_INSTANTIATE_FILTER_MATH(double)
+HPOMDP_INSTANTIATE_FILTER_MATH(AutoDiff)
+#undef HPOMDP_INSTANTIATE_FILTER_MATH
+
+}  // namespace hpomdp
