@@ -1,6 +1,7 @@
 #include "hpomdp/planners/belief_dynamics.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace hpomdp {
 
@@ -22,22 +23,23 @@ std::string BeliefDynamics::mode_name(int q) const {
   return "mode" + std::to_string(q);
 }
 
-std::unique_ptr<BeliefDynamicsWorkspace> BeliefDynamics::MakeWorkspace() const {
-  std::unique_ptr<BeliefDynamicsWorkspace> ws = DoMakeWorkspace();
-  ws->next = Eigen::VectorXd::Zero(nb_);
-  ws->Fb = Eigen::MatrixXd::Zero(nb_, nb_);
-  ws->Fu = Eigen::MatrixXd::Zero(nb_, m_);
-  ws->mode_weights = Eigen::VectorXd::Zero(num_modes_);
-  return ws;
+BeliefDynamicsWorkspace::BeliefDynamicsWorkspace(int belief_size, int control_size,
+                                                 int num_modes, std::any buffers)
+    : next(Eigen::VectorXd::Zero(belief_size)),
+      Fb(Eigen::MatrixXd::Zero(belief_size, belief_size)),
+      Fu(Eigen::MatrixXd::Zero(belief_size, control_size)),
+      mode_weights(Eigen::VectorXd::Zero(num_modes)),
+      buffers_(std::move(buffers)) {}
+
+BeliefDynamicsWorkspace BeliefDynamics::MakeWorkspace() const {
+  return BeliefDynamicsWorkspace(nb_, m_, num_modes_, DoMakeBuffers());
 }
 
-std::unique_ptr<BeliefDynamicsWorkspace> BeliefDynamics::DoMakeWorkspace() const {
-  return std::make_unique<BeliefDynamicsWorkspace>();
-}
+std::any BeliefDynamics::DoMakeBuffers() const { return {}; }
 
 void BeliefDynamics::CheckSizes(const char* what, const Eigen::Ref<const Eigen::VectorXd>& b,
                                 const Eigen::Ref<const Eigen::VectorXd>& u,
-                                const void* ws) const {
+                                const BeliefDynamicsWorkspace* ws) const {
   if (b.size() != nb_ || u.size() != m_) {
     throw std::invalid_argument(std::string("BeliefDynamics::") + what + ": belief has size " +
                                 std::to_string(b.size()) + " (expected " + std::to_string(nb_) +
@@ -46,6 +48,10 @@ void BeliefDynamics::CheckSizes(const char* what, const Eigen::Ref<const Eigen::
   }
   if (ws == nullptr) {
     throw std::invalid_argument(std::string("BeliefDynamics::") + what + ": null workspace");
+  }
+  if (ws->next.size() != nb_ || ws->Fu.cols() != m_ || ws->mode_weights.size() != num_modes_) {
+    throw std::logic_error(std::string("BeliefDynamics::") + what +
+                           ": workspace not made by this model's MakeWorkspace()");
   }
 }
 

@@ -1,19 +1,23 @@
 #pragma once
 
-#include <Eigen/Dense>
-#include <memory>
+#include <any>
+#include <stdexcept>
 #include <string>
+
+#include <Eigen/Dense>
 
 #include "hpomdp/planners/belief_vector.h"
 
 namespace hpomdp {
 
-/// Scratch and results of one belief-dynamics step (Crocoddyl's "data"): made
-/// once by BeliefDynamics::MakeWorkspace(), written in place by every call.
-/// A model's own scratch lives in a derived struct. One workspace per thread.
-struct BeliefDynamicsWorkspace {
-  virtual ~BeliefDynamicsWorkspace() = default;
+class BeliefDynamics;
 
+/// Results of one belief-dynamics step (Crocoddyl's "data") and the model's private buffers: made
+/// once by BeliefDynamics::MakeWorkspace(), written in place by every call, a copyable value. The
+/// public members are the same for every model; the buffers are whatever the model that made the
+/// workspace sized for itself (BeliefDynamics::DoMakeBuffers). One workspace per thread.
+class BeliefDynamicsWorkspace {
+ public:
   /// b_{t+1}, size belief_size().
   Eigen::VectorXd next;
   /// d b_{t+1} / d b_t, belief_size() x belief_size().
@@ -22,6 +26,16 @@ struct BeliefDynamicsWorkspace {
   Eigen::MatrixXd Fu;
   /// Mode weights b^q_{t+1} of the next belief, size num_modes(); sums to 1.
   Eigen::VectorXd mode_weights;
+
+  /// An empty workspace, to be assigned from MakeWorkspace() before use (a call with it throws
+  /// std::logic_error).
+  BeliefDynamicsWorkspace() = default;
+
+ private:
+  friend class BeliefDynamics;
+  BeliefDynamicsWorkspace(int belief_size, int control_size, int num_modes, std::any buffers);
+
+  std::any buffers_;  // the making model's buffers (its own type), sized by DoMakeBuffers
 };
 
 /// One step of belief dynamics b_{t+1} = f(b_t, u_t) under the maximum-likely
@@ -48,7 +62,7 @@ class BeliefDynamics {
   virtual std::string mode_name(int q) const;
 
   /// Makes a workspace with every member sized; nothing is allocated later.
-  std::unique_ptr<BeliefDynamicsWorkspace> MakeWorkspace() const;
+  BeliefDynamicsWorkspace MakeWorkspace() const;
 
   /// Writes ws->next and ws->mode_weights for belief b and control u.
   /// Throws std::invalid_argument when b or u has the wrong size.
@@ -66,8 +80,22 @@ class BeliefDynamics {
  protected:
   BeliefDynamics(int state_size, int control_size, int num_modes);
 
-  /// Makes the model's (possibly derived) workspace; the base sizes its members.
-  virtual std::unique_ptr<BeliefDynamicsWorkspace> DoMakeWorkspace() const;
+  /// The model's own buffers, every member sized (a copyable value); stored in the workspace and
+  /// read back with buffers<T>(ws). The default is none.
+  virtual std::any DoMakeBuffers() const;
+
+  /// The buffers DoMakeBuffers put in ws, as T. Throws std::logic_error when ws was made by a model
+  /// of another type (its buffers are not a T).
+  template <class T>
+  static T& buffers(BeliefDynamicsWorkspace* ws) {
+    T* b = std::any_cast<T>(&ws->buffers_);
+    if (b == nullptr) {
+      throw std::logic_error("BeliefDynamics: workspace made by a belief-dynamics model of another "
+                             "type");
+    }
+    return *b;
+  }
+
   virtual void DoCalc(const Eigen::Ref<const Eigen::VectorXd>& b,
                       const Eigen::Ref<const Eigen::VectorXd>& u,
                       BeliefDynamicsWorkspace* ws) const = 0;
@@ -79,7 +107,8 @@ class BeliefDynamics {
 
  private:
   void CheckSizes(const char* what, const Eigen::Ref<const Eigen::VectorXd>& b,
-                  const Eigen::Ref<const Eigen::VectorXd>& u, const void* ws) const;
+                  const Eigen::Ref<const Eigen::VectorXd>& u,
+                  const BeliefDynamicsWorkspace* ws) const;
 
   int n_;
   int m_;

@@ -345,9 +345,9 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     if (t == o.horizon) break;
     const Eigen::VectorXd& u = plan.segment_controls[t / delta];
     plan.controls.push_back(u);
-    dyn.Calc(b, u, ws.step.get());
-    b = ws.step->next;
-    weights = ws.step->mode_weights;
+    dyn.Calc(b, u, &ws.step);
+    b = ws.step.next;
+    weights = ws.step.mode_weights;
   }
   stats.wall_time_s = Seconds(Clock::now() - start);
   stats.solver_time_s = stats.wall_time_s - stats.dynamics_time_s - stats.derivatives_time_s;

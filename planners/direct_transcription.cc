@@ -194,8 +194,8 @@ void DirectTranscription::CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b
   ws->cur = b;
   if (!derivatives) {
     for (int k = 0; k < delta_; ++k) {
-      dynamics_->Calc(ws->cur, u, ws->step.get());
-      ws->cur = ws->step->next;
+      dynamics_->Calc(ws->cur, u, &ws->step);
+      ws->cur = ws->step.next;
     }
     return;
   }
@@ -203,12 +203,12 @@ void DirectTranscription::CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b
   ws->Jb.setIdentity();
   ws->Ju.setZero();
   for (int k = 0; k < delta_; ++k) {
-    dynamics_->CalcDiff(ws->cur, u, ws->step.get());
-    ws->tmp_b.noalias() = ws->step->Fb * ws->Jb;
+    dynamics_->CalcDiff(ws->cur, u, &ws->step);
+    ws->tmp_b.noalias() = ws->step.Fb * ws->Jb;
     ws->Jb = ws->tmp_b;
-    ws->tmp_u.noalias() = ws->step->Fb * ws->Ju;
-    ws->Ju = ws->tmp_u + ws->step->Fu;
-    ws->cur = ws->step->next;
+    ws->tmp_u.noalias() = ws->step.Fb * ws->Ju;
+    ws->Ju = ws->tmp_u + ws->step.Fu;
+    ws->cur = ws->step.next;
   }
 }
 

@@ -82,7 +82,7 @@ class DirectTranscription {
     std::vector<Eigen::VectorXd> phi;    // Phi(b_i, u_i), i = 0..M-1
     std::vector<Eigen::MatrixXd> phi_b;  // d Phi / d b_i
     std::vector<Eigen::MatrixXd> phi_u;  // d Phi / d u_i
-    std::unique_ptr<BeliefDynamicsWorkspace> step;
+    BeliefDynamicsWorkspace step;
     Eigen::VectorXd cur, e;
     Eigen::MatrixXd Jb, Ju, tmp_b, tmp_u;
     double dynamics_time_s = 0.0;

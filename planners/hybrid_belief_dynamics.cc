@@ -21,7 +21,20 @@ int CheckedStateSize(const HybridModel& model) {
 
 }  // namespace
 
-struct HybridBeliefDynamics::Workspace final : BeliefDynamicsWorkspace {
+// The model's buffers in its workspaces: the MLO step's workspaces (double for values, AutoDiff
+// for Jacobians) and its unpacked inputs, sized by the constructor.
+struct HybridBeliefDynamics::Buffers {
+  Buffers(const MloBeliefStep& step, int nd)
+      : mlo(step.MakeWorkspace<double>()),
+        mlo_ad(step.MakeWorkspace<AutoDiff>()),
+        mean(step.num_states()),
+        u(step.num_inputs()),
+        cov(step.num_states(), step.num_states()),
+        mean_ad(VectorX<AutoDiff>::Constant(step.num_states(), Zero(nd))),
+        u_ad(VectorX<AutoDiff>::Constant(step.num_inputs(), Zero(nd))),
+        cov_ad(MatrixX<AutoDiff>::Constant(step.num_states(), step.num_states(), Zero(nd))) {}
+  static AutoDiff Zero(int nd) { return AutoDiff(0.0, AutoDiffDerivatives::Zero(nd)); }
+
   MloWorkspace<double> mlo;
   MloWorkspace<AutoDiff> mlo_ad;
   VectorX<double> mean, u;
@@ -41,58 +54,46 @@ std::string HybridBeliefDynamics::mode_name(int q) const {
   return mode_names_[q];
 }
 
-std::unique_ptr<BeliefDynamicsWorkspace> HybridBeliefDynamics::DoMakeWorkspace() const {
-  const int n = state_size(), m = control_size();
-  const int nd = belief_size() + m;
-  auto ws = std::make_unique<Workspace>();
-  ws->mlo = step_.MakeWorkspace<double>();
-  ws->mlo_ad = step_.MakeWorkspace<AutoDiff>();
-  ws->mean.resize(n);
-  ws->u.resize(m);
-  ws->cov.resize(n, n);
-  const AutoDiff zero(0.0, AutoDiffDerivatives::Zero(nd));
-  ws->mean_ad = VectorX<AutoDiff>::Constant(n, zero);
-  ws->u_ad = VectorX<AutoDiff>::Constant(m, zero);
-  ws->cov_ad = MatrixX<AutoDiff>::Constant(n, n, zero);
-  return ws;
+std::any HybridBeliefDynamics::DoMakeBuffers() const {
+  return Buffers(step_, belief_size() + control_size());
 }
 
 void HybridBeliefDynamics::DoCalc(const Eigen::Ref<const Eigen::VectorXd>& b,
                                   const Eigen::Ref<const Eigen::VectorXd>& u,
-                                  BeliefDynamicsWorkspace* ws_base) const {
-  auto* ws = static_cast<Workspace*>(ws_base);
+                                  BeliefDynamicsWorkspace* ws) const {
+  Buffers& buf = buffers<Buffers>(ws);
   const int n = state_size();
-  UnpackBelief<double>(b, n, &ws->mean, &ws->cov);
-  ws->u = u;
-  step_.Calc(ws->mean, ws->cov, ws->u, &ws->mlo);
-  PackBelief<double>(ws->mlo.next_mean, ws->mlo.next_covariance, ws->next);
-  ws->mode_weights = ws->mlo.mode_posterior;
+  UnpackBelief<double>(b, n, &buf.mean, &buf.cov);
+  buf.u = u;
+  step_.Calc(buf.mean, buf.cov, buf.u, &buf.mlo);
+  PackBelief<double>(buf.mlo.next_mean, buf.mlo.next_covariance, ws->next);
+  ws->mode_weights = buf.mlo.mode_posterior;
 }
 
 void HybridBeliefDynamics::DoCalcDiff(const Eigen::Ref<const Eigen::VectorXd>& b,
                                       const Eigen::Ref<const Eigen::VectorXd>& u,
-                                      BeliefDynamicsWorkspace* ws_base) const {
-  auto* ws = static_cast<Workspace*>(ws_base);
+                                      BeliefDynamicsWorkspace* ws) const {
+  Buffers& buf = buffers<Buffers>(ws);
   const int n = state_size(), m = control_size(), nb = belief_size();
   // Seed direction k with input k of [b; u]: a covariance entry seeds both
   // (i, j) and (j, i), as the belief vector holds it once.
   for (int i = 0; i < n; ++i) {
-    ws->mean_ad(i).value() = b(i);
-    ws->mean_ad(i).derivatives().setUnit(nb + m, i);
+    buf.mean_ad(i).value() = b(i);
+    buf.mean_ad(i).derivatives().setUnit(nb + m, i);
   }
   for (int j = 0; j < n; ++j) {
     for (int i = j; i < n; ++i) {
       const int k = n + CovarianceEntryIndex(n, i, j);
-      ws->cov_ad(i, j).value() = b(k);
-      ws->cov_ad(i, j).derivatives().setUnit(nb + m, k);
-      ws->cov_ad(j, i) = ws->cov_ad(i, j);
+      buf.cov_ad(i, j).value() = b(k);
+      buf.cov_ad(i, j).derivatives().setUnit(nb + m, k);
+      buf.cov_ad(j, i) = buf.cov_ad(i, j);
     }
   }
   for (int j = 0; j < m; ++j) {
-    ws->u_ad(j).value() = u(j);
-    ws->u_ad(j).derivatives().setUnit(nb + m, nb + j);
+    buf.u_ad(j).value() = u(j);
+    buf.u_ad(j).derivatives().setUnit(nb + m, nb + j);
   }
-  step_.Calc(ws->mean_ad, ws->cov_ad, ws->u_ad, &ws->mlo_ad);
+  step_.Calc(buf.mean_ad, buf.cov_ad, buf.u_ad, &buf.mlo_ad);
   auto put = [&](int row, const AutoDiff& y) {
     ws->next(row) = y.value();
     if (y.derivatives().size() == 0) {
@@ -103,13 +104,13 @@ void HybridBeliefDynamics::DoCalcDiff(const Eigen::Ref<const Eigen::VectorXd>& b
       ws->Fu.row(row) = y.derivatives().segment(nb, m).transpose();
     }
   };
-  for (int i = 0; i < n; ++i) put(i, ws->mlo_ad.next_mean(i));
+  for (int i = 0; i < n; ++i) put(i, buf.mlo_ad.next_mean(i));
   for (int j = 0; j < n; ++j) {
     for (int i = j; i < n; ++i) {
-      put(n + CovarianceEntryIndex(n, i, j), ws->mlo_ad.next_covariance(i, j));
+      put(n + CovarianceEntryIndex(n, i, j), buf.mlo_ad.next_covariance(i, j));
     }
   }
-  for (int q = 0; q < num_modes(); ++q) ws->mode_weights(q) = ws->mlo_ad.mode_posterior(q).value();
+  for (int q = 0; q < num_modes(); ++q) ws->mode_weights(q) = buf.mlo_ad.mode_posterior(q).value();
 }
 
 void HybridBeliefDynamics::DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,

@@ -1,7 +1,8 @@
 #pragma once
 
-#include <memory>
+#include <any>
 #include <string>
+#include <vector>
 
 #include "hpomdp/systems/hybrid/hybrid_model.h"
 #include "hpomdp/estimators/mlo_belief_step.h"
@@ -27,9 +28,9 @@ class HybridBeliefDynamics final : public BeliefDynamics {
   std::string mode_name(int q) const override;
 
  private:
-  struct Workspace;
+  struct Buffers;
 
-  std::unique_ptr<BeliefDynamicsWorkspace> DoMakeWorkspace() const override;
+  std::any DoMakeBuffers() const override;
   void DoCalc(const Eigen::Ref<const Eigen::VectorXd>& b,
               const Eigen::Ref<const Eigen::VectorXd>& u,
               BeliefDynamicsWorkspace* ws) const override;

@@ -17,7 +17,12 @@ void Require(bool ok, const std::string& message) {
 
 }  // namespace
 
-struct LinearGaussianBeliefDynamics::Workspace final : BeliefDynamicsWorkspace {
+// The model's buffers in its workspaces, sized by the constructor.
+struct LinearGaussianBeliefDynamics::Buffers {
+  Buffers(int n, int k)
+      : mean(n), Sigma(n, n), Sigma_prior(n, n), S(k, k), CSigma(k, n), Kt(k, n), IKC(n, n),
+        G(n, n), Sigma_post(n, n), S_llt(Eigen::MatrixXd::Identity(k, k)) {}  // sizes the LLT
+
   Eigen::VectorXd mean;
   Eigen::MatrixXd Sigma, Sigma_prior, S, CSigma, Kt, IKC, G, Sigma_post;
   Eigen::LLT<Eigen::MatrixXd> S_llt;
@@ -51,48 +56,35 @@ LinearGaussianBeliefDynamics::LinearGaussianBeliefDynamics(Eigen::MatrixXd A, Ei
           "W is not positive definite");
 }
 
-std::unique_ptr<BeliefDynamicsWorkspace> LinearGaussianBeliefDynamics::DoMakeWorkspace() const {
-  const int n = state_size();
-  const int k = static_cast<int>(C_.rows());
-  auto ws = std::make_unique<Workspace>();
-  ws->mean.resize(n);
-  ws->Sigma.resize(n, n);
-  ws->Sigma_prior.resize(n, n);
-  ws->S.resize(k, k);
-  ws->CSigma.resize(k, n);
-  ws->Kt.resize(k, n);
-  ws->IKC.resize(n, n);
-  ws->G.resize(n, n);
-  ws->Sigma_post.resize(n, n);
-  ws->S_llt.compute(Eigen::MatrixXd::Identity(k, k));  // sizes its storage once
-  return ws;
+std::any LinearGaussianBeliefDynamics::DoMakeBuffers() const {
+  return Buffers(state_size(), static_cast<int>(C_.rows()));
 }
 
 void LinearGaussianBeliefDynamics::Step(const Eigen::Ref<const Eigen::VectorXd>& b,
                                         const Eigen::Ref<const Eigen::VectorXd>& u,
-                                        Workspace* ws) const {
+                                        BeliefDynamicsWorkspace* ws, Buffers* buf) const {
   const int n = state_size();
-  UnpackBelief<double>(b, n, &ws->mean, &ws->Sigma);
-  ws->next.head(n).noalias() = A_ * ws->mean;
+  UnpackBelief<double>(b, n, &buf->mean, &buf->Sigma);
+  ws->next.head(n).noalias() = A_ * buf->mean;
   ws->next.head(n).noalias() += B_ * u;
   ws->next.head(n) += c_;
-  ws->Sigma_prior.noalias() = A_ * ws->Sigma * A_.transpose();
-  ws->Sigma_prior += V_;
-  ws->CSigma.noalias() = C_ * ws->Sigma_prior;
-  ws->S.noalias() = ws->CSigma * C_.transpose();
-  ws->S += W_;
-  ws->S_llt.compute(ws->S);
-  if (ws->S_llt.info() != Eigen::Success) {
+  buf->Sigma_prior.noalias() = A_ * buf->Sigma * A_.transpose();
+  buf->Sigma_prior += V_;
+  buf->CSigma.noalias() = C_ * buf->Sigma_prior;
+  buf->S.noalias() = buf->CSigma * C_.transpose();
+  buf->S += W_;
+  buf->S_llt.compute(buf->S);
+  if (buf->S_llt.info() != Eigen::Success) {
     throw std::runtime_error(
         "LinearGaussianBeliefDynamics: innovation covariance C Sigma C' + W is not positive "
         "definite (the belief covariance is not positive semi-definite)");
   }
-  ws->Kt = ws->CSigma;  // K' = S^-1 C Sigma-
-  ws->S_llt.solveInPlace(ws->Kt);
-  ws->IKC.setIdentity();
-  ws->IKC.noalias() -= ws->Kt.transpose() * C_;
-  ws->Sigma_post.noalias() = ws->IKC * ws->Sigma_prior;
-  PackBelief<double>(ws->next.head(n), 0.5 * (ws->Sigma_post + ws->Sigma_post.transpose()),
+  buf->Kt = buf->CSigma;  // K' = S^-1 C Sigma-
+  buf->S_llt.solveInPlace(buf->Kt);
+  buf->IKC.setIdentity();
+  buf->IKC.noalias() -= buf->Kt.transpose() * C_;
+  buf->Sigma_post.noalias() = buf->IKC * buf->Sigma_prior;
+  PackBelief<double>(ws->next.head(n), 0.5 * (buf->Sigma_post + buf->Sigma_post.transpose()),
                      ws->next);
   ws->mode_weights(0) = 1.0;
 }
@@ -100,23 +92,23 @@ void LinearGaussianBeliefDynamics::Step(const Eigen::Ref<const Eigen::VectorXd>&
 void LinearGaussianBeliefDynamics::DoCalc(const Eigen::Ref<const Eigen::VectorXd>& b,
                                           const Eigen::Ref<const Eigen::VectorXd>& u,
                                           BeliefDynamicsWorkspace* ws) const {
-  Step(b, u, static_cast<Workspace*>(ws));
+  Step(b, u, ws, &buffers<Buffers>(ws));
 }
 
 void LinearGaussianBeliefDynamics::DoCalcDiff(const Eigen::Ref<const Eigen::VectorXd>& b,
                                               const Eigen::Ref<const Eigen::VectorXd>& u,
-                                              BeliefDynamicsWorkspace* ws_base) const {
-  auto* ws = static_cast<Workspace*>(ws_base);
-  Step(b, u, ws);
+                                              BeliefDynamicsWorkspace* ws) const {
+  Buffers& buf = buffers<Buffers>(ws);
+  Step(b, u, ws, &buf);
   const int n = state_size();
-  ws->G.noalias() = ws->IKC * A_;
+  buf.G.noalias() = buf.IKC * A_;
   ws->Fb.setZero();
   ws->Fu.setZero();
   ws->Fb.topLeftCorner(n, n) = A_;
   ws->Fu.topRows(n) = B_;
   // Column for covariance entry (i, j): dSigma = E_ij + E_ji (i != j) or E_ii,
   // so dSigma+ = g_i g_j' + g_j g_i' (or g_i g_i'), g_i = G's column i.
-  const Eigen::MatrixXd& G = ws->G;
+  const Eigen::MatrixXd& G = buf.G;
   for (int j = 0; j < n; ++j) {
     for (int i = j; i < n; ++i) {
       const int col = n + CovarianceEntryIndex(n, i, j);

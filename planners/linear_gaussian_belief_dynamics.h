@@ -1,7 +1,8 @@
 #pragma once
 
+#include <any>
+
 #include <Eigen/Dense>
-#include <memory>
 
 #include "hpomdp/planners/belief_dynamics.h"
 
@@ -30,9 +31,9 @@ class LinearGaussianBeliefDynamics final : public BeliefDynamics {
   const Eigen::MatrixXd& V() const { return V_; }
 
  private:
-  struct Workspace;
+  struct Buffers;
 
-  std::unique_ptr<BeliefDynamicsWorkspace> DoMakeWorkspace() const override;
+  std::any DoMakeBuffers() const override;
   void DoCalc(const Eigen::Ref<const Eigen::VectorXd>& b,
               const Eigen::Ref<const Eigen::VectorXd>& u,
               BeliefDynamicsWorkspace* ws) const override;
@@ -42,9 +43,9 @@ class LinearGaussianBeliefDynamics final : public BeliefDynamics {
   void DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,
                          Eigen::VectorXd* w) const override;
 
-  // Fills ws->next and the workspace's G = (I - K C) A.
+  // Fills ws->next, ws->mode_weights and the buffers' I - K C.
   void Step(const Eigen::Ref<const Eigen::VectorXd>& b, const Eigen::Ref<const Eigen::VectorXd>& u,
-            Workspace* ws) const;
+            BeliefDynamicsWorkspace* ws, Buffers* buf) const;
 
   Eigen::MatrixXd A_, B_;
   Eigen::VectorXd c_;

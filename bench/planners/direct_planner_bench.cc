@@ -76,11 +76,11 @@ void BM_WalledStep(benchmark::State& state) {
   const bool diff = state.range(0) != 0;
   for (auto _ : state) {
     if (diff) {
-      dyn.CalcDiff(b, u, ws.get());
+      dyn.CalcDiff(b, u, &ws);
     } else {
-      dyn.Calc(b, u, ws.get());
+      dyn.Calc(b, u, &ws);
     }
-    benchmark::DoNotOptimize(ws->next.data());
+    benchmark::DoNotOptimize(ws.next.data());
   }
 }
 BENCHMARK(BM_WalledStep)->ArgName("calc_diff")->Arg(0)->Arg(1);

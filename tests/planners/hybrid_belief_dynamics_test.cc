@@ -38,14 +38,14 @@ TEST(HybridBeliefDynamics, SingleModeEqualsLinearGaussianDynamics) {
   S << 3.0, 0.4, 0.4, 1.5;
   const Eigen::VectorXd b = MakeBeliefVector(Eigen::Vector2d(1.0, -2.0), S);
   const Eigen::Vector2d u(0.3, -0.7);
-  hybrid.CalcDiff(b, u, wh.get());
-  linear.CalcDiff(b, u, wl.get());
-  EXPECT_LT((wh->next - wl->next).norm(), 1e-12);
-  EXPECT_LT((wh->Fb - wl->Fb).norm(), 1e-10);
-  EXPECT_LT((wh->Fu - wl->Fu).norm(), 1e-10);
-  EXPECT_NEAR(wh->mode_weights(0), 1.0, 1e-12);
-  hybrid.Calc(b, u, wh.get());
-  EXPECT_LT((wh->next - wl->next).norm(), 1e-12);
+  hybrid.CalcDiff(b, u, &wh);
+  linear.CalcDiff(b, u, &wl);
+  EXPECT_LT((wh.next - wl.next).norm(), 1e-12);
+  EXPECT_LT((wh.Fb - wl.Fb).norm(), 1e-10);
+  EXPECT_LT((wh.Fu - wl.Fu).norm(), 1e-10);
+  EXPECT_NEAR(wh.mode_weights(0), 1.0, 1e-12);
+  hybrid.Calc(b, u, &wh);
+  EXPECT_LT((wh.next - wl.next).norm(), 1e-12);
 }
 
 // The AutoDiff Jacobians of the walled model match central differences of the
@@ -63,11 +63,11 @@ TEST(HybridBeliefDynamics, WalledJacobiansMatchCentralDifferences) {
     S(1, 0) = S(0, 1);
     const Eigen::VectorXd b = MakeBeliefVector(Eigen::Vector2d(pos(rng), pos(rng)), S);
     const Eigen::Vector2d u(ctl(rng), ctl(rng));
-    dyn.CalcDiff(b, u, ws.get());
-    dyn.Calc(b, u, wf.get());
-    EXPECT_LT((ws->next - wf->next).norm(), 1e-12 * (1 + wf->next.norm()));
-    EXPECT_LT((ws->mode_weights - wf->mode_weights).norm(), 1e-12);
-    EXPECT_NEAR(wf->mode_weights.sum(), 1.0, 1e-12);
+    dyn.CalcDiff(b, u, &ws);
+    dyn.Calc(b, u, &wf);
+    EXPECT_LT((ws.next - wf.next).norm(), 1e-12 * (1 + wf.next.norm()));
+    EXPECT_LT((ws.mode_weights - wf.mode_weights).norm(), 1e-12);
+    EXPECT_NEAR(wf.mode_weights.sum(), 1.0, 1e-12);
     const double h = 1e-6;
     for (int k = 0; k < dyn.belief_size() + dyn.control_size(); ++k) {
       Eigen::VectorXd bp = b, bm = b;
@@ -79,13 +79,13 @@ TEST(HybridBeliefDynamics, WalledJacobiansMatchCentralDifferences) {
         up(k - dyn.belief_size()) += h;
         um(k - dyn.belief_size()) -= h;
       }
-      dyn.Calc(bp, up, wf.get());
-      const Eigen::VectorXd fp = wf->next;
-      dyn.Calc(bm, um, wf.get());
-      const Eigen::VectorXd fd = (fp - wf->next) / (2 * h);
+      dyn.Calc(bp, up, &wf);
+      const Eigen::VectorXd fp = wf.next;
+      dyn.Calc(bm, um, &wf);
+      const Eigen::VectorXd fd = (fp - wf.next) / (2 * h);
       const Eigen::VectorXd ad =
-          k < dyn.belief_size() ? Eigen::VectorXd(ws->Fb.col(k))
-                                : Eigen::VectorXd(ws->Fu.col(k - dyn.belief_size()));
+          k < dyn.belief_size() ? Eigen::VectorXd(ws.Fb.col(k))
+                                : Eigen::VectorXd(ws.Fu.col(k - dyn.belief_size()));
       EXPECT_LT((fd - ad).norm(), 2e-6 * (1 + fd.norm())) << "trial " << trial << " input " << k;
     }
   }
@@ -155,6 +155,35 @@ TEST(HybridBeliefDynamics, WalledDirectPlanUsesTheWallsToShrinkTheCovariance) {
   for (int t = 0; t < 20; ++t) {
     EXPECT_TRUE((plan.controls[t].array().abs() < 20.0).all());
   }
+}
+
+// The workspace is a value: a copy computes the same step independently of the original; a
+// workspace of another model type, or an empty one, is a wiring error, not a silent cast.
+TEST(HybridBeliefDynamics, WorkspaceIsACheckedValue) {
+  const Eigen::MatrixXd I2 = Eigen::MatrixXd::Identity(2, 2);
+  std::vector<ModeSpec> modes;
+  modes.push_back(ModeSpec::Affine("only", I2, I2, Eigen::VectorXd::Zero(2), I2,
+                                   Eigen::VectorXd::Zero(2), 0.01 * I2, I2, std::nullopt));
+  HybridBeliefDynamics hybrid(HybridModel(2, 2, 2, std::move(modes)));
+  LinearGaussianBeliefDynamics linear(I2, I2, Eigen::VectorXd::Zero(2), I2, I2, 0.01 * I2);
+  const Eigen::VectorXd b = MakeBeliefVector(Eigen::Vector2d(1.0, -2.0), 0.5 * I2);
+  const Eigen::Vector2d u(0.3, -0.7);
+  BeliefDynamicsWorkspace ws = hybrid.MakeWorkspace();
+  hybrid.CalcDiff(b, u, &ws);
+  BeliefDynamicsWorkspace copy = ws;
+  hybrid.CalcDiff(2.0 * b, u, &ws);
+  hybrid.CalcDiff(b, u, &copy);
+  BeliefDynamicsWorkspace fresh = hybrid.MakeWorkspace();
+  hybrid.CalcDiff(b, u, &fresh);
+  EXPECT_EQ(copy.next, fresh.next);
+  EXPECT_EQ(copy.Fb, fresh.Fb);
+  EXPECT_NE(ws.next, fresh.next);
+
+  BeliefDynamicsWorkspace other = linear.MakeWorkspace();
+  EXPECT_THROW(hybrid.Calc(b, u, &other), std::logic_error);
+  EXPECT_THROW(linear.CalcDiff(b, u, &ws), std::logic_error);
+  BeliefDynamicsWorkspace empty;
+  EXPECT_THROW(linear.Calc(b, u, &empty), std::logic_error);
 }
 
 }  // namespace

@@ -79,8 +79,8 @@ TEST(LinearGaussianBeliefDynamics, MloCovarianceSequenceIsKalmanRiccati) {
   for (int t = 0; t < 30; ++t) {
     Eigen::VectorXd u(2);
     u << N(rng), N(rng);
-    dyn.Calc(b, u, ws.get());
-    b = ws->next;
+    dyn.Calc(b, u, &ws);
+    b = ws.next;
     // Textbook filter.
     mu = p.A * mu + p.B * u + p.c;
     const Eigen::MatrixXd Pp = p.A * P * p.A.transpose() + p.V;
@@ -93,7 +93,7 @@ TEST(LinearGaussianBeliefDynamics, MloCovarianceSequenceIsKalmanRiccati) {
     UnpackBelief<double>(b, 3, &mu_b, &P_b);
     EXPECT_LT((mu_b - mu).norm(), 1e-9 * (1 + mu.norm())) << "step " << t;
     EXPECT_LT((P_b - P).norm(), 1e-10 * (1 + P.norm())) << "step " << t;
-    EXPECT_DOUBLE_EQ(ws->mode_weights(0), 1.0);
+    EXPECT_DOUBLE_EQ(ws.mode_weights(0), 1.0);
   }
 }
 
@@ -108,8 +108,8 @@ TEST(LinearGaussianBeliefDynamics, ScalarInformationAddsUp) {
   b << 5.0, 11.5;
   const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, -0.25);
   for (int t = 1; t <= 20; ++t) {
-    dyn.Calc(b, u, ws.get());
-    b = ws->next;
+    dyn.Calc(b, u, &ws);
+    b = ws.next;
     EXPECT_NEAR(b(0), 5.0 - 0.25 * t, 1e-12);
     EXPECT_NEAR(b(1), 1.0 / (1.0 / 11.5 + t / 15.0), 1e-12);
   }
@@ -127,29 +127,29 @@ TEST(LinearGaussianBeliefDynamics, JacobiansMatchCentralDifferences) {
     for (int i = 0; i < 3; ++i) mu(i) = N(rng);
     u << N(rng), N(rng);
     const Eigen::VectorXd b = MakeBeliefVector(mu, RandomSpd(3, &rng, 0.5));
-    dyn.CalcDiff(b, u, ws.get());
-    dyn.Calc(b, u, ws_fd.get());
-    EXPECT_LT((ws_fd->next - ws->next).norm(), 1e-14 * (1 + ws->next.norm()));
+    dyn.CalcDiff(b, u, &ws);
+    dyn.Calc(b, u, &ws_fd);
+    EXPECT_LT((ws_fd.next - ws.next).norm(), 1e-14 * (1 + ws.next.norm()));
     const double h = 1e-6;
     for (int k = 0; k < dyn.belief_size(); ++k) {
       Eigen::VectorXd bp = b, bm = b;
       bp(k) += h;
       bm(k) -= h;
-      dyn.Calc(bp, u, ws_fd.get());
-      const Eigen::VectorXd fp = ws_fd->next;
-      dyn.Calc(bm, u, ws_fd.get());
-      const Eigen::VectorXd fd = (fp - ws_fd->next) / (2 * h);
-      EXPECT_LT((fd - ws->Fb.col(k)).norm(), 1e-6 * (1 + fd.norm())) << "belief entry " << k;
+      dyn.Calc(bp, u, &ws_fd);
+      const Eigen::VectorXd fp = ws_fd.next;
+      dyn.Calc(bm, u, &ws_fd);
+      const Eigen::VectorXd fd = (fp - ws_fd.next) / (2 * h);
+      EXPECT_LT((fd - ws.Fb.col(k)).norm(), 1e-6 * (1 + fd.norm())) << "belief entry " << k;
     }
     for (int k = 0; k < dyn.control_size(); ++k) {
       Eigen::VectorXd up = u, um = u;
       up(k) += h;
       um(k) -= h;
-      dyn.Calc(b, up, ws_fd.get());
-      const Eigen::VectorXd fp = ws_fd->next;
-      dyn.Calc(b, um, ws_fd.get());
-      const Eigen::VectorXd fd = (fp - ws_fd->next) / (2 * h);
-      EXPECT_LT((fd - ws->Fu.col(k)).norm(), 1e-6 * (1 + fd.norm())) << "control entry " << k;
+      dyn.Calc(b, up, &ws_fd);
+      const Eigen::VectorXd fp = ws_fd.next;
+      dyn.Calc(b, um, &ws_fd);
+      const Eigen::VectorXd fd = (fp - ws_fd.next) / (2 * h);
+      EXPECT_LT((fd - ws.Fu.col(k)).norm(), 1e-6 * (1 + fd.norm())) << "control entry " << k;
     }
   }
 }
@@ -167,7 +167,7 @@ TEST(LinearGaussianBeliefDynamics, BadSizesAreRejectedWithNames) {
   LinearGaussianBeliefDynamics dyn(I2, I2, Eigen::VectorXd::Zero(2), I2, I2, I2);
   auto ws = dyn.MakeWorkspace();
   try {
-    dyn.Calc(Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(2), ws.get());
+    dyn.Calc(Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(2), &ws);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("belief has size 4 (expected 5)"), std::string::npos)
