@@ -9,6 +9,7 @@
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
 #include "tests/planners/walled_model.h"
+#include "tests/systems/allocation_counter.h"
 
 namespace hpomdp {
 namespace {
@@ -184,6 +185,31 @@ TEST(HybridBeliefDynamics, WorkspaceIsACheckedValue) {
   EXPECT_THROW(linear.CalcDiff(b, u, &ws), std::logic_error);
   BeliefDynamicsWorkspace empty;
   EXPECT_THROW(linear.Calc(b, u, &empty), std::logic_error);
+}
+
+// Zero allocation per call with the value workspace (its buffers sit in the std::any, made once):
+// 100 Calc and 100 CalcDiff of the walled model after one warm-up call each.
+TEST(HybridBeliefDynamics, StepsAllocateNothing) {
+  if (!test::kCountsMalloc) GTEST_SKIP() << "malloc is not counted in this build";
+  HybridBeliefDynamics dyn(MakeWalledModel());
+  BeliefDynamicsWorkspace ws = dyn.MakeWorkspace();
+  Eigen::Matrix2d S;
+  S << 0.3, 0.01, 0.01, 0.2;
+  const Eigen::VectorXd b = MakeBeliefVector(Eigen::Vector2d(-1.7, -1.5), S);
+  const Eigen::Vector2d u(-0.3, -0.2);
+  dyn.Calc(b, u, &ws);
+  dyn.CalcDiff(b, u, &ws);
+  int64_t allocations = 0;
+  {
+    test::AllocationCounter counter;
+    for (int i = 0; i < 100; ++i) {
+      dyn.Calc(b, u, &ws);
+      dyn.CalcDiff(b, u, &ws);
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_TRUE(ws.next.allFinite());
 }
 
 }  // namespace
