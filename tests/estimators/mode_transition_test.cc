@@ -76,6 +76,42 @@ TEST(ModeTransition, AutoDiffAgreesWithDouble) {
   }
 }
 
+TEST(ModeTransition, FallbackRowIsTheNormalizedSelfLoop) {
+  // Every mass zero: the free row (edges to every mode) has sum 0 and becomes the self-loop row
+  // (1, eps, eps, eps) / (1 + 3 eps). The other rows reach a non-edge (goal and the walls are
+  // positively separated), so their sum is eps and they are the normalized eq. (4) rows.
+  const HybridModel model = testing::MakeWalledModel();
+  const ModeTransition tr(model);
+  const double eps = 1e-6;
+  Eigen::MatrixXd Pi(4, 4);
+  EXPECT_EQ(tr.CalcTransitionMatrix(Eigen::VectorXd::Zero(4).eval(), &Pi), 1);
+  EXPECT_DOUBLE_EQ(Pi(0, 0), 1.0 / (1.0 + 3.0 * eps));
+  for (int j = 1; j < 4; ++j) EXPECT_DOUBLE_EQ(Pi(0, j), eps / (1.0 + 3.0 * eps));
+  // wall_left: only goal is not adjacent, so the row is (0, 0, 0, eps) / eps.
+  EXPECT_DOUBLE_EQ(Pi(1, 3), 1.0);
+  EXPECT_DOUBLE_EQ(Pi(1, 0), 0.0);
+}
+
+TEST(ModeTransition, AsymmetricGraphUsesTheEdgeFromTheRowMode) {
+  // Remove free -> goal but keep goal -> free: row free gets epsilon for goal, row goal keeps the
+  // mass of free.
+  HybridModel model = testing::MakeWalledModel();
+  model.SetEdge(0, 3, false);
+  ASSERT_FALSE(model.HasEdge(0, 3));
+  ASSERT_TRUE(model.HasEdge(3, 0));
+  const ModeTransition tr(model);
+  const double eps = 1e-6;
+  const Eigen::VectorXd m = Eigen::Vector4d(0.5, 0.2, 0.2, 0.1);
+  Eigen::MatrixXd Pi(4, 4);
+  EXPECT_EQ(tr.CalcTransitionMatrix(m, &Pi), 0);
+  const double eta_free = 0.5 + 0.2 + 0.2 + eps;
+  EXPECT_DOUBLE_EQ(Pi(0, 3), eps / eta_free);
+  EXPECT_DOUBLE_EQ(Pi(0, 0), 0.5 / eta_free);
+  const double eta_goal = 0.5 + eps + eps + 0.1;  // goal -> walls: no edge
+  EXPECT_DOUBLE_EQ(Pi(3, 0), 0.5 / eta_goal);
+  EXPECT_DOUBLE_EQ(Pi(3, 1), eps / eta_goal);
+}
+
 TEST(ModeTransition, BadEpsilonIsRejected) {
   TransitionOptions opt;
   opt.epsilon = 1.5;
