@@ -31,13 +31,14 @@ find_package(Threads REQUIRED)
 if(HPOMDP_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
-if(HPOMDP_BUILD_BENCH)
+if(HPOMDP_BUILD_BENCH OR HPOMDP_BUILD_TESTS)
+  # The benches, and the tests' allocation counter (hpomdp::benchmarking), need it.
   find_package(benchmark REQUIRED)
 else()
   find_package(benchmark QUIET)
 endif()
 # hpomdp::benchmarking (framework/benchmarking) is built, installed and exported whenever Google
-# Benchmark is found, benches or not: the allocation tests use its counter too.
+# Benchmark is found, benches or not.
 if(benchmark_FOUND)
   set(HPOMDP_HAVE_BENCHMARKING ON)
 else()

@@ -1,2 +1,2 @@
 hpomdp_add_benchmark(insertion_scene_bench
-  SOURCES insertion_scene_bench.cc LIBS hpomdp::insertion)
+  SOURCES insertion_scene_bench.cc LIBS hpomdp::insertion hpomdp::benchmarking)

@@ -2,13 +2,13 @@
 // free and sliding along an edge, and the Bullet part alone (Reset and the same number of raw
 // steps of the scratch world). `sim_per_wall` is simulated seconds per CPU second;
 // `allocs_per_iter` counts heap allocations inside the timed loop
-// (tests/systems/allocation_counter.h), the input's FixValue aside.
+// (hpomdp/framework/benchmarking/allocation_counter.h), the input's FixValue aside.
 
 #include <benchmark/benchmark.h>
 
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/systems/insertion/insertion_scene.h"
-#include "tests/systems/allocation_counter.h"
+#include "hpomdp/framework/benchmarking/allocation_counter.h"
 
 namespace hpomdp {
 namespace {
@@ -27,7 +27,7 @@ void RunUpdate(benchmark::State& state, bool sliding) {
   simulator.AdvanceTo(context.get_time() + period);  // warm-up: the world is built lazily
   int k = 0;
   int64_t input_allocations = 0;  // FixValue copies the value: the bench's, not the block's
-  test::AllocationCounter allocations;
+  benchmarking::AllocationCounter allocations;
   for (auto _ : state) {
     u(0) = sliding ? 1.0 : ((k % 2 == 0) ? -0.5 : 0.5);
     u(1) = ((k / 4) % 2 == 0) ? -0.8 : 0.8;
@@ -61,7 +61,7 @@ void RunBullet(benchmark::State& state, bool sliding) {
       -m * scene.world_description().gravity + Eigen::Vector3d(sliding ? 126.0 : 0.0, 0.0, 0.0);
   world.Reset(com, Eigen::Vector3d(0.0, 5.0, 0.0));
   const int n = scene.internal_steps_per_update();
-  test::AllocationCounter allocations;
+  benchmarking::AllocationCounter allocations;
   for (auto _ : state) {
     world.Reset(com, Eigen::Vector3d(0.0, 5.0, 0.0));
     for (int i = 0; i < n; ++i) world.Step(force);

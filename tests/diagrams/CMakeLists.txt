@@ -13,7 +13,5 @@ add_test(NAME walled_golden_outputs
 set_tests_properties(walled_golden_outputs PROPERTIES LABELS long TIMEOUT 600)
 # The closed loop's steady-state step, planner aside, allocates nothing (the counter is
 # hpomdp::benchmarking's).
-if(TARGET hpomdp::benchmarking)
-  hpomdp_add_test(closed_loop_allocation_test SOURCES closed_loop_allocation_test.cc
-    LIBS hpomdp::diagrams hpomdp::benchmarking)
-endif()
+hpomdp_add_test(closed_loop_allocation_test SOURCES closed_loop_allocation_test.cc
+  LIBS hpomdp::diagrams hpomdp::benchmarking)

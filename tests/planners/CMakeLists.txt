@@ -5,6 +5,6 @@ hpomdp_add_test(direct_planner_test
 hpomdp_add_test(blqr_test
   SOURCES blqr_test.cc LIBS hpomdp::planners)
 hpomdp_add_test(hybrid_belief_dynamics_test
-  SOURCES hybrid_belief_dynamics_test.cc LIBS hpomdp::planners)
+  SOURCES hybrid_belief_dynamics_test.cc LIBS hpomdp::planners hpomdp::benchmarking)
 hpomdp_add_test(planner_block_test SOURCES planner_block_test.cc LIBS hpomdp::planners)
 hpomdp_add_test(blqr_controller_test SOURCES blqr_controller_test.cc LIBS hpomdp::planners)

@@ -9,7 +9,7 @@
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
 #include "tests/planners/walled_model.h"
-#include "tests/systems/allocation_counter.h"
+#include "hpomdp/framework/benchmarking/allocation_counter.h"
 
 namespace hpomdp {
 namespace {
@@ -190,7 +190,7 @@ TEST(HybridBeliefDynamics, WorkspaceIsACheckedValue) {
 // Zero allocation per call with the value workspace (its buffers sit in the std::any, made once):
 // 100 Calc and 100 CalcDiff of the walled model after one warm-up call each.
 TEST(HybridBeliefDynamics, StepsAllocateNothing) {
-  if (!test::kCountsMalloc) GTEST_SKIP() << "malloc is not counted in this build";
+  if (!benchmarking::CountsMalloc()) GTEST_SKIP() << "malloc is not counted in this build";
   HybridBeliefDynamics dyn(MakeWalledModel());
   BeliefDynamicsWorkspace ws = dyn.MakeWorkspace();
   Eigen::Matrix2d S;
@@ -201,7 +201,7 @@ TEST(HybridBeliefDynamics, StepsAllocateNothing) {
   dyn.CalcDiff(b, u, &ws);
   int64_t allocations = 0;
   {
-    test::AllocationCounter counter;
+    benchmarking::AllocationCounter counter;
     for (int i = 0; i < 100; ++i) {
       dyn.Calc(b, u, &ws);
       dyn.CalcDiff(b, u, &ws);

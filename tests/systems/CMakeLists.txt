@@ -6,9 +6,8 @@ hpomdp_add_test(guard_set_test SOURCES guard_set_test.cc LIBS hpomdp::systems)
 hpomdp_add_test(hybrid_model_test SOURCES hybrid_model_test.cc LIBS hpomdp::systems)
 hpomdp_add_test(continuous_hybrid_plant_test SOURCES continuous_hybrid_plant_test.cc
   LIBS hpomdp::systems)
-# The allocation counter is hpomdp::benchmarking's (built when Google Benchmark is found).
-if(TARGET hpomdp::benchmarking)
-  hpomdp_add_test(steady_state_allocation_test SOURCES steady_state_allocation_test.cc
-    LIBS hpomdp::systems hpomdp::benchmarking)
-endif()
-hpomdp_add_test(insertion_scene_test SOURCES insertion_scene_test.cc LIBS hpomdp::insertion Threads::Threads)
+# The allocation counter is hpomdp::benchmarking's (the tests require Google Benchmark).
+hpomdp_add_test(steady_state_allocation_test SOURCES steady_state_allocation_test.cc
+  LIBS hpomdp::systems hpomdp::benchmarking)
+hpomdp_add_test(insertion_scene_test SOURCES insertion_scene_test.cc
+  LIBS hpomdp::insertion Threads::Threads)
