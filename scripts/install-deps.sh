@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  clang-format             # the house style, checked in CI (scripts/check-format.sh)
   libeigen3-dev            # linear algebra, AutoDiff
   libsundials-dev          # CVODE: integration and root finding
   coinor-libipopt-dev      # Ipopt: belief-space trajectory optimization

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command (and CI's): installs what hpomdp needs, builds it
 # three ways and runs every test.
-#   0. Layering: every include goes down the folder stack (scripts/check-layering.sh).
+#   0. Layering: every include goes down the folder stack (scripts/check-layering.sh); every
+#      C++ file follows .clang-format (scripts/check-format.sh). A few seconds together.
 #   1. Release build, warnings as errors: all tests (ctest).
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer build: all tests again but those labelled
 #      `long` (the many-seed closed-loop runs and the golden-output check, run once above).
@@ -18,8 +19,9 @@ stamp() { printf '\n== %s (%ds elapsed)\n' "$1" "$SECONDS"; }
 stamp "install dependencies"
 bash "$root/scripts/install-deps.sh"
 
-stamp "layering"
+stamp "layering and format"
 bash "$root/scripts/check-layering.sh"
+bash "$root/scripts/check-format.sh"
 
 stamp "release build"
 cmake -S "$root" -B "$build/release" -DCMAKE_BUILD_TYPE=Release -DHPOMDP_WERROR=ON
