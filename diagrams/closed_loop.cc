@@ -15,8 +15,7 @@ HybridBelief InitialBelief(const Scenario& scenario) {
   ModeTransition transition(scenario.model);
   auto ws = transition.MakeWorkspace<double>();
   Eigen::VectorXd masses(scenario.model.num_modes());
-  transition.CalcModeMasses<double>(scenario.belief_mean, scenario.belief_covariance, &ws,
-                                    &masses);
+  transition.CalcModeMasses<double>(scenario.belief_mean, scenario.belief_covariance, &ws, &masses);
   masses /= masses.sum();
   return HybridBelief::Gaussian(scenario.belief_mean, scenario.belief_covariance, masses);
 }
@@ -52,8 +51,8 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
   planner_options.replan_threshold = scenario.replan_threshold;
   planner_options.goal_radius = scenario.goal_radius;
   planner_options.max_covariance = scenario.max_covariance;
-  auto* planner_block = builder.AddSystem(
-      std::make_unique<PlannerBlock>(std::move(planner), n, Q, planner_options));
+  auto* planner_block =
+      builder.AddSystem(std::make_unique<PlannerBlock>(std::move(planner), n, Q, planner_options));
   planner_block->set_name("planner");
 
   BlqrControllerOptions control;

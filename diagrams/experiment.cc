@@ -11,7 +11,9 @@
 
 namespace hpomdp {
 
-uint64_t RunSeed(uint64_t seed, int run) { return MixSeed(seed, 1000 + static_cast<uint64_t>(run)); }
+uint64_t RunSeed(uint64_t seed, int run) {
+  return MixSeed(seed, 1000 + static_cast<uint64_t>(run));
+}
 
 PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
                        const ExperimentOptions& options) {

@@ -51,9 +51,9 @@ PlannerSummary SummarizePlanner(const Scenario& scenario, const PlannerRuns& p) 
   s.total_time_s = Summarize(total_times);
   s.final_error_mean = error_sum / count;
   s.final_error_mean_norm = error_norm / count;
-  s.final_max_cov_eig_mean =
-      Mean(runs, [](const EpisodeResult& r) { return r.final_max_cov_eig; });
-  s.replans_mean = Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.replans); });
+  s.final_max_cov_eig_mean = Mean(runs, [](const EpisodeResult& r) { return r.final_max_cov_eig; });
+  s.replans_mean =
+      Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.replans); });
   s.failed_replans_mean =
       Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.failed_replans); });
   s.steps_mean = Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.steps); });

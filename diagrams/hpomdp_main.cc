@@ -29,8 +29,9 @@ std::shared_ptr<const BeliefPlanner> MakePlanner(const Scenario& scenario,
                                                  const std::string& kind) {
   if (kind == "direct") return MakeDirectPlanner(scenario);
   if (kind == "hierarchical") {
-    throw UsageError("--planner hierarchical: the hierarchical planner is not available in this "
-                     "version yet (use --planner direct)");
+    throw UsageError(
+        "--planner hierarchical: the hierarchical planner is not available in this "
+        "version yet (use --planner direct)");
   }
   throw UsageError("--planner: unknown planner '" + kind + "' (direct, hierarchical, both)");
 }
@@ -117,8 +118,8 @@ int Plan(const std::string& name, const std::string& planner_kind, bool json) {
     return 0;
   }
   std::printf("%s plan for %s: cost %.6g, %s after %d iterations, %.4f s\n",
-              planner->name().c_str(), scenario.name.c_str(), plan.cost,
-              plan.stats.status.c_str(), plan.stats.iterations, plan.stats.wall_time_s);
+              planner->name().c_str(), scenario.name.c_str(), plan.cost, plan.stats.status.c_str(),
+              plan.stats.iterations, plan.stats.wall_time_s);
   std::printf("modes:");
   for (const auto& m : modes) std::printf(" %s", m.c_str());
   std::printf("\n%4s %24s %12s %24s\n", "t", "mean", "max cov", "control");

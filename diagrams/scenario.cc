@@ -16,8 +16,7 @@ Scenario MakeScenario(const std::string& name) {
   if (name == "walled-constrained") return MakeWalledScenario(/*constrained_walls=*/true);
   std::string known;
   for (const auto& n : BuiltInScenarioNames()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown scenario '" + name + "' (built-in: " + known +
-                              ")");
+  throw std::invalid_argument("unknown scenario '" + name + "' (built-in: " + known + ")");
 }
 
 Scenario MakeWalledScenario(bool constrained_walls) {
@@ -45,7 +44,8 @@ Scenario MakeWalledScenario(bool constrained_walls) {
   const Eigen::Matrix2d B_left = Eigen::Vector2d(0, 1).asDiagonal();
   const Eigen::Matrix2d B_bottom = Eigen::Vector2d(1, 0).asDiagonal();
 
-  const GuardSet left = GuardSet::Box(Eigen::Vector2d(-kInf, -kInf), Eigen::Vector2d(contact, kInf));
+  const GuardSet left =
+      GuardSet::Box(Eigen::Vector2d(-kInf, -kInf), Eigen::Vector2d(contact, kInf));
   const GuardSet bottom =
       GuardSet::Box(Eigen::Vector2d(contact, -kInf), Eigen::Vector2d(kInf, contact));
   const GuardSet goal = GuardSet::Box(Eigen::Vector2d(-0.2, -0.2), Eigen::Vector2d(0.2, 0.2));
@@ -54,22 +54,22 @@ Scenario MakeWalledScenario(bool constrained_walls) {
   auto make_model = [&](bool constrained) {
     std::vector<ModeSpec> modes;
     modes.push_back(ModeSpec::Affine("free", I, I, zero, I, zero, V, W_free, std::nullopt));
-    modes.push_back(ModeSpec::Affine("wall_left", I, constrained ? B_left : I, zero, I, zero, V,
-                                     W_left, left));
-    modes.push_back(ModeSpec::Affine("wall_bottom", I, constrained ? B_bottom : I, zero, I, zero,
-                                     V, W_bottom, bottom));
+    modes.push_back(
+        ModeSpec::Affine("wall_left", I, constrained ? B_left : I, zero, I, zero, V, W_left, left));
+    modes.push_back(ModeSpec::Affine("wall_bottom", I, constrained ? B_bottom : I, zero, I, zero, V,
+                                     W_bottom, bottom));
     modes.push_back(ModeSpec::Affine("goal", I, I, zero, I, zero, V, W_free, goal));
     return HybridModel(2, 2, 2, std::move(modes));
   };
 
-  Scenario s{.name = constrained_walls ? "walled-constrained" : "walled",
-             .description = "Domain I of Jain & Niekum (2018): 2-D navigation with walls at "
-                            "x = -2 and y = -2 and observation noise of variance 15" +
-                            std::string(constrained_walls
-                                            ? "; the planner uses the paper's wall dynamics"
-                                            : ""),
-             .model = make_model(constrained_walls),
-             .plant_model = make_model(false)};
+  Scenario s{
+      .name = constrained_walls ? "walled-constrained" : "walled",
+      .description =
+          "Domain I of Jain & Niekum (2018): 2-D navigation with walls at "
+          "x = -2 and y = -2 and observation noise of variance 15" +
+          std::string(constrained_walls ? "; the planner uses the paper's wall dynamics" : ""),
+      .model = make_model(constrained_walls),
+      .plant_model = make_model(false)};
   s.domain_lower = Eigen::Vector2d(-2.0, -2.0);
   s.domain_upper = Eigen::Vector2d(15.0, 15.0);
   s.belief_mean = Eigen::Vector2d(5.0, 5.0);

@@ -53,8 +53,7 @@ void Path(std::ostream& out, const Canvas& c, const Points& points, const char* 
 std::string TrajectoryFigureSvg(const Scenario& scenario, const std::string& planner,
                                 const EpisodeResult& run) {
   if (scenario.model.num_states() != 2) {
-    throw std::invalid_argument("TrajectoryFigureSvg: scenario '" + scenario.name +
-                                "' is not 2-D");
+    throw std::invalid_argument("TrajectoryFigureSvg: scenario '" + scenario.name + "' is not 2-D");
   }
   Eigen::Vector2d lo, hi;
   if (scenario.domain_lower.size() == 2) {
@@ -86,8 +85,8 @@ std::string TrajectoryFigureSvg(const Scenario& scenario, const std::string& pla
     if ((a.array() >= b.array()).any()) continue;
     out << "<rect x='" << c.X(a(0)) << "' y='" << c.Y(b(1)) << "' width='"
         << (b(0) - a(0)) * c.scale() << "' height='" << (b(1) - a(1)) * c.scale() << "' fill='"
-        << kRegionColors[q % 5] << "' fill-opacity='0.6'><title>"
-        << scenario.model.mode_name(q) << "</title></rect>\n";
+        << kRegionColors[q % 5] << "' fill-opacity='0.6'><title>" << scenario.model.mode_name(q)
+        << "</title></rect>\n";
     out << "<text x='" << c.X(a(0)) + 3 << "' y='" << c.Y(b(1)) + 14 << "'>"
         << scenario.model.mode_name(q) << "</text>\n";
   }

@@ -38,8 +38,9 @@ void PredictCovariance(const MatrixX<Scalar>& F, const MatrixX<Scalar>& Sigma,
 
 template <class Scalar>
 void MomentMatch(ZeroWeightRule rule, const VectorX<Scalar>& w,
-                 const std::vector<VectorX<Scalar>>& means, const std::vector<MatrixX<Scalar>>& covs,
-                 FilterWorkspace<Scalar>* fw, VectorX<Scalar>* mean, MatrixX<Scalar>* cov) {
+                 const std::vector<VectorX<Scalar>>& means,
+                 const std::vector<MatrixX<Scalar>>& covs, FilterWorkspace<Scalar>* fw,
+                 VectorX<Scalar>* mean, MatrixX<Scalar>* cov) {
   const int Q = static_cast<int>(w.size());
   mean->setZero();
   for (int q = 0; q < Q; ++q) {
@@ -109,19 +110,19 @@ void JosephUpdate(const VectorX<Scalar>& mu, const MatrixX<Scalar>& Sigma, const
   cov->noalias() += fw->nk.lazyProduct(fw->K.transpose());
 }
 
-#define HPOMDP_INSTANTIATE_FILTER_MATH(S)                                                           \
-  template struct FilterWorkspace<S>;                                                              \
-  template void PredictAffineMean<S>(const MatrixX<S>&, const MatrixX<S>&, const VectorX<S>&,      \
-                                     const VectorX<S>&, const VectorX<S>&, VectorX<S>*);           \
-  template void PredictCovariance<S>(const MatrixX<S>&, const MatrixX<S>&, const MatrixX<S>&,      \
-                                     FilterWorkspace<S>*, MatrixX<S>*);                            \
+#define HPOMDP_INSTANTIATE_FILTER_MATH(S)                                                         \
+  template struct FilterWorkspace<S>;                                                             \
+  template void PredictAffineMean<S>(const MatrixX<S>&, const MatrixX<S>&, const VectorX<S>&,     \
+                                     const VectorX<S>&, const VectorX<S>&, VectorX<S>*);          \
+  template void PredictCovariance<S>(const MatrixX<S>&, const MatrixX<S>&, const MatrixX<S>&,     \
+                                     FilterWorkspace<S>*, MatrixX<S>*);                           \
   template void MomentMatch<S>(ZeroWeightRule, const VectorX<S>&, const std::vector<VectorX<S>>&, \
-                               const std::vector<MatrixX<S>>&, FilterWorkspace<S>*, VectorX<S>*,   \
-                               MatrixX<S>*);                                                       \
-  template bool FactorInnovationCovariance<S>(const MatrixX<S>&, const MatrixX<S>&,                \
-                                              const MatrixX<S>&, FilterWorkspace<S>*);             \
-  template S GaussianLogLikelihood<S>(LogLikelihoodForm, FilterWorkspace<S>*);                     \
-  template void JosephUpdate<S>(const VectorX<S>&, const MatrixX<S>&, const MatrixX<S>&,           \
+                               const std::vector<MatrixX<S>>&, FilterWorkspace<S>*, VectorX<S>*,  \
+                               MatrixX<S>*);                                                      \
+  template bool FactorInnovationCovariance<S>(const MatrixX<S>&, const MatrixX<S>&,               \
+                                              const MatrixX<S>&, FilterWorkspace<S>*);            \
+  template S GaussianLogLikelihood<S>(LogLikelihoodForm, FilterWorkspace<S>*);                    \
+  template void JosephUpdate<S>(const VectorX<S>&, const MatrixX<S>&, const MatrixX<S>&,          \
                                 const MatrixX<S>&, FilterWorkspace<S>*, VectorX<S>*, MatrixX<S>*);
 
 HPOMDP_INSTANTIATE_FILTER_MATH(double)

@@ -2,14 +2,14 @@
 
 /// @file
 /// The Gaussian filter math shared by the estimator's update (HybridBeliefUpdate) and the planner's
-/// maximum-likely-observation step (MloBeliefStep), written once for double and AutoDiff: per-mode EKF
-/// prediction, moment matching of a per-mode bank, innovation covariance and its Cholesky factor, the
-/// Gaussian log-likelihood through that factor, and the Joseph-form update. No allocation: every
-/// buffer lives in a FilterWorkspace sized once.
+/// maximum-likely-observation step (MloBeliefStep), written once for double and AutoDiff: per-mode
+/// EKF prediction, moment matching of a per-mode bank, innovation covariance and its Cholesky
+/// factor, the Gaussian log-likelihood through that factor, and the Joseph-form update. No
+/// allocation: every buffer lives in a FilterWorkspace sized once.
 ///
 /// Products are coefficient-based (lazyProduct): for the small dense matrices of these models that
-/// avoids the dispatch cost of Eigen's GEMV/GEMM kernels (measured in bench/estimators), in double and
-/// in AutoDiff.
+/// avoids the dispatch cost of Eigen's GEMV/GEMM kernels (measured in bench/estimators), in double
+/// and in AutoDiff.
 
 #include <vector>
 
@@ -26,21 +26,21 @@ template <class Scalar>
 struct FilterWorkspace {
   FilterWorkspace(int n, int k);
 
-  VectorX<Scalar> innov;  ///< k: innovation z - z_hat, set by the caller before the update
-  VectorX<Scalar> y;      ///< k: whitened innovation L^{-1} innov
-  MatrixX<Scalar> HP;     ///< k x n: H Sigma, then (after the update) the transposed gain K'
-  MatrixX<Scalar> S;      ///< k x k: innovation covariance H Sigma H' + W
-  MatrixX<Scalar> S_chol; ///< k x k: its Cholesky factor L
-  MatrixX<Scalar> K;      ///< n x k: gain Sigma H' S^{-1}
-  MatrixX<Scalar> IKH;    ///< n x n: I - K H
-  MatrixX<Scalar> nn;     ///< n x n: product scratch
-  MatrixX<Scalar> nk;     ///< n x k: product scratch
-  VectorX<Scalar> dev;    ///< n: deviation of a mode mean from the mixture mean
+  VectorX<Scalar> innov;   ///< k: innovation z - z_hat, set by the caller before the update
+  VectorX<Scalar> y;       ///< k: whitened innovation L^{-1} innov
+  MatrixX<Scalar> HP;      ///< k x n: H Sigma, then (after the update) the transposed gain K'
+  MatrixX<Scalar> S;       ///< k x k: innovation covariance H Sigma H' + W
+  MatrixX<Scalar> S_chol;  ///< k x k: its Cholesky factor L
+  MatrixX<Scalar> K;       ///< n x k: gain Sigma H' S^{-1}
+  MatrixX<Scalar> IKH;     ///< n x n: I - K H
+  MatrixX<Scalar> nn;      ///< n x n: product scratch
+  MatrixX<Scalar> nk;      ///< n x k: product scratch
+  VectorX<Scalar> dev;     ///< n: deviation of a mode mean from the mixture mean
 };
 
-/// Which mixture weights the sums below skip. The estimator skips w <= 0 (and NaN); the planner's MLO
-/// step skips only weights that are exactly zero in value and in every derivative (a weight whose
-/// value is 0 but whose derivative is not still moves the Jacobian).
+/// Which mixture weights the sums below skip. The estimator skips w <= 0 (and NaN); the planner's
+/// MLO step skips only weights that are exactly zero in value and in every derivative (a weight
+/// whose value is 0 but whose derivative is not still moves the Jacobian).
 enum class ZeroWeightRule { kSkipNonPositive, kSkipExactlyZero };
 
 /// True when rule skips weight w.
@@ -64,12 +64,13 @@ void PredictCovariance(const MatrixX<Scalar>& F, const MatrixX<Scalar>& Sigma,
 /// given (not renormalized).
 template <class Scalar>
 void MomentMatch(ZeroWeightRule rule, const VectorX<Scalar>& w,
-                 const std::vector<VectorX<Scalar>>& means, const std::vector<MatrixX<Scalar>>& covs,
-                 FilterWorkspace<Scalar>* fw, VectorX<Scalar>* mean, MatrixX<Scalar>* cov);
+                 const std::vector<VectorX<Scalar>>& means,
+                 const std::vector<MatrixX<Scalar>>& covs, FilterWorkspace<Scalar>* fw,
+                 VectorX<Scalar>* mean, MatrixX<Scalar>* cov);
 
 /// Innovation covariance fw->S = H Sigma H' + W (symmetrized), fw->HP = H Sigma and the Cholesky
-/// factor fw->S_chol. Returns false when a pivot is not positive (S not positive definite); the caller
-/// names the mode in its error.
+/// factor fw->S_chol. Returns false when a pivot is not positive (S not positive definite); the
+/// caller names the mode in its error.
 template <class Scalar>
 bool FactorInnovationCovariance(const MatrixX<Scalar>& H, const MatrixX<Scalar>& Sigma,
                                 const MatrixX<Scalar>& W, FilterWorkspace<Scalar>* fw);
@@ -83,8 +84,8 @@ enum class LogLikelihoodForm {
   kWithoutConstant,
 };
 
-/// Whitens fw->innov into fw->y (forward substitution L y = innov) and returns the log-likelihood of
-/// the innovation under N(0, S) through fw->S_chol (set by FactorInnovationCovariance).
+/// Whitens fw->innov into fw->y (forward substitution L y = innov) and returns the log-likelihood
+/// of the innovation under N(0, S) through fw->S_chol (set by FactorInnovationCovariance).
 template <class Scalar>
 Scalar GaussianLogLikelihood(LogLikelihoodForm form, FilterWorkspace<Scalar>* fw);
 

@@ -65,8 +65,8 @@ Scalar RectangleMass2(const Scalar& m1, const Scalar& m2, const Scalar& v1, cons
   Scalar rho = c / (s1 * s2);
   if (ValueOf(rho) > 1.0) rho = Scalar(1.0);
   if (ValueOf(rho) < -1.0) rho = Scalar(-1.0);
-  // Standardized limits; a coordinate with an infinite upper limit is flipped (x -> -x) so that every
-  // upper limit is finite and only finite lower limits add inclusion-exclusion terms.
+  // Standardized limits; a coordinate with an infinite upper limit is flipped (x -> -x) so that
+  // every upper limit is finite and only finite lower limits add inclusion-exclusion terms.
   bool a1_finite = lo1 != -kInf, a2_finite = lo2 != -kInf;
   Scalar a1{}, b1{}, a2{}, b2{};
   if (hi1 == kInf) {
@@ -193,8 +193,8 @@ Scalar GaussianRegionMass::SovMass(int r, const Eigen::MatrixXd& points,
     Scalar f = diff0;
     if (r > 1) {
       ws->y_(0) = ValueOf(L(0, 0)) > 0.0
-                     ? NormalQuantileFast(ClampOpenUnit(Scalar(d0 + points(0, s) * diff0)))
-                     : Scalar(0.0);
+                      ? NormalQuantileFast(ClampOpenUnit(Scalar(d0 + points(0, s) * diff0)))
+                      : Scalar(0.0);
     }
     for (int i = 1; i < r; ++i) {
       Scalar shift = ws->mean_(i);
@@ -258,8 +258,8 @@ Scalar GaussianRegionMass::LimitsMass(MassEstimator estimator, int r,
       return ClampUnit(p);
     }
     if (r == 2) {
-      return RectangleMass2(ws->mean_(0), ws->mean_(1), ws->cov_(0, 0), ws->cov_(1, 1), ws->cov_(1, 0),
-                            ws->lo_(0), ws->hi_(0), ws->lo_(1), ws->hi_(1));
+      return RectangleMass2(ws->mean_(0), ws->mean_(1), ws->cov_(0, 0), ws->cov_(1, 1),
+                            ws->cov_(1, 0), ws->lo_(0), ws->hi_(0), ws->lo_(1), ws->hi_(1));
     }
     return SovMass(r, lattice_, ws);
   }
@@ -299,8 +299,9 @@ template <class Scalar>
 Scalar GaussianRegionMass::Mass(const GuardSet& region, const VectorX<Scalar>& mean,
                                 const MatrixX<Scalar>& cov, RegionMassWorkspace<Scalar>* ws) const {
   if (options_.estimator == MassEstimator::kMonteCarlo) {
-    throw std::logic_error("GaussianRegionMass::Mass: the Monte-Carlo estimator needs a generator; "
-                           "call MonteCarloMasses");
+    throw std::logic_error(
+        "GaussianRegionMass::Mass: the Monte-Carlo estimator needs a generator; "
+        "call MonteCarloMasses");
   }
   return Mass(options_.estimator, region, mean, cov, ws);
 }
@@ -310,8 +311,9 @@ Scalar GaussianRegionMass::Mass(MassEstimator estimator, const GuardSet& region,
                                 const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
                                 RegionMassWorkspace<Scalar>* ws) const {
   if (estimator == MassEstimator::kMonteCarlo) {
-    throw std::logic_error("GaussianRegionMass::Mass: kMonteCarlo is not deterministic; call "
-                           "MonteCarloMasses");
+    throw std::logic_error(
+        "GaussianRegionMass::Mass: kMonteCarlo is not deterministic; call "
+        "MonteCarloMasses");
   }
   if (region.dimension() != n_ || mean.size() != n_ || cov.rows() != n_ || cov.cols() != n_) {
     throw std::invalid_argument("GaussianRegionMass::Mass: region dimension " +
@@ -394,8 +396,9 @@ void GaussianRegionMass::MonteCarloMasses(const std::vector<std::optional<GuardS
                                           std::mt19937_64* rng, RegionMassWorkspace<double>* ws,
                                           Eigen::VectorXd* masses) const {
   if (rng == nullptr) {
-    throw std::invalid_argument("GaussianRegionMass::MonteCarloMasses: the Monte-Carlo estimator "
-                                "needs a seeded generator (rng is null)");
+    throw std::invalid_argument(
+        "GaussianRegionMass::MonteCarloMasses: the Monte-Carlo estimator "
+        "needs a seeded generator (rng is null)");
   }
   if (mean.size() != n_ || cov.rows() != n_ || cov.cols() != n_ ||
       masses->size() != static_cast<Eigen::Index>(regions.size())) {
@@ -421,14 +424,14 @@ void GaussianRegionMass::MonteCarloMasses(const std::vector<std::optional<GuardS
   *masses /= static_cast<double>(N);
 }
 
-#define HPOMDP_INSTANTIATE(S)                                                                     \
-  template RegionMassWorkspace<S> GaussianRegionMass::MakeWorkspace<S>() const;                   \
-  template S GaussianRegionMass::Mass<S>(const GuardSet&, const VectorX<S>&, const MatrixX<S>&,   \
-                                         RegionMassWorkspace<S>*) const;                          \
-  template S GaussianRegionMass::Mass<S>(MassEstimator, const GuardSet&, const VectorX<S>&,       \
-                                         const MatrixX<S>&, RegionMassWorkspace<S>*) const;       \
-  template S GaussianRegionMass::ExactBoxMass<S>(const Eigen::VectorXd&, const Eigen::VectorXd&,  \
-                                                 const VectorX<S>&, const MatrixX<S>&,            \
+#define HPOMDP_INSTANTIATE(S)                                                                    \
+  template RegionMassWorkspace<S> GaussianRegionMass::MakeWorkspace<S>() const;                  \
+  template S GaussianRegionMass::Mass<S>(const GuardSet&, const VectorX<S>&, const MatrixX<S>&,  \
+                                         RegionMassWorkspace<S>*) const;                         \
+  template S GaussianRegionMass::Mass<S>(MassEstimator, const GuardSet&, const VectorX<S>&,      \
+                                         const MatrixX<S>&, RegionMassWorkspace<S>*) const;      \
+  template S GaussianRegionMass::ExactBoxMass<S>(const Eigen::VectorXd&, const Eigen::VectorXd&, \
+                                                 const VectorX<S>&, const MatrixX<S>&,           \
                                                  RegionMassWorkspace<S>*) const;
 
 HPOMDP_INSTANTIATE(double)

@@ -2,28 +2,30 @@
 
 /// @file
 /// Probability mass of a Gaussian N(mean, cov) in a guard region, with three estimators:
-///  (a) kExact: closed form / near-exact. Boxes: coordinates with both bounds infinite are marginalized
+///  (a) kExact: closed form / near-exact. Boxes: coordinates with both bounds infinite are
+///  marginalized
 ///      out exactly; then 1 coordinate -> Phi difference; diagonal covariance -> product of Phi
-///      differences; 2 coordinates -> bivariate normal CDF (Genz's BVN, ~1e-15); more than 2 correlated
-///      coordinates -> Genz's separation-of-variables (SOV) integral on a fixed deterministic Richtmyer
-///      lattice of `lattice_points` points (absolute error ~1e-4 or better at 4096 points in 3-D; see the
-///      tests). A single half-space a'x <= beta is exact: Phi((beta - a'mu)/sqrt(a' Sigma a)). A polytope
-///      with r rows is the box {A x <= b} of the r-variate Gaussian A x (exact for r <= 2, SOV above).
-///      Predicates have no exact form: the fixed-sample average (b) is used.
+///      differences; 2 coordinates -> bivariate normal CDF (Genz's BVN, ~1e-15); more than 2
+///      correlated coordinates -> Genz's separation-of-variables (SOV) integral on a fixed
+///      deterministic Richtmyer lattice of `lattice_points` points (absolute error ~1e-4 or better
+///      at 4096 points in 3-D; see the tests). A single half-space a'x <= beta is exact: Phi((beta
+///      - a'mu)/sqrt(a' Sigma a)). A polytope with r rows is the box {A x <= b} of the r-variate
+///      Gaussian A x (exact for r <= 2, SOV above). Predicates have no exact form: the fixed-sample
+///      average (b) is used.
 ///  (b) kFixedSamples: deterministic, with FIXED base samples (common random numbers) drawn once at
-///      construction from std::mt19937_64(base_seed). Boxes (and polytopes via A x): Genz's SOV with
-///      fixed uniforms, each coordinate's conditional probability integrated analytically, so the result is
-///      a smooth function of mean and covariance. Predicates: average of the indicator over
-///      mean + L xi_s (L the semidefinite Cholesky factor, xi_s fixed normals): piecewise constant in the
-///      mean and covariance (derivative zero almost everywhere).
+///      construction from std::mt19937_64(base_seed). Boxes (and polytopes via A x): Genz's SOV
+///      with fixed uniforms, each coordinate's conditional probability integrated analytically, so
+///      the result is a smooth function of mean and covariance. Predicates: average of the
+///      indicator over mean + L xi_s (L the semidefinite Cholesky factor, xi_s fixed normals):
+///      piecewise constant in the mean and covariance (derivative zero almost everywhere).
 ///  (c) kMonteCarlo: the paper's estimator, num_samples fresh samples from a caller-supplied seeded
 ///      std::mt19937_64, indicator average (double only).
 ///
 /// Positive SEMI-definite covariances are handled throughout: a coordinate with zero variance gives
 /// Phi(+-inf) (an indicator of the mean being inside), and the Cholesky factor used by SOV and the
-/// samplers is a semidefinite one that sets a column to zero when its pivot is <= 1e-14 times the largest
-/// diagonal entry (degenerate coordinates are then deterministic given the previous ones). No NaN is
-/// produced for finite input.
+/// samplers is a semidefinite one that sets a column to zero when its pivot is <= 1e-14 times the
+/// largest diagonal entry (degenerate coordinates are then deterministic given the previous ones).
+/// No NaN is produced for finite input.
 ///
 /// Model/workspace split: GaussianRegionMass is immutable (options + fixed samples); a
 /// RegionMassWorkspace<Scalar> made once holds every buffer, so Mass() does not allocate.
@@ -43,7 +45,8 @@ namespace hpomdp {
 /// Which estimator computes Gaussian region masses (and hence the transition matrix, eq. (4)).
 enum class MassEstimator {
   kExact,         ///< (a) closed form / deterministic near-exact, smooth
-  kFixedSamples,  ///< (b) deterministic, fixed base samples (common random numbers), smooth for boxes
+  kFixedSamples,  ///< (b) deterministic, fixed base samples (common random numbers), smooth for
+                  ///< boxes
   kMonteCarlo,    ///< (c) plain Monte Carlo with a caller-supplied seeded generator
 };
 
@@ -60,8 +63,9 @@ struct RegionMassOptions {
 
 class GaussianRegionMass;
 
-/// Buffers of GaussianRegionMass for one scalar type, all private to it (the masses are return values;
-/// there are no diagnostics); made by GaussianRegionMass::MakeWorkspace and sized there, a copyable value.
+/// Buffers of GaussianRegionMass for one scalar type, all private to it (the masses are return
+/// values; there are no diagnostics); made by GaussianRegionMass::MakeWorkspace and sized there, a
+/// copyable value.
 template <class Scalar>
 class RegionMassWorkspace {
  private:
@@ -94,9 +98,9 @@ class GaussianRegionMass {
   template <class Scalar>
   RegionMassWorkspace<Scalar> MakeWorkspace() const;
 
-  /// Mass of N(mean, cov) in region with the configured estimator (kExact or kFixedSamples; kMonteCarlo
-  /// throws std::logic_error here: use MonteCarloMasses). cov must be symmetric PSD (not checked in the
-  /// hot path). Instantiated for double and AutoDiff.
+  /// Mass of N(mean, cov) in region with the configured estimator (kExact or kFixedSamples;
+  /// kMonteCarlo throws std::logic_error here: use MonteCarloMasses). cov must be symmetric PSD
+  /// (not checked in the hot path). Instantiated for double and AutoDiff.
   template <class Scalar>
   Scalar Mass(const GuardSet& region, const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
               RegionMassWorkspace<Scalar>* ws) const;
@@ -113,11 +117,12 @@ class GaussianRegionMass {
                       RegionMassWorkspace<Scalar>* ws) const;
 
   /// Monte-Carlo estimator (c): draws num_samples points mean + L xi from *rng once and returns in
-  /// (*masses)(i) the fraction inside regions[i] (the same samples for all regions, as in the paper);
-  /// an empty optional gets 0. *masses must have regions.size() entries.
-  void MonteCarloMasses(const std::vector<std::optional<GuardSet>>& regions, const Eigen::VectorXd& mean,
-                        const Eigen::MatrixXd& cov, std::mt19937_64* rng,
-                        RegionMassWorkspace<double>* ws, Eigen::VectorXd* masses) const;
+  /// (*masses)(i) the fraction inside regions[i] (the same samples for all regions, as in the
+  /// paper); an empty optional gets 0. *masses must have regions.size() entries.
+  void MonteCarloMasses(const std::vector<std::optional<GuardSet>>& regions,
+                        const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                        std::mt19937_64* rng, RegionMassWorkspace<double>* ws,
+                        Eigen::VectorXd* masses) const;
 
   /// The fixed base uniforms of (b): max(n, max_rows) x num_samples, in (0, 1).
   const Eigen::MatrixXd& base_uniforms() const { return base_uniforms_; }
@@ -134,7 +139,8 @@ class GaussianRegionMass {
   Scalar LimitsMass(MassEstimator estimator, int r, RegionMassWorkspace<Scalar>* ws) const;
   template <class Scalar>
   Scalar FixedSampleIndicatorMass(const GuardSet& region, const VectorX<Scalar>& mean,
-                                  const MatrixX<Scalar>& cov, RegionMassWorkspace<Scalar>* ws) const;
+                                  const MatrixX<Scalar>& cov,
+                                  RegionMassWorkspace<Scalar>* ws) const;
 
   int n_{0};
   int capacity_{0};

@@ -61,8 +61,8 @@ GuardMonitor::GuardMonitor(HybridModel model, Input input, TransitionOptions opt
               return EventStatus::Succeeded();
             };
             std::ostringstream description;
-            description << (entering ? "enter " : "leave ") << model_.mode_name(r) << " at x["
-                        << i << "] = " << bound;
+            description << (entering ? "enter " : "leave ") << model_.mode_name(r) << " at x[" << i
+                        << "] = " << bound;
             crossings_[q].push_back(std::make_unique<WitnessFunction>(
                 this, description.str(), WitnessDirection::kPositiveThenNonPositive, calc,
                 std::move(event)));
@@ -79,14 +79,16 @@ GuardMonitor::GuardMonitor(HybridModel model, Input input, TransitionOptions opt
 
 const InputPort& GuardMonitor::state_input() const {
   if (input_ != Input::kState) {
-    throw std::logic_error("GuardMonitor " + GetSystemPathname() + " watches a belief, not a state");
+    throw std::logic_error("GuardMonitor " + GetSystemPathname() +
+                           " watches a belief, not a state");
   }
   return get_input_port(0);
 }
 
 const InputPort& GuardMonitor::belief_input() const {
   if (input_ != Input::kBelief) {
-    throw std::logic_error("GuardMonitor " + GetSystemPathname() + " watches a state, not a belief");
+    throw std::logic_error("GuardMonitor " + GetSystemPathname() +
+                           " watches a state, not a belief");
   }
   return get_input_port(0);
 }

@@ -4,9 +4,9 @@
 #include <memory>
 #include <vector>
 
-#include "hpomdp/systems/hybrid/hybrid_model.h"
 #include "hpomdp/estimators/mode_transition.h"
 #include "hpomdp/framework/leaf_system.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
 

@@ -9,10 +9,9 @@ namespace hpomdp {
 
 HybridBelief::HybridBelief(int num_components, int num_states, int num_modes) {
   if (num_components < 1 || num_states < 1 || num_modes < 1) {
-    throw std::invalid_argument("HybridBelief: sizes must be >= 1 (components " +
-                                std::to_string(num_components) + ", states " +
-                                std::to_string(num_states) + ", modes " +
-                                std::to_string(num_modes) + ")");
+    throw std::invalid_argument(
+        "HybridBelief: sizes must be >= 1 (components " + std::to_string(num_components) +
+        ", states " + std::to_string(num_states) + ", modes " + std::to_string(num_modes) + ")");
   }
   weights_ = Eigen::VectorXd::Constant(num_components, 1.0 / num_components);
   means_.assign(num_components, Eigen::VectorXd::Zero(num_states));

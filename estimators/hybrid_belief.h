@@ -1,8 +1,8 @@
 #pragma once
 
 /// @file
-/// HybridBelief B = {b_x, b_q}: a mixture of L Gaussians over the continuous state and a distribution
-/// over the modes (paper section 4, eq. (1)).
+/// HybridBelief B = {b_x, b_q}: a mixture of L Gaussians over the continuous state and a
+/// distribution over the modes (paper section 4, eq. (1)).
 
 #include <vector>
 
@@ -11,8 +11,8 @@
 namespace hpomdp {
 
 /// A hybrid belief: mixture weights alpha (L), means (L vectors of size n), covariances (L n x n
-/// matrices), and mode probabilities b_q (one per mode). Copyable value type; assigning a belief of the
-/// same sizes does not allocate.
+/// matrices), and mode probabilities b_q (one per mode). Copyable value type; assigning a belief of
+/// the same sizes does not allocate.
 class HybridBelief {
  public:
   /// Empty belief (0 components).
@@ -55,9 +55,9 @@ class HybridBelief {
   int MostLikelyComponent() const;
 
   /// Checks: L >= 1, consistent sizes, finite entries, weights >= 0 summing to 1 (within tol), mode
-  /// probabilities >= 0 summing to 1 (within tol), covariances symmetric (relative tol) and positive
-  /// semi-definite (smallest eigenvalue >= -tol * scale). Throws std::invalid_argument naming the field
-  /// and component, e.g. "HybridBelief: covariance 0 is not symmetric".
+  /// probabilities >= 0 summing to 1 (within tol), covariances symmetric (relative tol) and
+  /// positive semi-definite (smallest eigenvalue >= -tol * scale). Throws std::invalid_argument
+  /// naming the field and component, e.g. "HybridBelief: covariance 0 is not symmetric".
   void Validate(double tol = 1e-9) const;
 
  private:

@@ -2,8 +2,8 @@
 
 #include <random>
 
-#include "hpomdp/estimators/gaussian_truncation.h"
 #include <stdexcept>
+#include "hpomdp/estimators/gaussian_truncation.h"
 
 namespace hpomdp {
 
@@ -17,8 +17,10 @@ HybridBeliefEstimator::HybridBeliefEstimator(HybridModel model, HybridBelief ini
   const int n = update_.model().num_states();
   if ((options_.domain_lower.size() != 0 || options_.domain_upper.size() != 0) &&
       (options_.domain_lower.size() != n || options_.domain_upper.size() != n)) {
-    throw std::invalid_argument("HybridBeliefEstimator: domain_lower and domain_upper must both "
-                                "have size " + std::to_string(n) + " (or both be empty)");
+    throw std::invalid_argument(
+        "HybridBeliefEstimator: domain_lower and domain_upper must both "
+        "have size " +
+        std::to_string(n) + " (or both be empty)");
   }
   const HybridModel& m = update_.model();
   DeclareVectorInputPort("u", m.num_inputs());

@@ -5,8 +5,8 @@
 
 #include "hpomdp/estimators/hybrid_belief.h"
 #include "hpomdp/estimators/hybrid_belief_update.h"
-#include "hpomdp/systems/hybrid/hybrid_model.h"
 #include "hpomdp/framework/leaf_system.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
 

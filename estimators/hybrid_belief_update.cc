@@ -131,8 +131,9 @@ void HybridBeliefUpdate::CalcTransitionMatrix(const HybridBelief& prior, BeliefU
   CheckBelief(prior, "prior");
   const bool monte_carlo = options_.transition.mass.estimator == MassEstimator::kMonteCarlo;
   if (monte_carlo && rng == nullptr) {
-    throw std::invalid_argument("HybridBeliefUpdate: the Monte-Carlo transition estimator needs a "
-                                "seeded std::mt19937_64 (rng is null)");
+    throw std::invalid_argument(
+        "HybridBeliefUpdate: the Monte-Carlo transition estimator needs a "
+        "seeded std::mt19937_64 (rng is null)");
   }
   ws->mode_masses.setZero();
   for (int l = 0; l < prior.num_components(); ++l) {
@@ -157,11 +158,12 @@ void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::V
                                 std::to_string(z.size()) + " entries, expected " +
                                 std::to_string(k));
   }
-  if (!z.allFinite()) throw std::invalid_argument("HybridBeliefUpdate: observation z is not finite");
+  if (!z.allFinite())
+    throw std::invalid_argument("HybridBeliefUpdate: observation z is not finite");
   if (ws->num_components() != L) {
     throw std::invalid_argument("HybridBeliefUpdate: workspace made for " +
-                                std::to_string(ws->num_components()) +
-                                " components, belief has " + std::to_string(L));
+                                std::to_string(ws->num_components()) + " components, belief has " +
+                                std::to_string(L));
   }
   EnsureShape(prior, posterior);
   const Eigen::VectorXd& bq_hat = prior.mode_probabilities();
@@ -206,8 +208,7 @@ double HybridBeliefUpdate::UpdateMode(int q, const Eigen::VectorXd& mu,
                              model_.mode_name(q) + "' is not positive definite");
   }
   ws->filter_.innov = z - ws->z_hat_;
-  const double log_likelihood =
-      GaussianLogLikelihood(LogLikelihoodForm::kNormalized, &ws->filter_);
+  const double log_likelihood = GaussianLogLikelihood(LogLikelihoodForm::kNormalized, &ws->filter_);
   if (update) {
     JosephUpdate(mu, Sigma, *H, md.W, &ws->filter_, &ws->mode_means_[q], &ws->mode_covs_[q]);
   }
@@ -250,9 +251,10 @@ void HybridBeliefUpdate::CalcModePosterior(const HybridBelief& prior, BeliefUpda
     }
   }
   if (!std::isfinite(max_log)) {
-    throw std::runtime_error("HybridBeliefUpdate: the observation has zero likelihood under every "
-                             "mode and component (log-likelihood -inf); the belief is inconsistent "
-                             "with the observation");
+    throw std::runtime_error(
+        "HybridBeliefUpdate: the observation has zero likelihood under every "
+        "mode and component (log-likelihood -inf); the belief is inconsistent "
+        "with the observation");
   }
   double total = 0.0;
   for (int l = 0; l < L; ++l) {
@@ -269,13 +271,13 @@ void HybridBeliefUpdate::CalcModePosterior(const HybridBelief& prior, BeliefUpda
 void HybridBeliefUpdate::Update(const HybridBelief& belief, const Eigen::VectorXd& u,
                                 const Eigen::VectorXd& z, BeliefUpdateWorkspace* ws,
                                 HybridBelief* next, std::mt19937_64* rng) const {
-  CalcPrior(belief, u, ws, &ws->prior);                  // eq. (5)
-  CalcTransitionMatrix(ws->prior, ws, rng);              // eq. (4)
+  CalcPrior(belief, u, ws, &ws->prior);      // eq. (5)
+  CalcTransitionMatrix(ws->prior, ws, rng);  // eq. (4)
   Eigen::VectorXd& bq_hat = ws->mode_weights_;
   bq_hat.noalias() = ws->transition_matrix.transpose().lazyProduct(belief.mode_probabilities());
-  bq_hat /= bq_hat.sum();                                // rows are stochastic; remove round-off
-  ws->prior.mutable_mode_probabilities() = bq_hat;       // b_q_hat = Pi' b_q
-  CalcPosterior(ws->prior, z, ws, next);                 // eqs. (6), (7)
+  bq_hat /= bq_hat.sum();                           // rows are stochastic; remove round-off
+  ws->prior.mutable_mode_probabilities() = bq_hat;  // b_q_hat = Pi' b_q
+  CalcPosterior(ws->prior, z, ws, next);            // eqs. (6), (7)
 }
 
 }  // namespace hpomdp

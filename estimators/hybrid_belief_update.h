@@ -1,8 +1,9 @@
 #pragma once
 
 /// @file
-/// One hybrid belief update: prior (eq. (5)), transition matrix (eq. (4)), mode prior, EKF-bank posterior
-/// (eq. (6)), mode posterior (eq. (7)) and mixture-weight update. Double precision, model/workspace split.
+/// One hybrid belief update: prior (eq. (5)), transition matrix (eq. (4)), mode prior, EKF-bank
+/// posterior (eq. (6)), mode posterior (eq. (7)) and mixture-weight update. Double precision,
+/// model/workspace split.
 
 #include <random>
 #include <vector>
@@ -11,8 +12,8 @@
 
 #include "hpomdp/estimators/filter_math.h"
 #include "hpomdp/estimators/hybrid_belief.h"
-#include "hpomdp/systems/hybrid/hybrid_model.h"
 #include "hpomdp/estimators/mode_transition.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
 
@@ -34,16 +35,16 @@ struct BeliefUpdateOptions {
 
 class HybridBeliefUpdate;
 
-/// Diagnostics and buffers of one update, sized for one HybridBeliefUpdate and L components; made by
-/// HybridBeliefUpdate::MakeWorkspace(L) (a copyable value, e.g. a context's cache entry). After
+/// Diagnostics and buffers of one update, sized for one HybridBeliefUpdate and L components; made
+/// by HybridBeliefUpdate::MakeWorkspace(L) (a copyable value, e.g. a context's cache entry). After
 /// Update() the public members describe the last update; the buffers are private to the update.
 class BeliefUpdateWorkspace {
  public:
-  HybridBelief prior;                  ///< prior (eq. (5)); its mode probabilities are b_q_hat
-  Eigen::VectorXd mode_masses;         ///< Q: mass of the prior mixture in each region
-  Eigen::MatrixXd transition_matrix;   ///< Q x Q: eq. (4)
-  Eigen::MatrixXd log_likelihoods;     ///< L x Q: log N(z; H_q(mu_l), C_q Sigma_l C_q' + W_q)
-  int transition_fallback_rows = 0;    ///< rows of eq. (4) that used the self-loop fallback
+  HybridBelief prior;                 ///< prior (eq. (5)); its mode probabilities are b_q_hat
+  Eigen::VectorXd mode_masses;        ///< Q: mass of the prior mixture in each region
+  Eigen::MatrixXd transition_matrix;  ///< Q x Q: eq. (4)
+  Eigen::MatrixXd log_likelihoods;    ///< L x Q: log N(z; H_q(mu_l), C_q Sigma_l C_q' + W_q)
+  int transition_fallback_rows = 0;   ///< rows of eq. (4) that used the self-loop fallback
 
   /// Number of components L the workspace was made for.
   int num_components() const { return static_cast<int>(log_likelihoods.rows()); }
@@ -67,25 +68,26 @@ class BeliefUpdateWorkspace {
 
 /// The hybrid belief update of paper section 4.1, as a pure function of (belief, u, z).
 ///
-/// - Prior, eq. (5): each component l goes through each mode q by the EKF prediction (mean F_q(mu_l, u),
-///   covariance F_x Sigma_l F_x' + V_q); the Q results are combined with the weights b_q and moment-matched
-///   into one Gaussian per component, so L stays L.
+/// - Prior, eq. (5): each component l goes through each mode q by the EKF prediction (mean
+/// F_q(mu_l, u),
+///   covariance F_x Sigma_l F_x' + V_q); the Q results are combined with the weights b_q and
+///   moment-matched into one Gaussian per component, so L stays L.
 /// - Transition matrix, eq. (4): mode masses of the prior mixture (sum_l alpha_l m_q(l)), see
 ///   ModeTransition. Mode prior b_q_hat = Pi' b_q.
 /// - Posterior, eq. (6): per component and mode an EKF update with gain K = P C' S^{-1},
-///   S = C P C' + W (Joseph form covariance, symmetric by construction); the per-mode posteriors are
-///   combined with weights w_q and moment-matched (covariance = sum_q w_q (P_q + (mu_q - mu)(mu_q -
-///   mu)')). Default (BeliefUpdateOptions::combine): w_q = p(q | z) ∝ b_q_hat[q] N_lq, the exact
-///   moments of the mixture posterior; option kPriorModeWeights: w_q = b_q_hat[q], eq. (6) literally
-///   (a mode the observation rules out, e.g. a precise wall reading away from the wall, still pulls
-///   the estimate). MloBeliefStep uses b_q_hat.
+///   S = C P C' + W (Joseph form covariance, symmetric by construction); the per-mode posteriors
+///   are combined with weights w_q and moment-matched (covariance = sum_q w_q (P_q + (mu_q -
+///   mu)(mu_q - mu)')). Default (BeliefUpdateOptions::combine): w_q = p(q | z) ∝ b_q_hat[q] N_lq,
+///   the exact moments of the mixture posterior; option kPriorModeWeights: w_q = b_q_hat[q], eq.
+///   (6) literally (a mode the observation rules out, e.g. a precise wall reading away from the
+///   wall, still pulls the estimate). MloBeliefStep uses b_q_hat.
 /// - Mode posterior, eq. (7), and mixture weights: from the L x Q table of log-likelihoods
 ///   log N(z; H_q(mu_l), S_lq) (innovation covariance, not the posterior covariance), the joint
-///   alpha_l b_q_hat[q] N_lq is normalized in log space (log-sum-exp); b_q = its marginal over l and
-///   alpha = its marginal over q. Far-away observations therefore never give 0/0; with L = 1 this is
-///   exactly eq. (7).
-/// Positive semi-definite covariances (V = 0, a coordinate pinned at a wall) are fine: only S (PD because
-/// W is PD) is factored.
+///   alpha_l b_q_hat[q] N_lq is normalized in log space (log-sum-exp); b_q = its marginal over l
+///   and alpha = its marginal over q. Far-away observations therefore never give 0/0; with L = 1
+///   this is exactly eq. (7).
+/// Positive semi-definite covariances (V = 0, a coordinate pinned at a wall) are fine: only S (PD
+/// because W is PD) is factored.
 class HybridBeliefUpdate {
  public:
   /// Copies the model. Throws std::invalid_argument for bad options.
@@ -98,7 +100,8 @@ class HybridBeliefUpdate {
   /// Workspace for beliefs with num_components Gaussians.
   BeliefUpdateWorkspace MakeWorkspace(int num_components = 1) const;
 
-  /// Prior, eq. (5), into *prior (same sizes as belief; its mode probabilities are copied from belief).
+  /// Prior, eq. (5), into *prior (same sizes as belief; its mode probabilities are copied from
+  /// belief).
   void CalcPrior(const HybridBelief& belief, const Eigen::VectorXd& u, BeliefUpdateWorkspace* ws,
                  HybridBelief* prior) const;
 
@@ -107,8 +110,8 @@ class HybridBeliefUpdate {
   void CalcTransitionMatrix(const HybridBelief& prior, BeliefUpdateWorkspace* ws,
                             std::mt19937_64* rng = nullptr) const;
 
-  /// Posterior, eqs. (6), (7) and the weights update. `prior`'s mode probabilities are b_q_hat. Throws
-  /// std::invalid_argument if z has the wrong size or is not finite.
+  /// Posterior, eqs. (6), (7) and the weights update. `prior`'s mode probabilities are b_q_hat.
+  /// Throws std::invalid_argument if z has the wrong size or is not finite.
   void CalcPosterior(const HybridBelief& prior, const Eigen::VectorXd& z, BeliefUpdateWorkspace* ws,
                      HybridBelief* posterior) const;
 

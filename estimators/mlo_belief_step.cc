@@ -16,8 +16,9 @@ inline void DropAndResize(AutoDiff* x, int D) { x->derivatives().setZero(D); }
 
 TransitionOptions CheckedTransitionOptions(const MloOptions& options) {
   if (options.transition.mass.estimator == MassEstimator::kMonteCarlo) {
-    throw std::invalid_argument("MloBeliefStep: the Monte-Carlo estimator is not deterministic; "
-                                "planning needs kExact or kFixedSamples");
+    throw std::invalid_argument(
+        "MloBeliefStep: the Monte-Carlo estimator is not deterministic; "
+        "planning needs kExact or kFixedSamples");
   }
   return options.transition;
 }
@@ -88,8 +89,8 @@ void MloBeliefStep::Calc(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov
   if (mean.size() != n_ || cov.rows() != n_ || cov.cols() != n_ || u.size() != m_) {
     throw std::invalid_argument("MloBeliefStep::Calc: mean has " + std::to_string(mean.size()) +
                                 " entries, covariance is " + std::to_string(cov.rows()) + "x" +
-                                std::to_string(cov.cols()) + ", u has " +
-                                std::to_string(u.size()) + "; expected n = " + std::to_string(n_) +
+                                std::to_string(cov.cols()) + ", u has " + std::to_string(u.size()) +
+                                "; expected n = " + std::to_string(n_) +
                                 ", m = " + std::to_string(m_));
   }
   if (static_cast<int>(ws->A_.size()) != num_modes_) {
@@ -98,17 +99,18 @@ void MloBeliefStep::Calc(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov
   MakeCoherent(mean, cov, u, ws);
   // Mode weights of the current Gaussian: its mass in each region.
   transition_.CalcModeMasses(ws->in_mean_, ws->in_cov_, &ws->mass_ws_, &ws->mode_weights);
-  CalcPrior(ws);                                    // eq. (5)
-  CalcModePrior(ws);                                // eq. (4), b_q_hat
-  const double max_ll = CalcPosterior(ws);          // eq. (6)
-  CalcModePosterior(max_ll, ws);                    // eq. (7)
+  CalcPrior(ws);                            // eq. (5)
+  CalcModePrior(ws);                        // eq. (4), b_q_hat
+  const double max_ll = CalcPosterior(ws);  // eq. (6)
+  CalcModePosterior(max_ll, ws);            // eq. (7)
 }
 
 template <class Scalar>
 void MloBeliefStep::MakeCoherent(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
                                  const VectorX<Scalar>& u, MloWorkspace<Scalar>* ws) const {
   // Eigen's AutoDiff needs every operand of a compound expression to carry the same number of
-  // derivative directions: copy the inputs and give constants (model data) zero derivatives of that size.
+  // derivative directions: copy the inputs and give constants (model data) zero derivatives of that
+  // size.
   const int D = std::max({MaxDerivativeSize(mean), MaxDerivativeSize(cov), MaxDerivativeSize(u)});
   ws->in_mean_ = mean;
   ws->in_cov_ = cov;

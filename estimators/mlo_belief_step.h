@@ -8,16 +8,16 @@
 
 #include <Eigen/Core>
 
-#include "hpomdp/framework/math/autodiff.h"
 #include "hpomdp/estimators/filter_math.h"
 #include "hpomdp/estimators/gaussian_region_mass.h"
-#include "hpomdp/systems/hybrid/hybrid_model.h"
 #include "hpomdp/estimators/mode_transition.h"
+#include "hpomdp/framework/math/autodiff.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
 
-/// Options of MloBeliefStep. The estimator must be deterministic: kExact (default, smooth, exact for the
-/// box guards of the walled domain) or kFixedSamples; kMonteCarlo is rejected.
+/// Options of MloBeliefStep. The estimator must be deterministic: kExact (default, smooth, exact
+/// for the box guards of the walled domain) or kFixedSamples; kMonteCarlo is rejected.
 struct MloOptions {
   TransitionOptions transition;
 };
@@ -25,8 +25,9 @@ struct MloOptions {
 class MloBeliefStep;
 
 /// Outputs of MloBeliefStep::Calc for one scalar type (double or AutoDiff), and its private buffers
-/// (the model data cast to Scalar, the per-mode bank); made by MloBeliefStep::MakeWorkspace<Scalar>()
-/// and sized there, a copyable value. After Calc the public members describe the last step.
+/// (the model data cast to Scalar, the per-mode bank); made by
+/// MloBeliefStep::MakeWorkspace<Scalar>() and sized there, a copyable value. After Calc the public
+/// members describe the last step.
 template <class Scalar>
 class MloWorkspace {
  public:
@@ -44,27 +45,27 @@ class MloWorkspace {
   friend class MloBeliefStep;
   MloWorkspace(const HybridModel& model, RegionMassWorkspace<Scalar> mass_ws);
 
-  VectorX<Scalar> in_mean_, in_u_;       // inputs with coherent derivative sizes
+  VectorX<Scalar> in_mean_, in_u_;  // inputs with coherent derivative sizes
   MatrixX<Scalar> in_cov_;
-  int derivative_size_ = 0;              // derivative size the model data were made coherent with
+  int derivative_size_ = 0;  // derivative size the model data were made coherent with
   std::vector<MatrixX<Scalar>> A_, B_, C_, V_, W_;  // per mode
   std::vector<VectorX<Scalar>> c_, d_;
   RegionMassWorkspace<Scalar> mass_ws_;
   FilterWorkspace<Scalar> filter_;
   VectorX<Scalar> prior_masses_, log_lik_, z_q_;  // Q, Q, k
-  std::vector<VectorX<Scalar>> mean_q_;  // per mode
-  std::vector<MatrixX<Scalar>> cov_q_;   // per mode
+  std::vector<VectorX<Scalar>> mean_q_;           // per mode
+  std::vector<MatrixX<Scalar>> cov_q_;            // per mode
 };
 
-/// MLO belief step: input N(mean, cov) and control u; the mode weights follow from the Gaussian itself
-/// (b_q = mass in region(q), estimator (a) or (b)); then prior (eq. (5), moment-matched), transition
-/// matrix (eq. (4)) on the prior, b_q_hat = Pi' b_q, z = expected observation, EKF-bank posterior
-/// (eq. (6), Joseph form, moment-matched with weights b_q_hat) and mode posterior (eq. (7)).
-/// Immutable; one object can serve many workspaces on several threads.
+/// MLO belief step: input N(mean, cov) and control u; the mode weights follow from the Gaussian
+/// itself (b_q = mass in region(q), estimator (a) or (b)); then prior (eq. (5), moment-matched),
+/// transition matrix (eq. (4)) on the prior, b_q_hat = Pi' b_q, z = expected observation, EKF-bank
+/// posterior (eq. (6), Joseph form, moment-matched with weights b_q_hat) and mode posterior (eq.
+/// (7)). Immutable; one object can serve many workspaces on several threads.
 class MloBeliefStep {
  public:
-  /// Copies what it needs from the model. Throws std::invalid_argument "planning supports affine modes
-  /// only: mode '<name>' is nonlinear" for a nonlinear mode, and for kMonteCarlo.
+  /// Copies what it needs from the model. Throws std::invalid_argument "planning supports affine
+  /// modes only: mode '<name>' is nonlinear" for a nonlinear mode, and for kMonteCarlo.
   explicit MloBeliefStep(const HybridModel& model, MloOptions options = {});
 
   int num_states() const { return n_; }

@@ -24,7 +24,8 @@ ModeTransition::ModeTransition(const HybridModel& model, TransitionOptions optio
 
 template <class Scalar>
 void ModeTransition::CalcModeMasses(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
-                                    RegionMassWorkspace<Scalar>* ws, VectorX<Scalar>* masses) const {
+                                    RegionMassWorkspace<Scalar>* ws,
+                                    VectorX<Scalar>* masses) const {
   const MassEstimator est = options_.mass.estimator == MassEstimator::kMonteCarlo
                                 ? MassEstimator::kFixedSamples
                                 : options_.mass.estimator;
@@ -74,9 +75,9 @@ int ModeTransition::CalcTransitionMatrix(const VectorX<Scalar>& masses, MatrixX<
   return fallback_rows;
 }
 
-#define HPOMDP_INSTANTIATE(S)                                                                     \
-  template void ModeTransition::CalcModeMasses<S>(const VectorX<S>&, const MatrixX<S>&,           \
-                                                  RegionMassWorkspace<S>*, VectorX<S>*) const;    \
+#define HPOMDP_INSTANTIATE(S)                                                                  \
+  template void ModeTransition::CalcModeMasses<S>(const VectorX<S>&, const MatrixX<S>&,        \
+                                                  RegionMassWorkspace<S>*, VectorX<S>*) const; \
   template int ModeTransition::CalcTransitionMatrix<S>(const VectorX<S>&, MatrixX<S>*) const;
 
 HPOMDP_INSTANTIATE(double)

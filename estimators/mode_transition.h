@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "hpomdp/framework/math/autodiff.h"
 #include "hpomdp/estimators/gaussian_region_mass.h"
+#include "hpomdp/framework/math/autodiff.h"
 #include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
@@ -21,16 +21,16 @@ struct TransitionOptions {
   double epsilon = 1e-6;
 };
 
-/// Mode masses and the transition matrix of a HybridModel. Immutable; copies the model's regions and
-/// graph.
+/// Mode masses and the transition matrix of a HybridModel. Immutable; copies the model's regions
+/// and graph.
 ///
-/// Mode mass: m_q = P(x in region(q)) under N(mean, cov); the default mode gets 1 - sum of the others,
-/// clamped at 0 (the regions are disjoint; the clamp only absorbs estimator error).
-/// Transition matrix (eq. (4)): raw(i, j) = m_j if the edge i -> j exists, else epsilon; each row is
-/// divided by its sum (eta). Fallback: a row whose sum is not positive (every mass underflowed to 0, which
-/// needs a model without a default mode and a Gaussian far outside every region) becomes the self-loop
-/// row (1 on the diagonal, epsilon elsewhere, normalized), i.e. the mode belief is carried over; the
-/// functions report it.
+/// Mode mass: m_q = P(x in region(q)) under N(mean, cov); the default mode gets 1 - sum of the
+/// others, clamped at 0 (the regions are disjoint; the clamp only absorbs estimator error).
+/// Transition matrix (eq. (4)): raw(i, j) = m_j if the edge i -> j exists, else epsilon; each row
+/// is divided by its sum (eta). Fallback: a row whose sum is not positive (every mass underflowed
+/// to 0, which needs a model without a default mode and a Gaussian far outside every region)
+/// becomes the self-loop row (1 on the diagonal, epsilon elsewhere, normalized), i.e. the mode
+/// belief is carried over; the functions report it.
 class ModeTransition {
  public:
   /// Throws std::invalid_argument if epsilon is not in [0, 1) or the mass options are bad.
@@ -45,9 +45,9 @@ class ModeTransition {
     return mass_.MakeWorkspace<Scalar>();
   }
 
-  /// (*masses)(q) = mass of N(mean, cov) in region(q) with the deterministic estimator (a) or (b) of the
-  /// options (with kMonteCarlo configured this uses (b); call CalcModeMassesMonteCarlo for (c)).
-  /// Instantiated for double and AutoDiff. masses must have size num_modes (not resized).
+  /// (*masses)(q) = mass of N(mean, cov) in region(q) with the deterministic estimator (a) or (b)
+  /// of the options (with kMonteCarlo configured this uses (b); call CalcModeMassesMonteCarlo for
+  /// (c)). Instantiated for double and AutoDiff. masses must have size num_modes (not resized).
   template <class Scalar>
   void CalcModeMasses(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
                       RegionMassWorkspace<Scalar>* ws, VectorX<Scalar>* masses) const;
@@ -57,8 +57,8 @@ class ModeTransition {
                                 std::mt19937_64* rng, RegionMassWorkspace<double>* ws,
                                 Eigen::VectorXd* masses) const;
 
-  /// Eq. (4) from mode masses into *Pi (num_modes x num_modes, not resized). Returns the number of rows
-  /// that used the self-loop fallback (0 normally). Instantiated for double and AutoDiff.
+  /// Eq. (4) from mode masses into *Pi (num_modes x num_modes, not resized). Returns the number of
+  /// rows that used the self-loop fallback (0 normally). Instantiated for double and AutoDiff.
   template <class Scalar>
   int CalcTransitionMatrix(const VectorX<Scalar>& masses, MatrixX<Scalar>* Pi) const;
 

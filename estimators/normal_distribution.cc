@@ -16,8 +16,8 @@ constexpr double kInvSqrt2Pi = 0.39894228040143267794;  // 1 / sqrt(2 pi)
 // Sum of the given derivative contributions, tolerating empty (constant) derivative vectors.
 AutoDiffDerivatives Combine(double a, const AutoDiff& x, double b, const AutoDiff& y, double c,
                             const AutoDiff& z) {
-  Eigen::Index size = std::max({x.derivatives().size(), y.derivatives().size(),
-                                z.derivatives().size()});
+  Eigen::Index size =
+      std::max({x.derivatives().size(), y.derivatives().size(), z.derivatives().size()});
   AutoDiffDerivatives out = AutoDiffDerivatives::Zero(size);
   if (x.derivatives().size() == size) out += a * x.derivatives();
   if (y.derivatives().size() == size) out += b * y.derivatives();
@@ -26,10 +26,10 @@ AutoDiffDerivatives Combine(double a, const AutoDiff& x, double b, const AutoDif
 }
 
 // Genz's BVNU: P(X > h, Y > k) for standard bivariate normal with correlation r (after Drezner and
-// Wesolowsky, 1990; A. Genz, "Numerical computation of rectangular bivariate and trivariate normal and t
-// probabilities", Statistics and Computing 14, 2004). The correlation-only parts (quadrature nodes
-// mapped through sin / sqrt) are precomputed in the table, so the four corners of a rectangle share
-// them.
+// Wesolowsky, 1990; A. Genz, "Numerical computation of rectangular bivariate and trivariate normal
+// and t probabilities", Statistics and Computing 14, 2004). The correlation-only parts (quadrature
+// nodes mapped through sin / sqrt) are precomputed in the table, so the four corners of a rectangle
+// share them.
 double Bvnu(double h, double k, const BivariateNormalCdfTable& t) {
   const double r = t.rho();
   if (h == kInf || k == kInf) return 0.0;
@@ -60,7 +60,8 @@ double Bvnu(double h, double k, const BivariateNormalCdfTable& t) {
       double asr = -(bs / as + hk) / 2.0;
       const double c = (4.0 - hk) / 8.0;
       const double d = (12.0 - hk) / 80.0;
-      if (asr > -100.0) bvn = a * std::exp(asr) * (1.0 - c * (bs - as) * (1.0 - d * bs) / 3.0 + c * d * as * as);
+      if (asr > -100.0)
+        bvn = a * std::exp(asr) * (1.0 - c * (bs - as) * (1.0 - d * bs) / 3.0 + c * d * as * as);
       if (hk > -100.0) {
         const double b = std::sqrt(bs);
         const double sp = std::sqrt(tp) * NormalCdf(-b / a);
@@ -145,7 +146,8 @@ BivariateNormalCdfTable::BivariateNormalCdfTable(double rho) : rho_(rho) {
 }
 
 double BivariateNormalCdfTable::Cdf(double h, double k) const {
-  if (std::isnan(h) || std::isnan(k)) throw std::invalid_argument("BivariateNormalCdf: NaN argument");
+  if (std::isnan(h) || std::isnan(k))
+    throw std::invalid_argument("BivariateNormalCdf: NaN argument");
   return Bvnu(-h, -k, *this);  // P(X <= h, Y <= k) = P(-X >= -h, -Y >= -k)
 }
 
@@ -221,8 +223,8 @@ double NormalQuantile(double p) {
   if (p == 0.0) return -kInf;
   if (p == 1.0) return kInf;
   double x = AcklamQuantile(p);
-  // One Halley step on Phi(x) - p (full double precision in the body; in the upper tail the error is
-  // that of 1 - p itself). Lower tail uses Phi(x) directly, upper tail Phi(-x) = 1 - p.
+  // One Halley step on Phi(x) - p (full double precision in the body; in the upper tail the error
+  // is that of 1 - p itself). Lower tail uses Phi(x) directly, upper tail Phi(-x) = 1 - p.
   if (p < 0.5) {
     const double e = NormalCdf(x) - p;
     const double u = e * std::sqrt(2.0 * std::numbers::pi) * std::exp(0.5 * x * x);
@@ -251,8 +253,8 @@ AutoDiff NormalQuantileFast(const AutoDiff& p) {
 AutoDiff NormalQuantile(const AutoDiff& p) {
   const double x = NormalQuantile(p.value());
   const double pdf = std::isfinite(x) ? NormalPdf(x) : 0.0;
-  // d/dp Phi^{-1}(p) = 1 / phi(x); infinite at p in {0, 1}: derivative taken as 0 there (callers clamp
-  // p away from the ends).
+  // d/dp Phi^{-1}(p) = 1 / phi(x); infinite at p in {0, 1}: derivative taken as 0 there (callers
+  // clamp p away from the ends).
   const double deriv = pdf > 0.0 ? 1.0 / pdf : 0.0;
   return ApplyChainRule(x, deriv, p);
 }
@@ -287,9 +289,8 @@ AutoDiff BivariateNormalCdfWithValue(const AutoDiff& h, const AutoDiff& k, const
   };
   const double dh = std::isfinite(hv) ? NormalPdf(hv) * conditional(kv - rv * hv) : 0.0;
   const double dk = std::isfinite(kv) ? NormalPdf(kv) * conditional(hv - rv * kv) : 0.0;
-  const double dr = (s > 0.0 && std::isfinite(hv) && std::isfinite(kv))
-                        ? BivariateNormalPdf(hv, kv, rv)
-                        : 0.0;
+  const double dr =
+      (s > 0.0 && std::isfinite(hv) && std::isfinite(kv)) ? BivariateNormalPdf(hv, kv, rv) : 0.0;
   return AutoDiff(value, Combine(dh, h, dk, k, dr, rho));
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 
 /// @file
-/// Scalar normal-distribution functions with overloads for double and AutoDiff. The AutoDiff overloads
-/// evaluate the value in double and apply the analytic derivative (chain rule), so they can be called from
-/// code templated on the scalar type.
+/// Scalar normal-distribution functions with overloads for double and AutoDiff. The AutoDiff
+/// overloads evaluate the value in double and apply the analytic derivative (chain rule), so they
+/// can be called from code templated on the scalar type.
 
 #include "hpomdp/framework/math/autodiff.h"
 
@@ -22,28 +22,29 @@ AutoDiff NormalCdf(const AutoDiff& x);
 /// log Phi(x), accurate in the far lower tail (asymptotic series below x = -37).
 double LogNormalCdf(double x);
 
-/// Inverse standard normal CDF Phi^{-1}(p) for p in [0, 1] (Acklam's rational approximation refined by
-/// one Halley step, relative error ~1e-15; returns -inf at 0 and +inf at 1; throws
+/// Inverse standard normal CDF Phi^{-1}(p) for p in [0, 1] (Acklam's rational approximation refined
+/// by one Halley step, relative error ~1e-15; returns -inf at 0 and +inf at 1; throws
 /// std::invalid_argument outside [0, 1] or for NaN).
 double NormalQuantile(double p);
 /// Inverse normal CDF; derivative 1 / phi(Phi^{-1}(p)).
 AutoDiff NormalQuantile(const AutoDiff& p);
 
 /// Inverse normal CDF without the refinement step: Acklam's approximation, relative error 1.15e-9,
-/// about 3x cheaper. Used inside the separation-of-variables integrals, whose sampling error is many
-/// orders larger.
+/// about 3x cheaper. Used inside the separation-of-variables integrals, whose sampling error is
+/// many orders larger.
 double NormalQuantileFast(double p);
 /// Fast inverse normal CDF; derivative 1 / phi(x) at the returned x.
 AutoDiff NormalQuantileFast(const AutoDiff& p);
 
 /// Bivariate standard normal CDF Phi2(h, k; rho) = P(X <= h, Y <= k) for unit-variance X, Y with
-/// correlation rho in [-1, 1] (Drezner-Wesolowsky as refined by Genz, Gauss-Legendre 6/12/20 points,
-/// absolute error ~1e-15). Infinite h or k are allowed. Throws std::invalid_argument if |rho| > 1 or an
-/// argument is NaN.
+/// correlation rho in [-1, 1] (Drezner-Wesolowsky as refined by Genz, Gauss-Legendre 6/12/20
+/// points, absolute error ~1e-15). Infinite h or k are allowed. Throws std::invalid_argument if
+/// |rho| > 1 or an argument is NaN.
 double BivariateNormalCdf(double h, double k, double rho);
 /// Bivariate normal CDF with analytic derivatives:
-/// dPhi2/dh = phi(h) Phi((k - rho h)/sqrt(1 - rho^2)), dPhi2/dk symmetric, dPhi2/drho = phi2(h, k; rho).
-/// (At |rho| = 1 the rho-derivative is taken as 0 and the h/k-derivatives as their one-sided limits.)
+/// dPhi2/dh = phi(h) Phi((k - rho h)/sqrt(1 - rho^2)), dPhi2/dk symmetric, dPhi2/drho = phi2(h, k;
+/// rho). (At |rho| = 1 the rho-derivative is taken as 0 and the h/k-derivatives as their one-sided
+/// limits.)
 AutoDiff BivariateNormalCdf(const AutoDiff& h, const AutoDiff& k, const AutoDiff& rho);
 
 /// The derivative part of the AutoDiff BivariateNormalCdf with a value computed elsewhere.

@@ -14,8 +14,7 @@ std::string NiceTypeName(const std::type_info& info) {
   // Spell the standard string the way people write it.
   const std::string long_string =
       "std::__cxx11::basic_string<char, std::char_traits<char>, std::allocator<char> >";
-  for (size_t at = name.find(long_string); at != std::string::npos;
-       at = name.find(long_string)) {
+  for (size_t at = name.find(long_string); at != std::string::npos; at = name.find(long_string)) {
     name.replace(at, long_string.size(), "std::string");
   }
   return name;

@@ -52,9 +52,7 @@ class Value final : public AbstractValue {
   std::unique_ptr<AbstractValue> Clone() const override {
     return std::make_unique<Value<T>>(value_);
   }
-  void SetFrom(const AbstractValue& other) override {
-    value_ = other.get_value<T>();
-  }
+  void SetFrom(const AbstractValue& other) override { value_ = other.get_value<T>(); }
   const std::type_info& type_info() const override { return typeid(T); }
 
   const T& get() const { return value_; }

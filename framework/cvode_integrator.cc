@@ -15,8 +15,8 @@ namespace {
 
 void Check(int flag, const char* call) {
   if (flag < 0) {
-    throw std::runtime_error(std::string("CVODE: ") + call + " failed: " +
-                             CVodeGetReturnFlagName(flag));
+    throw std::runtime_error(std::string("CVODE: ") + call +
+                             " failed: " + CVodeGetReturnFlagName(flag));
   }
 }
 
@@ -94,8 +94,7 @@ CvodeIntegrator::CvodeIntegrator(IntegrableSystem* system, int num_states, Metho
   Check(CVodeSStolerances(impl_->mem, impl_->rtol, impl_->atol), "CVodeSStolerances");
   impl_->jacobian = SUNDenseMatrix(num_states, num_states, impl_->sunctx);
   impl_->solver = SUNLinSol_Dense(impl_->y, impl_->jacobian, impl_->sunctx);
-  Check(CVodeSetLinearSolver(impl_->mem, impl_->solver, impl_->jacobian),
-        "CVodeSetLinearSolver");
+  Check(CVodeSetLinearSolver(impl_->mem, impl_->solver, impl_->jacobian), "CVodeSetLinearSolver");
   Check(CVodeSetMaxNumSteps(impl_->mem, 1000000), "CVodeSetMaxNumSteps");
   Check(CVodeSetNoInactiveRootWarn(impl_->mem), "CVodeSetNoInactiveRootWarn");
   if (max_step_size > 0) Check(CVodeSetMaxStep(impl_->mem, max_step_size), "CVodeSetMaxStep");
@@ -109,8 +108,7 @@ void CvodeIntegrator::Reset(double t0, const Eigen::VectorXd& x0,
   Check(CVodeReInit(impl_->mem, t0, impl_->y), "CVodeReInit");
   const int count = static_cast<int>(directions.size());
   if (count != impl_->num_roots) {
-    Check(CVodeRootInit(impl_->mem, count, count > 0 ? &Impl::Roots : nullptr),
-          "CVodeRootInit");
+    Check(CVodeRootInit(impl_->mem, count, count > 0 ? &Impl::Roots : nullptr), "CVodeRootInit");
     impl_->num_roots = count;
     impl_->root_info.resize(count);
     impl_->directions.resize(count);
@@ -118,9 +116,15 @@ void CvodeIntegrator::Reset(double t0, const Eigen::VectorXd& x0,
   if (count > 0) {
     for (int i = 0; i < count; ++i) {
       switch (directions[i]) {
-        case WitnessDirection::kPositiveThenNonPositive: impl_->directions[i] = -1; break;
-        case WitnessDirection::kNegativeThenNonNegative: impl_->directions[i] = 1; break;
-        case WitnessDirection::kCrossesZero: impl_->directions[i] = 0; break;
+        case WitnessDirection::kPositiveThenNonPositive:
+          impl_->directions[i] = -1;
+          break;
+        case WitnessDirection::kNegativeThenNonNegative:
+          impl_->directions[i] = 1;
+          break;
+        case WitnessDirection::kCrossesZero:
+          impl_->directions[i] = 0;
+          break;
       }
     }
     Check(CVodeSetRootDirection(impl_->mem, impl_->directions.data()), "CVodeSetRootDirection");

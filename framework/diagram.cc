@@ -70,8 +70,7 @@ const Context* Diagram::FindSubsystemContext(const System& subsystem,
   return nullptr;
 }
 
-const Context& Diagram::GetSubsystemContext(const System& subsystem,
-                                            const Context& context) const {
+const Context& Diagram::GetSubsystemContext(const System& subsystem, const Context& context) const {
   ValidateContext(context);
   const Context* found = FindSubsystemContext(subsystem, context);
   if (found == nullptr) {
@@ -108,8 +107,7 @@ const AbstractValue* Diagram::EvalSubsystemInput(const Context& context, int sub
   const InputSource& src = input_sources_[subsystem][port];
   switch (src.kind) {
     case InputSource::kOutput:
-      return &subsystems_[src.system]->DoEvalOutput(context.get_subcontext(src.system),
-                                                    src.port);
+      return &subsystems_[src.system]->DoEvalOutput(context.get_subcontext(src.system), src.port);
     case InputSource::kExportedInput:
       return EvalInputValue(context, src.port);
     case InputSource::kNone:
@@ -121,12 +119,10 @@ const AbstractValue* Diagram::EvalSubsystemInput(const Context& context, int sub
 void Diagram::DoWriteGraphviz(std::ostream& out, const std::string& id) const {
   out << "subgraph cluster_" << id << " {\n  label=\"" << get_name() << "\";\n";
   for (int i = 0; i < num_input_ports(); ++i) {
-    out << id << "_u" << i << " [shape=cds, label=\"" << get_input_port(i).get_name()
-        << "\"];\n";
+    out << id << "_u" << i << " [shape=cds, label=\"" << get_input_port(i).get_name() << "\"];\n";
   }
   for (int i = 0; i < num_output_ports(); ++i) {
-    out << id << "_y" << i << " [shape=cds, label=\"" << get_output_port(i).get_name()
-        << "\"];\n";
+    out << id << "_y" << i << " [shape=cds, label=\"" << get_output_port(i).get_name() << "\"];\n";
   }
   for (const auto& s : subsystems_) s->DoWriteGraphviz(out, DotId(*s));
   out << "}\n";

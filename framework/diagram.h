@@ -56,12 +56,11 @@ class Diagram final : public System {
   };
 
   Diagram() = default;
-  const AbstractValue* EvalSubsystemInput(const Context& context, int subsystem,
-                                          int port) const;
+  const AbstractValue* EvalSubsystemInput(const Context& context, int subsystem, int port) const;
   const Context* FindSubsystemContext(const System& subsystem, const Context& context) const;
 
   std::vector<std::unique_ptr<System>> subsystems_;
-  std::vector<std::vector<InputSource>> input_sources_;  // [subsystem][input port]
+  std::vector<std::vector<InputSource>> input_sources_;    // [subsystem][input port]
   std::vector<std::vector<PortLocator>> exported_inputs_;  // [diagram input] -> fan-out
   std::vector<PortLocator> exported_outputs_;              // [diagram output]
 };

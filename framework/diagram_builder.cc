@@ -62,17 +62,15 @@ void DiagramBuilder::Connect(const OutputPort& source, const InputPort& destinat
   }
   if (source.get_data_type() == PortDataType::kVector && source.size() != destination.size()) {
     throw std::logic_error("DiagramBuilder: size mismatch connecting " +
-                           source.GetFullDescription() + " (size " +
-                           std::to_string(source.size()) + ") to " +
-                           destination.GetFullDescription() + " (size " +
+                           source.GetFullDescription() + " (size " + std::to_string(source.size()) +
+                           ") to " + destination.GetFullDescription() + " (size " +
                            std::to_string(destination.size()) + ")");
   }
   if (source.get_data_type() == PortDataType::kAbstract &&
       source.model_value().type_info() != destination.model_value().type_info()) {
     throw std::logic_error("DiagramBuilder: type mismatch connecting " +
-                           source.GetFullDescription() + " (" +
-                           source.model_value().type_name() + ") to " +
-                           destination.GetFullDescription() + " (" +
+                           source.GetFullDescription() + " (" + source.model_value().type_name() +
+                           ") to " + destination.GetFullDescription() + " (" +
                            destination.model_value().type_name() + ")");
   }
   connections_[{dst, destination.get_index()}] = {src, source.get_index()};
@@ -88,8 +86,8 @@ int DiagramBuilder::ExportInput(const InputPort& input, std::string name) {
   if (name.empty()) name = input.get_system().get_name() + "_" + input.get_name();
   if (std::find(exported_input_names_.begin(), exported_input_names_.end(), name) !=
       exported_input_names_.end()) {
-    throw std::logic_error("DiagramBuilder: the diagram already has an input port named '" +
-                           name + "'");
+    throw std::logic_error("DiagramBuilder: the diagram already has an input port named '" + name +
+                           "'");
   }
   exported_input_names_.push_back(name);
   const int index = static_cast<int>(exported_input_names_.size()) - 1;
@@ -104,8 +102,7 @@ void DiagramBuilder::ConnectInput(int diagram_input, const InputPort& input) {
                            std::to_string(diagram_input));
   }
   CheckInputFree(input);
-  input_exports_[{IndexOf(input.get_system(), "input port"), input.get_index()}] =
-      diagram_input;
+  input_exports_[{IndexOf(input.get_system(), "input port"), input.get_index()}] = diagram_input;
 }
 
 int DiagramBuilder::ExportOutput(const OutputPort& output, std::string name) {
@@ -114,8 +111,8 @@ int DiagramBuilder::ExportOutput(const OutputPort& output, std::string name) {
   if (name.empty()) name = output.get_system().get_name() + "_" + output.get_name();
   if (std::find(exported_output_names_.begin(), exported_output_names_.end(), name) !=
       exported_output_names_.end()) {
-    throw std::logic_error("DiagramBuilder: the diagram already has an output port named '" +
-                           name + "'");
+    throw std::logic_error("DiagramBuilder: the diagram already has an output port named '" + name +
+                           "'");
   }
   exported_output_names_.push_back(name);
   exported_outputs_.emplace_back(sys, output.get_index());
@@ -144,8 +141,8 @@ void DiagramBuilder::ThrowIfAlgebraicLoop(const Diagram& diagram) const {
         if (!target.HasDirectFeedthrough(dst.second, y)) continue;
         if (color[dst.first][y] == 1) {
           const std::string start = target.get_output_port(y).GetFullDescription();
-          std::string message = "DiagramBuilder: algebraic loop in diagram " +
-                                diagram.GetSystemPathname() + ": ";
+          std::string message =
+              "DiagramBuilder: algebraic loop in diagram " + diagram.GetSystemPathname() + ": ";
           auto it = std::find(stack.begin(), stack.end(), start);
           for (; it != stack.end(); ++it) message += *it + " -> ";
           message += start;
@@ -199,8 +196,7 @@ std::unique_ptr<Diagram> DiagramBuilder::Build(std::string name) {
         systems_[exported_outputs_[i].first]->get_output_port(exported_outputs_[i].second);
     diagram->AddOutputPort(exported_output_names_[i], inner.get_data_type(), inner.size(),
                            inner.model_value().Clone());
-    diagram->exported_outputs_.push_back({exported_outputs_[i].first,
-                                          exported_outputs_[i].second});
+    diagram->exported_outputs_.push_back({exported_outputs_[i].first, exported_outputs_[i].second});
   }
   for (auto& s : systems_) {
     s->parent_ = diagram.get();

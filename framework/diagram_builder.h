@@ -60,7 +60,7 @@ class DiagramBuilder {
   bool built_ = false;
   std::vector<std::unique_ptr<System>> systems_;
   std::map<std::pair<int, int>, std::pair<int, int>> connections_;  // (sys,in) <- (sys,out)
-  std::map<std::pair<int, int>, int> input_exports_;                 // (sys,in) <- diagram in
+  std::map<std::pair<int, int>, int> input_exports_;                // (sys,in) <- diagram in
   std::vector<std::string> exported_input_names_;
   std::vector<std::pair<int, int>> exported_outputs_;
   std::vector<std::string> exported_output_names_;

@@ -7,9 +7,13 @@
 
 namespace hpomdp {
 
-InputPort::InputPort(const System* system, int index, std::string name, PortDataType type,
-                     int size, std::unique_ptr<AbstractValue> model)
-    : system_(system), index_(index), name_(std::move(name)), data_type_(type), size_(size),
+InputPort::InputPort(const System* system, int index, std::string name, PortDataType type, int size,
+                     std::unique_ptr<AbstractValue> model)
+    : system_(system),
+      index_(index),
+      name_(std::move(name)),
+      data_type_(type),
+      size_(size),
       model_(std::move(model)) {}
 
 std::string InputPort::GetFullDescription() const {
@@ -20,8 +24,7 @@ const AbstractValue& InputPort::EvalAbstract(const Context& context) const {
   system_->ValidateContext(context);
   const AbstractValue* value = system_->EvalInputValue(context, index_);
   if (value == nullptr) {
-    throw std::logic_error(GetFullDescription() +
-                           " is not connected and has no fixed value");
+    throw std::logic_error(GetFullDescription() + " is not connected and has no fixed value");
   }
   return *value;
 }
@@ -54,8 +57,7 @@ void InputPort::FixAbstractValue(Context* context, const AbstractValue& value) c
     throw std::logic_error(GetFullDescription() + " holds " + model_->type_name() +
                            " but the fixed value is " + value.type_name());
   }
-  if (data_type_ == PortDataType::kVector &&
-      value.get_value<Eigen::VectorXd>().size() != size_) {
+  if (data_type_ == PortDataType::kVector && value.get_value<Eigen::VectorXd>().size() != size_) {
     throw std::logic_error(GetFullDescription() + " has size " + std::to_string(size_) +
                            " but the fixed value has size " +
                            std::to_string(value.get_value<Eigen::VectorXd>().size()));

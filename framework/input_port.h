@@ -46,8 +46,8 @@ class InputPort {
   /// system), overriding any connection.
   void FixValue(Context* context, const Eigen::VectorXd& value) const;
   template <typename T>
-    requires(!std::is_base_of_v<Eigen::EigenBase<T>, T>)
-  void FixValue(Context* context, const T& value) const {
+  requires(!std::is_base_of_v<Eigen::EigenBase<T>, T>) void FixValue(Context* context,
+                                                                     const T& value) const {
     FixAbstractValue(context, Value<T>(value));
   }
   void FixAbstractValue(Context* context, const AbstractValue& value) const;

@@ -32,8 +32,7 @@ class Integrator {
   /// Integrates toward t_target. Returns the time reached: t_target, or the
   /// time of the first triggering witness crossing, whose indices are put in
   /// `triggered` (empty otherwise). `x` receives the state at that time.
-  virtual double IntegrateTo(double t_target, Eigen::VectorXd* x,
-                             std::vector<int>* triggered) = 0;
+  virtual double IntegrateTo(double t_target, Eigen::VectorXd* x, std::vector<int>* triggered) = 0;
 
   /// Number of right-hand-side evaluations so far.
   virtual long num_derivative_evaluations() const = 0;

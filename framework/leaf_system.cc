@@ -58,8 +58,8 @@ void LeafSystem::GetWitnessFunctions(const Context& context,
   DoGetWitnessFunctions(context, witnesses);
 }
 
-void LeafSystem::DoGetWitnessFunctions(const Context&,
-                                       std::vector<const WitnessFunction*>*) const {}
+void LeafSystem::DoGetWitnessFunctions(const Context&, std::vector<const WitnessFunction*>*) const {
+}
 
 void LeafSystem::DeclareContinuousState(const Eigen::VectorXd& initial) {
   if (default_continuous_.size() != 0) {
@@ -106,8 +106,9 @@ void LeafSystem::AddPeriodic(double period, double offset, Event event) {
   if (!(period > 0) || !std::isfinite(period) || !(offset >= 0) || !std::isfinite(offset)) {
     throw std::invalid_argument("System " + GetSystemPathname() +
                                 ": a periodic event needs period > 0 and offset >= 0 (got "
-                                "period " + std::to_string(period) + ", offset " +
-                                std::to_string(offset) + ")");
+                                "period " +
+                                std::to_string(period) + ", offset " + std::to_string(offset) +
+                                ")");
   }
   event.trigger = TriggerType::kPeriodic;
   event.period = period;

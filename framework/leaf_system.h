@@ -83,41 +83,42 @@ class LeafSystem : public System {
   /// (a bitwise or of DependencyTicket); anything without kInputsTicket has no
   /// direct feedthrough.
   template <class MySystem>
-  const OutputPort& DeclareVectorOutputPort(
-      std::string name, int size,
-      void (MySystem::*calc)(const Context&, Eigen::VectorXd*) const,
-      unsigned prerequisites = kAllSourcesTicket) {
+  const OutputPort& DeclareVectorOutputPort(std::string name, int size,
+                                            void (MySystem::*calc)(const Context&, Eigen::VectorXd*)
+                                                const,
+                                            unsigned prerequisites = kAllSourcesTicket) {
     const MySystem* self = static_cast<const MySystem*>(this);
-    return AddVectorOutput(std::move(name), size,
-                           [self, calc](const Context& c, AbstractValue* v) {
-                             (self->*calc)(c, &v->get_mutable_value<Eigen::VectorXd>());
-                           },
-                           prerequisites);
+    return AddVectorOutput(
+        std::move(name), size,
+        [self, calc](const Context& c, AbstractValue* v) {
+          (self->*calc)(c, &v->get_mutable_value<Eigen::VectorXd>());
+        },
+        prerequisites);
   }
   template <class MySystem, typename T>
   const OutputPort& DeclareAbstractOutputPort(std::string name, const T& model,
                                               void (MySystem::*calc)(const Context&, T*) const,
                                               unsigned prerequisites = kAllSourcesTicket) {
     const MySystem* self = static_cast<const MySystem*>(this);
-    return AddOutput(std::move(name), PortDataType::kAbstract, 0,
-                     std::make_unique<Value<T>>(model),
-                     [self, calc](const Context& c, AbstractValue* v) {
-                       (self->*calc)(c, &v->get_mutable_value<T>());
-                     },
-                     prerequisites);
+    return AddOutput(
+        std::move(name), PortDataType::kAbstract, 0, std::make_unique<Value<T>>(model),
+        [self, calc](const Context& c, AbstractValue* v) {
+          (self->*calc)(c, &v->get_mutable_value<T>());
+        },
+        prerequisites);
   }
 
   // ---- events ----
   template <class MySystem>
-  void DeclarePeriodicDiscreteUpdateEvent(
-      double period, double offset,
-      EventStatus (MySystem::*update)(const Context&, DiscreteValues*) const) {
+  void DeclarePeriodicDiscreteUpdateEvent(double period, double offset,
+                                          EventStatus (MySystem::*update)(const Context&,
+                                                                          DiscreteValues*) const) {
     AddPeriodic(period, offset, DiscreteEvent(update));
   }
   template <class MySystem>
-  void DeclarePeriodicUnrestrictedUpdateEvent(
-      double period, double offset,
-      EventStatus (MySystem::*update)(const Context&, State*) const) {
+  void DeclarePeriodicUnrestrictedUpdateEvent(double period, double offset,
+                                              EventStatus (MySystem::*update)(const Context&,
+                                                                              State*) const) {
     AddPeriodic(period, offset, UnrestrictedEvent(update));
   }
   template <class MySystem>
@@ -130,13 +131,13 @@ class LeafSystem : public System {
     AddTriggered(TriggerType::kPerStep, PublishEvent(publish));
   }
   template <class MySystem>
-  void DeclarePerStepDiscreteUpdateEvent(
-      EventStatus (MySystem::*update)(const Context&, DiscreteValues*) const) {
+  void DeclarePerStepDiscreteUpdateEvent(EventStatus (MySystem::*update)(const Context&,
+                                                                         DiscreteValues*) const) {
     AddTriggered(TriggerType::kPerStep, DiscreteEvent(update));
   }
   template <class MySystem>
-  void DeclarePerStepUnrestrictedUpdateEvent(
-      EventStatus (MySystem::*update)(const Context&, State*) const) {
+  void DeclarePerStepUnrestrictedUpdateEvent(EventStatus (MySystem::*update)(const Context&, State*)
+                                                 const) {
     AddTriggered(TriggerType::kPerStep, UnrestrictedEvent(update));
   }
   template <class MySystem>
@@ -144,13 +145,14 @@ class LeafSystem : public System {
     AddTriggered(TriggerType::kInitialization, PublishEvent(publish));
   }
   template <class MySystem>
-  void DeclareInitializationDiscreteUpdateEvent(
-      EventStatus (MySystem::*update)(const Context&, DiscreteValues*) const) {
+  void DeclareInitializationDiscreteUpdateEvent(EventStatus (MySystem::*update)(const Context&,
+                                                                                DiscreteValues*)
+                                                    const) {
     AddTriggered(TriggerType::kInitialization, DiscreteEvent(update));
   }
   template <class MySystem>
-  void DeclareInitializationUnrestrictedUpdateEvent(
-      EventStatus (MySystem::*update)(const Context&, State*) const) {
+  void DeclareInitializationUnrestrictedUpdateEvent(EventStatus (MySystem::*update)(const Context&,
+                                                                                    State*) const) {
     AddTriggered(TriggerType::kInitialization, UnrestrictedEvent(update));
   }
 
@@ -202,7 +204,8 @@ class LeafSystem : public System {
   AbstractValue& MutableCacheSlotValue(const Context& context, int index) const;
 
   template <class MySystem>
-  Event DiscreteEvent(EventStatus (MySystem::*update)(const Context&, DiscreteValues*) const) const {
+  Event DiscreteEvent(EventStatus (MySystem::*update)(const Context&, DiscreteValues*)
+                          const) const {
     const MySystem* self = static_cast<const MySystem*>(this);
     Event e;
     e.kind = EventKind::kDiscreteUpdate;

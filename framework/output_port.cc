@@ -9,7 +9,11 @@ namespace hpomdp {
 
 OutputPort::OutputPort(const System* system, int index, std::string name, PortDataType type,
                        int size, std::unique_ptr<AbstractValue> model)
-    : system_(system), index_(index), name_(std::move(name)), data_type_(type), size_(size),
+    : system_(system),
+      index_(index),
+      name_(std::move(name)),
+      data_type_(type),
+      size_(size),
       model_(std::move(model)) {}
 
 std::string OutputPort::GetFullDescription() const {

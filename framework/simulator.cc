@@ -53,8 +53,7 @@ class Simulator::Flattened final : public IntegrableSystem {
   Simulator* simulator_;
 };
 
-Simulator::Simulator(const System& system, std::unique_ptr<Context> context,
-                     SimulatorConfig config)
+Simulator::Simulator(const System& system, std::unique_ptr<Context> context, SimulatorConfig config)
     : system_(system), context_(std::move(context)), config_(config) {
   if (context_ == nullptr) context_ = system_.CreateDefaultContext();
   system_.ValidateContext(*context_);
@@ -134,7 +133,9 @@ SimulatorStatus Simulator::Initialize() {
     const int li = static_cast<int>(i);
     for (const Event& event : leaves_[i].system->events()) {
       switch (event.trigger) {
-        case TriggerType::kPeriodic: periodic_.push_back({li, &event, 0}); break;
+        case TriggerType::kPeriodic:
+          periodic_.push_back({li, &event, 0});
+          break;
         case TriggerType::kPerStep:
           (event.kind == EventKind::kPublish ? per_step_publishes_ : per_step_updates_)
               .push_back({li, &event});
@@ -143,7 +144,8 @@ SimulatorStatus Simulator::Initialize() {
           (event.kind == EventKind::kPublish ? init_publishes : init_updates)
               .push_back({li, &event});
           break;
-        case TriggerType::kWitness: break;
+        case TriggerType::kWitness:
+          break;
       }
     }
   }
@@ -185,7 +187,7 @@ SimulatorStatus Simulator::Initialize() {
         integrator_ = std::make_unique<CvodeIntegrator>(
             flattened_.get(), num_continuous_,
             config_.integrator == IntegratorType::kCvodeBdf ? CvodeIntegrator::Method::kBdf
-                                                             : CvodeIntegrator::Method::kAdams,
+                                                            : CvodeIntegrator::Method::kAdams,
             config_.relative_tolerance, config_.absolute_tolerance, config_.max_step_size);
         break;
       case IntegratorType::kRungeKutta4:
@@ -414,8 +416,7 @@ SimulatorStatus Simulator::AdvanceTo(double t_final) {
       const EventStatus status = monitor_(*context_);
       if (status.failed()) {
         throw std::runtime_error("Simulator: monitor failed at t = " +
-                                 std::to_string(context_->get_time()) + ": " +
-                                 status.message());
+                                 std::to_string(context_->get_time()) + ": " + status.message());
       }
       if (status.reached_termination()) {
         terminated_ = true;

@@ -19,9 +19,9 @@ class LeafSystem;
 
 /// How continuous state is integrated.
 enum class IntegratorType {
-  kCvodeBdf,       ///< CVODE, BDF (stiff); the default
-  kCvodeAdams,     ///< CVODE, Adams-Moulton (non-stiff)
-  kRungeKutta4,    ///< fixed step, no event localization
+  kCvodeBdf,     ///< CVODE, BDF (stiff); the default
+  kCvodeAdams,   ///< CVODE, Adams-Moulton (non-stiff)
+  kRungeKutta4,  ///< fixed step, no event localization
 };
 
 struct SimulatorConfig {

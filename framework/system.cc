@@ -102,16 +102,16 @@ void System::CheckUniquePortName(const std::string& name, bool input) const {
 InputPort& System::AddInputPort(std::string name, PortDataType type, int size,
                                 std::unique_ptr<AbstractValue> model) {
   CheckUniquePortName(name, true);
-  input_ports_.push_back(std::unique_ptr<InputPort>(new InputPort(
-      this, num_input_ports(), std::move(name), type, size, std::move(model))));
+  input_ports_.push_back(std::unique_ptr<InputPort>(
+      new InputPort(this, num_input_ports(), std::move(name), type, size, std::move(model))));
   return *input_ports_.back();
 }
 
 OutputPort& System::AddOutputPort(std::string name, PortDataType type, int size,
                                   std::unique_ptr<AbstractValue> model) {
   CheckUniquePortName(name, false);
-  output_ports_.push_back(std::unique_ptr<OutputPort>(new OutputPort(
-      this, num_output_ports(), std::move(name), type, size, std::move(model))));
+  output_ports_.push_back(std::unique_ptr<OutputPort>(
+      new OutputPort(this, num_output_ports(), std::move(name), type, size, std::move(model))));
   return *output_ports_.back();
 }
 

@@ -23,9 +23,12 @@ inline bool IsWitnessTriggered(WitnessDirection direction, double w0, double w1)
   const bool down = w0 > 0 && w1 <= 0;
   const bool up = w0 < 0 && w1 >= 0;
   switch (direction) {
-    case WitnessDirection::kPositiveThenNonPositive: return down;
-    case WitnessDirection::kNegativeThenNonNegative: return up;
-    case WitnessDirection::kCrossesZero: return down || up;
+    case WitnessDirection::kPositiveThenNonPositive:
+      return down;
+    case WitnessDirection::kNegativeThenNonNegative:
+      return up;
+    case WitnessDirection::kCrossesZero:
+      return down || up;
   }
   return false;
 }
@@ -38,8 +41,11 @@ class WitnessFunction {
  public:
   WitnessFunction(const System* system, std::string description, WitnessDirection direction,
                   std::function<double(const Context&)> calc, Event event)
-      : system_(system), description_(std::move(description)), direction_(direction),
-        calc_(std::move(calc)), event_(std::move(event)) {}
+      : system_(system),
+        description_(std::move(description)),
+        direction_(direction),
+        calc_(std::move(calc)),
+        event_(std::move(event)) {}
 
   const System& get_system() const { return *system_; }
   const std::string& description() const { return description_; }
@@ -50,9 +56,7 @@ class WitnessFunction {
   double CalcWitnessValue(const Context& context) const { return calc_(context); }
 
   /// True if going from w0 to w1 is a triggering crossing.
-  bool IsTriggered(double w0, double w1) const {
-    return IsWitnessTriggered(direction_, w0, w1);
-  }
+  bool IsTriggered(double w0, double w1) const { return IsWitnessTriggered(direction_, w0, w1); }
 
  private:
   const System* system_;

@@ -23,8 +23,8 @@ std::string BeliefDynamics::mode_name(int q) const {
   return "mode" + std::to_string(q);
 }
 
-BeliefDynamicsWorkspace::BeliefDynamicsWorkspace(int belief_size, int control_size,
-                                                 int num_modes, std::any buffers)
+BeliefDynamicsWorkspace::BeliefDynamicsWorkspace(int belief_size, int control_size, int num_modes,
+                                                 std::any buffers)
     : next(Eigen::VectorXd::Zero(belief_size)),
       Fb(Eigen::MatrixXd::Zero(belief_size, belief_size)),
       Fu(Eigen::MatrixXd::Zero(belief_size, control_size)),

@@ -90,8 +90,9 @@ class BeliefDynamics {
   static T& buffers(BeliefDynamicsWorkspace* ws) {
     T* b = std::any_cast<T>(&ws->buffers_);
     if (b == nullptr) {
-      throw std::logic_error("BeliefDynamics: workspace made by a belief-dynamics model of another "
-                             "type");
+      throw std::logic_error(
+          "BeliefDynamics: workspace made by a belief-dynamics model of another "
+          "type");
     }
     return *b;
   }

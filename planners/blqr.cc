@@ -123,8 +123,7 @@ void Blqr::CalcControl(const BlqrGains& gains, int t, const Eigen::Ref<const Eig
   }
   if (mu.size() != n || mu_nom.size() != n || u_nom.size() != m || u == nullptr) {
     Require(false, "CalcControl: mean, nominal mean (size " + std::to_string(n) +
-                       ") or nominal control (size " + std::to_string(m) +
-                       ") has the wrong size");
+                       ") or nominal control (size " + std::to_string(m) + ") has the wrong size");
   }
   if (n > kMaxStates) Require(false, "CalcControl: at most 32 states");
   u->resize(m);

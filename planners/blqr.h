@@ -31,8 +31,8 @@ class Blqr {
  public:
   /// Q (n x n, symmetric PSD), R (m x m, symmetric PD), Q_final (n x n); control
   /// limits of size m each, or empty for unbounded. Throws std::invalid_argument.
-  Blqr(Eigen::MatrixXd Q, Eigen::MatrixXd R, Eigen::MatrixXd Q_final,
-       Eigen::VectorXd u_lower = {}, Eigen::VectorXd u_upper = {});
+  Blqr(Eigen::MatrixXd Q, Eigen::MatrixXd R, Eigen::MatrixXd Q_final, Eigen::VectorXd u_lower = {},
+       Eigen::VectorXd u_upper = {});
 
   int state_size() const { return static_cast<int>(Q_.rows()); }
   int control_size() const { return static_cast<int>(R_.rows()); }

@@ -5,9 +5,9 @@
 
 #include "hpomdp/estimators/hybrid_belief.h"
 #include "hpomdp/framework/leaf_system.h"
-#include "hpomdp/systems/hybrid/hybrid_model.h"
 #include "hpomdp/planners/belief_plan.h"
 #include "hpomdp/planners/blqr.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
 

@@ -19,9 +19,8 @@ std::string Dims(const Eigen::MatrixXd& M) {
 
 void RequireSize(const Eigen::MatrixXd& M, int rows, int cols, const std::string& name) {
   if (M.rows() != rows || M.cols() != cols) {
-    throw std::invalid_argument("DirectPlanner: option " + name + " is " + Dims(M) +
-                                ", expected " + std::to_string(rows) + "x" +
-                                std::to_string(cols));
+    throw std::invalid_argument("DirectPlanner: option " + name + " is " + Dims(M) + ", expected " +
+                                std::to_string(rows) + "x" + std::to_string(cols));
   }
 }
 
@@ -37,8 +36,8 @@ void RequireBounds(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, int siz
     if (v->size() != 0 && v->size() != size) {
       throw std::invalid_argument("DirectPlanner: option " + name +
                                   (v == &lo ? "_lower" : "_upper") + " has size " +
-                                  std::to_string(v->size()) + ", expected " +
-                                  std::to_string(size) + " (or empty for unbounded)");
+                                  std::to_string(v->size()) + ", expected " + std::to_string(size) +
+                                  " (or empty for unbounded)");
     }
   }
   if (lo.size() && hi.size()) {
@@ -189,8 +188,8 @@ void DirectTranscription::CalcObjectiveGradient(const double* x, Workspace* ws,
 }
 
 void DirectTranscription::CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b,
-                                      const Eigen::Ref<const Eigen::VectorXd>& u,
-                                      bool derivatives, Workspace* ws) const {
+                                      const Eigen::Ref<const Eigen::VectorXd>& u, bool derivatives,
+                                      Workspace* ws) const {
   ws->cur = b;
   if (!derivatives) {
     for (int k = 0; k < steps_per_segment_; ++k) {
@@ -285,8 +284,7 @@ namespace {
 
 // Visits the lower triangle of the objective's block-diagonal Hessian.
 template <class F>
-void ForEachHessianEntry(int n, int m, int nb, int M,
-                         const std::function<int(int)>& control_index,
+void ForEachHessianEntry(int n, int m, int nb, int M, const std::function<int(int)>& control_index,
                          const std::function<int(int)>& knot_index, F&& f) {
   const int nt = nb - n;
   for (int i = 0; i < M; ++i) {

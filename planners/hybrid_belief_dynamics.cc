@@ -11,10 +11,10 @@ namespace {
 int CheckedStateSize(const HybridModel& model) {
   const int n = model.num_states(), m = model.num_inputs();
   if (BeliefVectorSize(n) + m > kMaxAutoDiffDirections) {
-    throw std::invalid_argument(
-        "HybridBeliefDynamics: belief size " + std::to_string(BeliefVectorSize(n)) +
-        " plus control size " + std::to_string(m) + " exceeds the " +
-        std::to_string(kMaxAutoDiffDirections) + " AutoDiff directions");
+    throw std::invalid_argument("HybridBeliefDynamics: belief size " +
+                                std::to_string(BeliefVectorSize(n)) + " plus control size " +
+                                std::to_string(m) + " exceeds the " +
+                                std::to_string(kMaxAutoDiffDirections) + " AutoDiff directions");
   }
   return n;
 }

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "hpomdp/systems/hybrid/hybrid_model.h"
 #include "hpomdp/estimators/mlo_belief_step.h"
 #include "hpomdp/planners/belief_dynamics.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
 

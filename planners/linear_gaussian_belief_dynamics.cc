@@ -20,8 +20,16 @@ void Require(bool ok, const std::string& message) {
 // The model's buffers in its workspaces, sized by the constructor.
 struct LinearGaussianBeliefDynamics::Buffers {
   Buffers(int n, int k)
-      : mean(n), Sigma(n, n), Sigma_prior(n, n), S(k, k), CSigma(k, n), Kt(k, n), IKC(n, n),
-        G(n, n), Sigma_post(n, n), S_llt(Eigen::MatrixXd::Identity(k, k)) {}  // sizes the LLT
+      : mean(n),
+        Sigma(n, n),
+        Sigma_prior(n, n),
+        S(k, k),
+        CSigma(k, n),
+        Kt(k, n),
+        IKC(n, n),
+        G(n, n),
+        Sigma_post(n, n),
+        S_llt(Eigen::MatrixXd::Identity(k, k)) {}  // sizes the LLT
 
   Eigen::VectorXd mean;
   Eigen::MatrixXd Sigma, Sigma_prior, S, CSigma, Kt, IKC, G, Sigma_post;
@@ -41,8 +49,8 @@ LinearGaussianBeliefDynamics::LinearGaussianBeliefDynamics(Eigen::MatrixXd A, Ei
   const int n = state_size();
   Require(A_.cols() == n, "A is " + Dims(A_) + ", must be square");
   Require(B_.rows() == n, "B is " + Dims(B_) + ", must have " + std::to_string(n) + " rows");
-  Require(c_.size() == n, "c has size " + std::to_string(c_.size()) + ", expected " +
-                              std::to_string(n));
+  Require(c_.size() == n,
+          "c has size " + std::to_string(c_.size()) + ", expected " + std::to_string(n));
   Require(C_.cols() == n && C_.rows() >= 1,
           "C is " + Dims(C_) + ", must have " + std::to_string(n) + " columns");
   const int k = static_cast<int>(C_.rows());
@@ -52,8 +60,7 @@ LinearGaussianBeliefDynamics::LinearGaussianBeliefDynamics(Eigen::MatrixXd A, Ei
           "V is " + Dims(V_) + ", expected " + std::to_string(n) + "x" + std::to_string(n));
   Require((W_ - W_.transpose()).norm() <= 1e-12 * (1.0 + W_.norm()), "W is not symmetric");
   Require((V_ - V_.transpose()).norm() <= 1e-12 * (1.0 + V_.norm()), "V is not symmetric");
-  Require(Eigen::LLT<Eigen::MatrixXd>(W_).info() == Eigen::Success,
-          "W is not positive definite");
+  Require(Eigen::LLT<Eigen::MatrixXd>(W_).info() == Eigen::Success, "W is not positive definite");
 }
 
 std::any LinearGaussianBeliefDynamics::DoMakeBuffers() const {

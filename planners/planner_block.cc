@@ -49,10 +49,9 @@ double PlannerBlock::Deviation(const HybridBelief& belief, const BeliefPlan& pla
 bool PlannerBlock::GoalReached(const HybridBelief& belief) const {
   const Eigen::VectorXd mean = belief.MixtureMean();
   const Eigen::MatrixXd cov = belief.MixtureCovariance();
-  const double largest =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(cov, Eigen::EigenvaluesOnly)
-          .eigenvalues()
-          .maxCoeff();
+  const double largest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(cov, Eigen::EigenvaluesOnly)
+                             .eigenvalues()
+                             .maxCoeff();
   return (mean - options_.goal).norm() <= options_.goal_radius && largest < options_.max_covariance;
 }
 
@@ -80,10 +79,9 @@ EventStatus PlannerBlock::Update(const Context& context, State* state) const {
   auto& status = state->get_mutable_abstract_state<PlannerStatus>(1);
   if (GoalReached(belief)) {
     status.terminated = true;
-    return EventStatus::ReachedTermination("goal reached: belief within " +
-                                           std::to_string(options_.goal_radius) +
-                                           " of the goal with max covariance below " +
-                                           std::to_string(options_.max_covariance));
+    return EventStatus::ReachedTermination(
+        "goal reached: belief within " + std::to_string(options_.goal_radius) +
+        " of the goal with max covariance below " + std::to_string(options_.max_covariance));
   }
   if (!status.has_plan) {
     try {

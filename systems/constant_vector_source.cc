@@ -13,8 +13,8 @@ ConstantVectorSource::ConstantVectorSource(const Eigen::VectorXd& value) {
     throw std::invalid_argument("ConstantVectorSource: argument 'value' must be finite");
   }
   DeclareNumericParameter(value);
-  DeclareVectorOutputPort("y0", static_cast<int>(value.size()),
-                          &ConstantVectorSource::CalcOutput, kParametersTicket);
+  DeclareVectorOutputPort("y0", static_cast<int>(value.size()), &ConstantVectorSource::CalcOutput,
+                          kParametersTicket);
 }
 
 const Eigen::VectorXd& ConstantVectorSource::get_source_value(const Context& context) const {

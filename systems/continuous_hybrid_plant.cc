@@ -20,8 +20,7 @@ ContinuousHybridPlant::ContinuousHybridPlant(HybridModel model, Eigen::VectorXd 
     const auto& region = model_.mode(q).region;
     if (region && region->kind() == GuardKind::kPredicate) {
       throw std::invalid_argument("ContinuousHybridPlant: the region of mode '" +
-                                  model_.mode_name(q) + "' is a predicate (" +
-                                  region->Describe() +
+                                  model_.mode_name(q) + "' is a predicate (" + region->Describe() +
                                   "); crossings can only be located for boxes and polytopes");
     }
   }

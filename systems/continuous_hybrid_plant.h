@@ -4,8 +4,8 @@
 #include <memory>
 #include <vector>
 
-#include "hpomdp/systems/hybrid/hybrid_model.h"
 #include "hpomdp/framework/leaf_system.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
 

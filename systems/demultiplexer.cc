@@ -11,7 +11,6 @@ namespace hpomdp {
 
 namespace {
 
-
 std::vector<int> EqualSizes(int size, int output_size) {
   if (output_size < 1) {
     throw std::invalid_argument("Demultiplexer: argument 'output_size' must be positive (got " +
@@ -44,9 +43,8 @@ Demultiplexer::Demultiplexer(std::vector<int> output_sizes) : sizes_(std::move(o
   int total = 0;
   for (size_t i = 0; i < sizes_.size(); ++i) {
     if (sizes_[i] < 1) {
-      throw std::invalid_argument("Demultiplexer: argument 'output_sizes'[" +
-                                  std::to_string(i) + "] must be positive (got " +
-                                  std::to_string(sizes_[i]) + ")");
+      throw std::invalid_argument("Demultiplexer: argument 'output_sizes'[" + std::to_string(i) +
+                                  "] must be positive (got " + std::to_string(sizes_[i]) + ")");
     }
     starts_.push_back(total);
     total += sizes_[i];
@@ -58,8 +56,9 @@ Demultiplexer::Demultiplexer(std::vector<int> output_sizes) : sizes_(std::move(o
 void Demultiplexer::DeclareOutputs() {
   static const std::array<Calc, kMaxOutputs> table =
       []<int... I>(std::integer_sequence<int, I...>) {
-        return std::array<Calc, kMaxOutputs>{&Demultiplexer::CalcOutputAt<I>...};
-      }(std::make_integer_sequence<int, kMaxOutputs>{});
+    return std::array<Calc, kMaxOutputs>{&Demultiplexer::CalcOutputAt<I>...};
+  }
+  (std::make_integer_sequence<int, kMaxOutputs>{});
   for (size_t i = 0; i < sizes_.size(); ++i) {
     DeclareVectorOutputPort(IndexedPortName('y', static_cast<int>(i)), sizes_[i], table[i],
                             kInputsTicket);

@@ -22,13 +22,11 @@ MatrixGain::MatrixGain(int size) : MatrixGain(Identity(size)) {}
 MatrixGain::MatrixGain(const Eigen::MatrixXd& D) : D_(D) {
   if (D_.rows() == 0 || D_.cols() == 0) {
     throw std::invalid_argument("MatrixGain: argument 'D' must not be empty (got " +
-                                std::to_string(D_.rows()) + "x" + std::to_string(D_.cols()) +
-                                ")");
+                                std::to_string(D_.rows()) + "x" + std::to_string(D_.cols()) + ")");
   }
   if (!D_.allFinite()) throw std::invalid_argument("MatrixGain: argument 'D' must be finite");
   DeclareVectorInputPort("u", static_cast<int>(D_.cols()));
-  DeclareVectorOutputPort("y", static_cast<int>(D_.rows()), &MatrixGain::CalcOutput,
-                          kInputsTicket);
+  DeclareVectorOutputPort("y", static_cast<int>(D_.rows()), &MatrixGain::CalcOutput, kInputsTicket);
 }
 
 void MatrixGain::CalcOutput(const Context& context, Eigen::VectorXd* y) const {

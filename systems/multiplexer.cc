@@ -9,7 +9,6 @@ namespace hpomdp {
 
 namespace {
 
-
 std::vector<int> ScalarSizes(int num_scalar_inputs) {
   if (num_scalar_inputs < 1) {
     throw std::invalid_argument(
@@ -31,8 +30,7 @@ Multiplexer::Multiplexer(std::vector<int> input_sizes) : sizes_(std::move(input_
   for (size_t i = 0; i < sizes_.size(); ++i) {
     if (sizes_[i] < 1) {
       throw std::invalid_argument("Multiplexer: argument 'input_sizes'[" + std::to_string(i) +
-                                  "] must be positive (got " + std::to_string(sizes_[i]) +
-                                  ")");
+                                  "] must be positive (got " + std::to_string(sizes_[i]) + ")");
     }
     DeclareVectorInputPort(IndexedPortName('u', static_cast<int>(i)), sizes_[i]);
     total += sizes_[i];

@@ -20,8 +20,7 @@ NoisySensor::NoisySensor(HybridModel model, NoisySensorOptions options)
   DeclareVectorInputPort("mode", 1);
   DeclareDiscreteState(Eigen::VectorXd::Zero(model_.num_outputs()));
   DeclareAbstractState(std::mt19937_64(options_.seed));
-  noise_index_ =
-      DeclareCacheEntry(Eigen::VectorXd(Eigen::VectorXd::Zero(model_.num_outputs())));
+  noise_index_ = DeclareCacheEntry(Eigen::VectorXd(Eigen::VectorXd::Zero(model_.num_outputs())));
   correlated_noise_index_ =
       DeclareCacheEntry(Eigen::VectorXd(Eigen::VectorXd::Zero(model_.num_outputs())));
   DeclareVectorOutputPort("z", model_.num_outputs(), &NoisySensor::CalcMeasurement,

@@ -43,8 +43,10 @@ RandomSource::RandomSource(int size, double period, uint64_t seed)
                                 std::to_string(size) + ")");
   }
   if (!(period > 0) || !std::isfinite(period)) {
-    throw std::invalid_argument("RandomSource: argument 'period' must be positive and finite "
-                                "(got " + std::to_string(period) + ")");
+    throw std::invalid_argument(
+        "RandomSource: argument 'period' must be positive and finite "
+        "(got " +
+        std::to_string(period) + ")");
   }
   std::mt19937_64 generator(seed);
   Eigen::VectorXd first(size);

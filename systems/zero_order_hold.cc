@@ -9,12 +9,16 @@ namespace hpomdp {
 ZeroOrderHold::ZeroOrderHold(double period, int size, double offset)
     : period_(period), offset_(offset) {
   if (!(period > 0) || !std::isfinite(period)) {
-    throw std::invalid_argument("ZeroOrderHold: argument 'period' must be positive and finite "
-                                "(got " + std::to_string(period) + ")");
+    throw std::invalid_argument(
+        "ZeroOrderHold: argument 'period' must be positive and finite "
+        "(got " +
+        std::to_string(period) + ")");
   }
   if (!(offset >= 0) || !std::isfinite(offset)) {
-    throw std::invalid_argument("ZeroOrderHold: argument 'offset' must be non-negative and "
-                                "finite (got " + std::to_string(offset) + ")");
+    throw std::invalid_argument(
+        "ZeroOrderHold: argument 'offset' must be non-negative and "
+        "finite (got " +
+        std::to_string(offset) + ")");
   }
   if (size < 1) {
     throw std::invalid_argument("ZeroOrderHold: argument 'size' must be positive (got " +
@@ -29,10 +33,9 @@ ZeroOrderHold::ZeroOrderHold(double period, int size, double offset)
 void ZeroOrderHold::SetHeldValue(Context* context, const Eigen::VectorXd& value) const {
   ValidateContext(*context);
   if (value.size() != output().size()) {
-    throw std::invalid_argument("ZeroOrderHold " + GetSystemPathname() +
-                                ": SetHeldValue got a value of size " +
-                                std::to_string(value.size()) + " but the hold has size " +
-                                std::to_string(output().size()));
+    throw std::invalid_argument(
+        "ZeroOrderHold " + GetSystemPathname() + ": SetHeldValue got a value of size " +
+        std::to_string(value.size()) + " but the hold has size " + std::to_string(output().size()));
   }
   context->get_mutable_discrete_state(0) = value;
 }

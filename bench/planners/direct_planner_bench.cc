@@ -63,7 +63,12 @@ void BM_DirectPlanWalled(benchmark::State& state) {
           .maxCoeff();
   state.counters["acceptable"] = plan.stats.status == "Solved_To_Acceptable_Level" ? 1 : 0;
 }
-BENCHMARK(BM_DirectPlanWalled)->Arg(4)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_DirectPlanWalled)
+    ->Arg(4)
+    ->Arg(5)
+    ->Arg(10)
+    ->Arg(20)
+    ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
 // One MLO step of the walled model: values (double) and Jacobians (AutoDiff).

@@ -6,9 +6,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "hpomdp/framework/benchmarking/allocation_counter.h"
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/systems/insertion/insertion_scene.h"
-#include "hpomdp/framework/benchmarking/allocation_counter.h"
 
 namespace hpomdp {
 namespace {
@@ -38,9 +38,8 @@ void RunUpdate(benchmark::State& state, bool sliding) {
     benchmark::DoNotOptimize(scene.pose_output().Eval(context).data());
     ++k;
   }
-  state.counters["allocs_per_iter"] =
-      static_cast<double>(allocations.count() - input_allocations) /
-      static_cast<double>(state.iterations());
+  state.counters["allocs_per_iter"] = static_cast<double>(allocations.count() - input_allocations) /
+                                      static_cast<double>(state.iterations());
   state.counters["sim_per_wall"] = benchmark::Counter(
       period * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["contact"] = scene.contact_output().Eval(context)(0);

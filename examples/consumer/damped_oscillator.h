@@ -24,13 +24,12 @@ class DampedOscillator final : public hpomdp::LeafSystem {
   }
 
  private:
-  void DoCalcTimeDerivatives(const hpomdp::Context& context,
-                             Eigen::VectorXd* xdot) const override {
+  void DoCalcTimeDerivatives(const hpomdp::Context& context, Eigen::VectorXd* xdot) const override {
     const Eigen::VectorXd& x = context.get_continuous_state_vector();
     const Eigen::VectorXd& wz = context.get_numeric_parameter(0);
     (*xdot)(0) = x(1);
-    (*xdot)(1) = -wz(0) * wz(0) * x(0) - 2.0 * wz(1) * wz(0) * x(1) +
-                 get_input_port().Eval(context)(0);
+    (*xdot)(1) =
+        -wz(0) * wz(0) * x(0) - 2.0 * wz(1) * wz(0) * x(1) + get_input_port().Eval(context)(0);
   }
   void CalcPosition(const hpomdp::Context& context, Eigen::VectorXd* p) const {
     (*p)(0) = context.get_continuous_state_vector()(0);
@@ -52,8 +51,8 @@ class SampledOscillator final : public hpomdp::LeafSystem {
   hpomdp::EventStatus Step(const hpomdp::Context& context, hpomdp::DiscreteValues* next) const {
     const Eigen::VectorXd& x = context.get_discrete_state(0);
     const Eigen::VectorXd& wz = context.get_numeric_parameter(0);
-    const double a = -wz(0) * wz(0) * x(0) - 2.0 * wz(1) * wz(0) * x(1) +
-                     get_input_port().Eval(context)(0);
+    const double a =
+        -wz(0) * wz(0) * x(0) - 2.0 * wz(1) * wz(0) * x(1) + get_input_port().Eval(context)(0);
     Eigen::VectorXd& x_next = next->get_mutable_value(0);
     x_next(1) = x(1) + period_ * a;
     x_next(0) = x(0) + period_ * x_next(1);

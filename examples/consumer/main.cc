@@ -19,8 +19,7 @@ class Lag final : public hpomdp::LeafSystem {
   }
 
  private:
-  void DoCalcTimeDerivatives(const hpomdp::Context& context,
-                             Eigen::VectorXd* xdot) const override {
+  void DoCalcTimeDerivatives(const hpomdp::Context& context, Eigen::VectorXd* xdot) const override {
     (*xdot)(0) = -context.get_continuous_state_vector()(0) + get_input_port().Eval(context)(0);
   }
 };
@@ -43,8 +42,8 @@ int main() {
   auto diagram = builder.Build("consumer");
   hpomdp::Simulator simulator(*diagram);
   simulator.AdvanceTo(2.0);
-  const double x = diagram->GetSubsystemContext(*lag, simulator.get_context())
-                       .get_continuous_state_vector()(0);
+  const double x =
+      diagram->GetSubsystemContext(*lag, simulator.get_context()).get_continuous_state_vector()(0);
   const double expected = 1.0 - std::exp(-2.0);
   std::printf("consumer: x(2) = %.12f, closed form %.12f\n", x, expected);
   return std::abs(x - expected) < 1e-7 ? 0 : 1;

@@ -1,9 +1,9 @@
 #pragma once
 
 /// @file
-/// The automatic-differentiation scalar used across hpomdp, and small helpers to move between it and
-/// double. The derivative vector has a fixed capacity of 32 directions and lives inline (no heap
-/// allocation per scalar).
+/// The automatic-differentiation scalar used across hpomdp, and small helpers to move between it
+/// and double. The derivative vector has a fixed capacity of 32 directions and lives inline (no
+/// heap allocation per scalar).
 
 #include <algorithm>
 #include <stdexcept>
@@ -84,8 +84,8 @@ void MakeCoherentAll(Eigen::MatrixBase<Derived>* m, int D) {
     for (Eigen::Index i = 0; i < m->rows(); ++i) MakeCoherent(&m->derived().coeffRef(i, j), D);
 }
 
-/// Copies the values of a matrix of Scalar into a double matrix of the same size (no resize if sizes
-/// already match).
+/// Copies the values of a matrix of Scalar into a double matrix of the same size (no resize if
+/// sizes already match).
 template <class Derived>
 void ValuesOf(const Eigen::MatrixBase<Derived>& m, Eigen::MatrixXd* out) {
   out->resize(m.rows(), m.cols());

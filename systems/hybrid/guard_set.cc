@@ -30,7 +30,8 @@ double BoxSupport(const Eigen::VectorXd& a, const Eigen::VectorXd& lower,
   return s;
 }
 
-// True if the box lies strictly outside {x : a'x <= beta} with a positive margin: min_box a'x > beta.
+// True if the box lies strictly outside {x : a'x <= beta} with a positive margin: min_box a'x >
+// beta.
 bool BoxOutsideHalfSpace(const Eigen::VectorXd& a, double beta, const Eigen::VectorXd& lower,
                          const Eigen::VectorXd& upper) {
   const double min_val = -BoxSupport(-a, lower, upper);
@@ -149,7 +150,8 @@ const Eigen::VectorXd& GuardSet::b() const {
   return b_;
 }
 const std::function<bool(const Eigen::VectorXd&)>& GuardSet::predicate() const {
-  if (kind_ != GuardKind::kPredicate) throw std::logic_error("GuardSet::predicate: not a predicate");
+  if (kind_ != GuardKind::kPredicate)
+    throw std::logic_error("GuardSet::predicate: not a predicate");
   return predicate_;
 }
 

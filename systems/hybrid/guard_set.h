@@ -20,16 +20,17 @@ enum class GuardKind {
 
 /// A region of R^n: an axis-aligned box, a half-space polytope or a user predicate. Value type.
 ///
-/// Boxes and polytopes are closed sets (Contains uses <=). Two regions that only share a boundary do not
-/// overlap with positive volume and are not positively separated (they are adjacent).
+/// Boxes and polytopes are closed sets (Contains uses <=). Two regions that only share a boundary
+/// do not overlap with positive volume and are not positively separated (they are adjacent).
 class GuardSet {
  public:
-  /// Box lower <= x <= upper. Bounds may be -inf/+inf. Throws std::invalid_argument if the sizes differ,
-  /// the dimension is 0, a bound is NaN or lower(i) > upper(i) (the message names the coordinate).
+  /// Box lower <= x <= upper. Bounds may be -inf/+inf. Throws std::invalid_argument if the sizes
+  /// differ, the dimension is 0, a bound is NaN or lower(i) > upper(i) (the message names the
+  /// coordinate).
   static GuardSet Box(Eigen::VectorXd lower, Eigen::VectorXd upper);
 
-  /// Polytope {x : A x <= b}, A is r x n, b has r entries. Throws std::invalid_argument on size mismatch,
-  /// r = 0, a zero row of A, or non-finite entries.
+  /// Polytope {x : A x <= b}, A is r x n, b has r entries. Throws std::invalid_argument on size
+  /// mismatch, r = 0, a zero row of A, or non-finite entries.
   static GuardSet Polytope(Eigen::MatrixXd A, Eigen::VectorXd b);
 
   /// A single half-space {x : a' x <= beta}.
@@ -58,11 +59,12 @@ class GuardSet {
   /// A one-line description, e.g. "box [-inf, -1.9] x [-inf, inf]".
   std::string Describe() const;
 
-  /// True if the closures of the two sets are positively separated (distance > 0). Exact for box-box.
-  /// Box-polytope and polytope-polytope: true only if one half-space of one polytope has the other set
-  /// strictly outside it with a margin (exact support function for a box; for polytope-polytope a row a
-  /// of one and a row -a of the other); otherwise the conservative answer false. Predicates: always false
-  /// (not separated unless provable). Throws std::invalid_argument on dimension mismatch.
+  /// True if the closures of the two sets are positively separated (distance > 0). Exact for
+  /// box-box. Box-polytope and polytope-polytope: true only if one half-space of one polytope has
+  /// the other set strictly outside it with a margin (exact support function for a box; for
+  /// polytope-polytope a row a of one and a row -a of the other); otherwise the conservative answer
+  /// false. Predicates: always false (not separated unless provable). Throws std::invalid_argument
+  /// on dimension mismatch.
   bool IsPositivelySeparatedFrom(const GuardSet& other) const;
 
   /// True if the intersection provably has positive volume. Exact for box-box (every coordinate's

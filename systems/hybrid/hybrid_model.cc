@@ -101,7 +101,8 @@ HybridModel::HybridModel(int num_states, int num_inputs, int num_outputs,
         throw std::invalid_argument(Prefix(s.name) + "dynamics callable is empty");
       }
       if (n_ + m_ > kMaxAutoDiffDirections) {
-        throw std::invalid_argument(Prefix(s.name) + "nonlinear dynamics need num_states + "
+        throw std::invalid_argument(Prefix(s.name) +
+                                    "nonlinear dynamics need num_states + "
                                     "num_inputs <= 32 (AutoDiff directions), got " +
                                     std::to_string(n_ + m_));
       }
@@ -128,8 +129,7 @@ HybridModel::HybridModel(int num_states, int num_inputs, int num_outputs,
                                     std::to_string(n_));
       }
       if (s.region->kind() == GuardKind::kPolytope) {
-        max_polytope_rows_ =
-            std::max(max_polytope_rows_, static_cast<int>(s.region->A().rows()));
+        max_polytope_rows_ = std::max(max_polytope_rows_, static_cast<int>(s.region->A().rows()));
       }
     } else {
       if (default_mode_ >= 0) {
@@ -146,9 +146,9 @@ HybridModel::HybridModel(int num_states, int num_inputs, int num_outputs,
         const auto& rp = modes_[p].region;
         const auto& rq = modes_[q].region;
         if (rp && rq && rp->OverlapsWithPositiveVolume(*rq)) {
-          throw std::invalid_argument("HybridModel: regions of modes '" + modes_[p].name +
-                                      "' (" + rp->Describe() + ") and '" + modes_[q].name +
-                                      "' (" + rq->Describe() + ") overlap");
+          throw std::invalid_argument("HybridModel: regions of modes '" + modes_[p].name + "' (" +
+                                      rp->Describe() + ") and '" + modes_[q].name + "' (" +
+                                      rq->Describe() + ") overlap");
         }
       }
     }
@@ -253,8 +253,9 @@ int HybridModel::ActiveMode(const Eigen::VectorXd& x) const {
     if (modes_[q].region && modes_[q].region->Contains(x)) return q;
   }
   if (default_mode_ < 0) {
-    throw std::runtime_error("HybridModel::ActiveMode: no region contains the state and there is "
-                             "no default mode");
+    throw std::runtime_error(
+        "HybridModel::ActiveMode: no region contains the state and there is "
+        "no default mode");
   }
   return default_mode_;
 }
@@ -327,7 +328,8 @@ void HybridModel::CalcObservationJacobian(int q, const Eigen::VectorXd& x,
   }
   VectorX<AutoDiff> xa(n_);
   for (int i = 0; i < n_; ++i) xa(i) = AutoDiff(x(i), n_, i);
-  const VectorX<AutoDiff> h = std::get<NonlinearObservation>(modes_[q].observation).f_autodiff()(xa);
+  const VectorX<AutoDiff> h =
+      std::get<NonlinearObservation>(modes_[q].observation).f_autodiff()(xa);
   if (h.size() != k_) {
     throw std::invalid_argument(Prefix(modes_[q].name) + "observation returned " +
                                 std::to_string(h.size()) + " entries, expected " +

@@ -1,8 +1,8 @@
 #pragma once
 
 /// @file
-/// HybridModel: named modes with affine or nonlinear dynamics and observations, guard regions and the
-/// derived mode graph (paper section 4.1).
+/// HybridModel: named modes with affine or nonlinear dynamics and observations, guard regions and
+/// the derived mode graph (paper section 4.1).
 
 #include <functional>
 #include <optional>
@@ -33,8 +33,8 @@ struct AffineObservation {
 };
 
 /// Nonlinear mean dynamics x+ = f(x, u). Built from a generic callable (e.g. a lambda taking
-/// `const auto& x, const auto& u`) that is instantiated for double and for AutoDiff; Jacobians come from
-/// AutoDiff (needs n + m <= 32). The callable must return a vector of size n.
+/// `const auto& x, const auto& u`) that is instantiated for double and for AutoDiff; Jacobians come
+/// from AutoDiff (needs n + m <= 32). The callable must return a vector of size n.
 class NonlinearDynamics {
  public:
   using DoubleFn = std::function<Eigen::VectorXd(const Eigen::VectorXd&, const Eigen::VectorXd&)>;
@@ -47,9 +47,8 @@ class NonlinearDynamics {
       : f_double_([f](const Eigen::VectorXd& x, const Eigen::VectorXd& u) -> Eigen::VectorXd {
           return f(x, u);
         }),
-        f_autodiff_([f](const VectorX<AutoDiff>& x, const VectorX<AutoDiff>& u) -> VectorX<AutoDiff> {
-          return f(x, u);
-        }) {}
+        f_autodiff_([f](const VectorX<AutoDiff>& x,
+                        const VectorX<AutoDiff>& u) -> VectorX<AutoDiff> { return f(x, u); }) {}
 
   /// Explicit double and AutoDiff versions (they must compute the same function).
   NonlinearDynamics(DoubleFn f_double, AutoDiffFn f_autodiff)
@@ -85,8 +84,9 @@ class NonlinearObservation {
   AutoDiffFn f_autodiff_;
 };
 
-/// One mode q of a hybrid model: x+ = F_q(x, u) + v, v ~ N(0, V); z = H_q(x) + w, w ~ N(0, W); the mode
-/// is active in `region` (nullopt: the default mode, active wherever no other region contains x).
+/// One mode q of a hybrid model: x+ = F_q(x, u) + v, v ~ N(0, V); z = H_q(x) + w, w ~ N(0, W); the
+/// mode is active in `region` (nullopt: the default mode, active wherever no other region contains
+/// x).
 struct ModeSpec {
   std::string name;
   std::variant<AffineDynamics, NonlinearDynamics> dynamics;
@@ -106,24 +106,26 @@ struct ModeSpec {
 
 /// Options of HybridModel construction.
 struct HybridModelOptions {
-  /// Require the mode regions to be pairwise disjoint up to boundaries (checked exactly for box pairs,
-  /// not checkable for other kinds). Overlap -> std::invalid_argument naming both modes.
+  /// Require the mode regions to be pairwise disjoint up to boundaries (checked exactly for box
+  /// pairs, not checkable for other kinds). Overlap -> std::invalid_argument naming both modes.
   bool require_disjoint_regions = true;
   /// Relative tolerance of the symmetry and (semi)definiteness checks of V and W.
   double covariance_tolerance = 1e-10;
 };
 
-/// A hybrid model: sizes, named modes, guards and the mode graph. Value type (copyable); immutable except
-/// for explicit edge edits.
+/// A hybrid model: sizes, named modes, guards and the mode graph. Value type (copyable); immutable
+/// except for explicit edge edits.
 ///
-/// Mode graph: edge q -> q' iff the closures of region(q) and region(q') are not positively separated
-/// (GuardSet::IsPositivelySeparatedFrom); self-loops always; the default mode is adjacent to every mode.
+/// Mode graph: edge q -> q' iff the closures of region(q) and region(q') are not positively
+/// separated (GuardSet::IsPositivelySeparatedFrom); self-loops always; the default mode is adjacent
+/// to every mode.
 class HybridModel {
  public:
-  /// Validates everything. Throws std::invalid_argument naming the mode and the field on: no modes, empty
-  /// or duplicate names, n/m/k < 1, wrong matrix sizes ("mode 'wall_left': B is 2x3, expected 2x2"),
-  /// non-finite entries, V not symmetric PSD, W not symmetric PD, region of the wrong dimension, more than
-  /// one default mode, overlapping regions (when required disjoint), nonlinear modes with n + m > 32.
+  /// Validates everything. Throws std::invalid_argument naming the mode and the field on: no modes,
+  /// empty or duplicate names, n/m/k < 1, wrong matrix sizes ("mode 'wall_left': B is 2x3, expected
+  /// 2x2"), non-finite entries, V not symmetric PSD, W not symmetric PD, region of the wrong
+  /// dimension, more than one default mode, overlapping regions (when required disjoint), nonlinear
+  /// modes with n + m > 32.
   HybridModel(int num_states, int num_inputs, int num_outputs, std::vector<ModeSpec> modes,
               HybridModelOptions options = {});
 
@@ -134,8 +136,8 @@ class HybridModel {
 
   const std::string& mode_name(int q) const;
   const ModeSpec& mode(int q) const;
-  /// Index of the mode with this name; throws std::invalid_argument naming the unknown name and listing
-  /// the known ones.
+  /// Index of the mode with this name; throws std::invalid_argument naming the unknown name and
+  /// listing the known ones.
   int FindMode(std::string_view name) const;
   /// Index of the default mode, or -1 if there is none.
   int default_mode() const { return default_mode_; }
@@ -154,9 +156,9 @@ class HybridModel {
   /// Adds or removes an edge explicitly. Self-loops cannot be removed (std::invalid_argument).
   void SetEdge(int from, int to, bool present);
 
-  /// The mode active at the true state x: the first mode (in declaration order) whose region contains x,
-  /// otherwise the default mode; throws std::runtime_error if there is no default mode and no region
-  /// contains x.
+  /// The mode active at the true state x: the first mode (in declaration order) whose region
+  /// contains x, otherwise the default mode; throws std::runtime_error if there is no default mode
+  /// and no region contains x.
   int ActiveMode(const Eigen::VectorXd& x) const;
 
   /// Mean dynamics F_q(x, u) into *x_next (size n).

@@ -50,7 +50,8 @@ void ValidateOptions(const InsertionSceneOptions& o) {
   if (steps < 1 || std::abs(steps - std::round(steps)) > 1e-9 * steps) {
     throw std::invalid_argument(
         "InsertionScene: options.step_period * options.internal_rate must be a whole number >= "
-        "1 of internal steps, got " + std::to_string(steps));
+        "1 of internal steps, got " +
+        std::to_string(steps));
   }
   if (!o.hole_center.allFinite() || !o.initial_position.allFinite()) {
     throw std::invalid_argument(
@@ -80,11 +81,11 @@ std::vector<Eigen::AlignedBox3d> WingBoxes(const InsertionSceneOptions& o, doubl
             << by1 - kHoleMargin - s << "]";
     throw std::invalid_argument(message.str());
   }
-  return {Box(ex, bx1, ey, ey + 20.0, -t, 0.0),              // arm A, its face x = ex
-          Box(bx0, hx - s, by0, by1, -t, 0.0),               // arm B, left of the hole
-          Box(hx + s, bx1, by0, by1, -t, 0.0),               // right of the hole
-          Box(hx - s, hx + s, hy + s, by1, -t, 0.0),         // between hole and edge y = ey
-          Box(hx - s, hx + s, by0, hy - s, -t, 0.0),         // behind the hole
+  return {Box(ex, bx1, ey, ey + 20.0, -t, 0.0),       // arm A, its face x = ex
+          Box(bx0, hx - s, by0, by1, -t, 0.0),        // arm B, left of the hole
+          Box(hx + s, bx1, by0, by1, -t, 0.0),        // right of the hole
+          Box(hx - s, hx + s, hy + s, by1, -t, 0.0),  // between hole and edge y = ey
+          Box(hx - s, hx + s, by0, hy - s, -t, 0.0),  // behind the hole
           Box(hx - s - 0.5, hx + s + 0.5, hy - s - 0.5, hy + s + 0.5, -t - 0.5, -t)};  // floor
 }
 
@@ -92,11 +93,16 @@ std::vector<Eigen::AlignedBox3d> WingBoxes(const InsertionSceneOptions& o, doubl
 
 const char* InsertionContactName(InsertionContact contact) {
   switch (contact) {
-    case InsertionContact::kFree: return "free";
-    case InsertionContact::kEdgeX: return "edge_x";
-    case InsertionContact::kEdgeY: return "edge_y";
-    case InsertionContact::kCorner: return "corner";
-    case InsertionContact::kSurface: return "surface";
+    case InsertionContact::kFree:
+      return "free";
+    case InsertionContact::kEdgeX:
+      return "edge_x";
+    case InsertionContact::kEdgeY:
+      return "edge_y";
+    case InsertionContact::kCorner:
+      return "corner";
+    case InsertionContact::kSurface:
+      return "surface";
   }
   return "unknown";
 }
@@ -105,7 +111,8 @@ InsertionScene::InsertionScene(InsertionSceneOptions options) : options_(std::mo
   ValidateOptions(options_);
   edge_x_ = kEdgeXAxis + options_.gear_half_width;
   edge_y_ = kEdgeYAxis - options_.gear_half_width;
-  num_internal_steps_ = static_cast<int>(std::lround(options_.step_period * options_.internal_rate));
+  num_internal_steps_ =
+      static_cast<int>(std::lround(options_.step_period * options_.internal_rate));
   const double omega = 2 * kPi * options_.hand_frequency;
   stiffness_ = options_.gear_mass * omega * omega;
   damping_ = 2 * options_.hand_damping_ratio * options_.gear_mass * omega;

@@ -126,9 +126,10 @@ void InsertionWorld::CalcContactForces(InsertionContactForces* forces) const {
       const btVector3 normal = sign * point.m_normalWorldOnB;
       const double normal_force = point.m_appliedImpulse / h;
       forces->normal_by_direction[DominantDirection(normal)] += normal_force;
-      const btVector3 impulse = normal * point.m_appliedImpulse +
-                                sign * (point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
-                                        point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2);
+      const btVector3 impulse =
+          normal * point.m_appliedImpulse +
+          sign * (point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
+                  point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2);
       forces->total += FromBullet(impulse) / h;
     }
   }

@@ -49,8 +49,8 @@ PlanlessLoop BuildPlanlessLoop(const Scenario& scenario) {
                                                     scenario.true_start, plant_options);
   NoisySensorOptions sensor_options;
   sensor_options.offset = 0.6;
-  auto* sensor = builder.AddNamedSystem<NoisySensor>("sensor", scenario.plant_model,
-                                                     sensor_options);
+  auto* sensor =
+      builder.AddNamedSystem<NoisySensor>("sensor", scenario.plant_model, sensor_options);
   HybridBeliefEstimatorOptions estimator_options;
   estimator_options.offset = 0.8;
   estimator_options.update.transition.epsilon = scenario.epsilon;

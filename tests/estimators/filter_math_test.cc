@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 namespace hpomdp {
 namespace {
@@ -80,8 +80,8 @@ TEST(FilterMath, MomentMatchGivesTheMixtureMoments) {
                                              Eigen::MatrixXd::Constant(1, 1, std::nan(""))};
   const Eigen::Vector3d w(0.3, 0.7, 0.0);
   const double mean_ref = 0.3 * -1.0 + 0.7 * 2.0;
-  const double var_ref = 0.3 * (0.5 + std::pow(-1.0 - mean_ref, 2)) +
-                         0.7 * (2.0 + std::pow(2.0 - mean_ref, 2));
+  const double var_ref =
+      0.3 * (0.5 + std::pow(-1.0 - mean_ref, 2)) + 0.7 * (2.0 + std::pow(2.0 - mean_ref, 2));
   for (ZeroWeightRule rule : {ZeroWeightRule::kSkipNonPositive, ZeroWeightRule::kSkipExactlyZero}) {
     FilterWorkspace<double> fw(1, 1);
     Eigen::VectorXd mean(1);

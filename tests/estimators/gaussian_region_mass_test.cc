@@ -4,8 +4,8 @@
 #include <limits>
 #include <random>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "hpomdp/estimators/normal_distribution.h"
 
@@ -92,7 +92,8 @@ TEST(GaussianRegionMass, ExactCorrelated3dSovAccuracy) {
   // Fully correlated 3-D against Monte Carlo.
   Eigen::Matrix3d c3;
   c3 << 1.0, 0.5, -0.3, 0.5, 2.0, 0.4, -0.3, 0.4, 0.8;
-  const GuardSet box3 = GuardSet::Box(Eigen::Vector3d(-0.5, -1, -kInf), Eigen::Vector3d(1.5, 2, 0.5));
+  const GuardSet box3 =
+      GuardSet::Box(Eigen::Vector3d(-0.5, -1, -kInf), Eigen::Vector3d(1.5, 2, 0.5));
   const double p3 = mass.Mass(box3, Eigen::VectorXd(mu), Eigen::MatrixXd(c3), &ws);
   const McResult mc = ReferenceMonteCarlo(box3, mu, c3, 1000000, 4);
   EXPECT_NEAR(p3, mc.p, 4 * mc.se + 2e-4);
@@ -161,8 +162,8 @@ TEST(GaussianRegionMass, FixedSamplesAreAccurateSmoothAndDifferentiable) {
   EXPECT_NEAR(p, exact.Mass(goal, mu, cov, &wse), 0.01);  // SOV with 100 points in 1 dimension
   // Deterministic: the same call gives the same bits.
   EXPECT_EQ(p, fixed.Mass(goal, mu, cov, &ws));
-  // Continuous in the mean: a 1e-7 step changes the mass by O(1e-7) (an indicator average would jump
-  // by multiples of 1/100 somewhere along a sweep; check a sweep of 2000 small steps).
+  // Continuous in the mean: a 1e-7 step changes the mass by O(1e-7) (an indicator average would
+  // jump by multiples of 1/100 somewhere along a sweep; check a sweep of 2000 small steps).
   double prev = p, max_jump = 0.0;
   for (int i = 1; i <= 2000; ++i) {
     Eigen::VectorXd m2 = mu;

@@ -47,8 +47,9 @@ HybridModel TwoBoxes() {
   modes.push_back(ModeSpec::Affine("free", I, I, zero, I, zero, 0.1 * I, I, std::nullopt));
   modes.push_back(ModeSpec::Affine("box", I, I, zero, I, zero, 0.1 * I, I,
                                    GuardSet::Box(Eigen::Vector2d(1, -1), Eigen::Vector2d(2, 1))));
-  modes.push_back(ModeSpec::Affine("box2", I, I, zero, I, zero, 0.1 * I, I,
-                                   GuardSet::Box(Eigen::Vector2d(3, -1), Eigen::Vector2d(4, kInf))));
+  modes.push_back(
+      ModeSpec::Affine("box2", I, I, zero, I, zero, 0.1 * I, I,
+                       GuardSet::Box(Eigen::Vector2d(3, -1), Eigen::Vector2d(4, kInf))));
   return HybridModel(2, 2, 2, std::move(modes));
 }
 
@@ -94,8 +95,8 @@ TEST(GuardMonitorTest, BoxWitnessIsTheLargestBoundViolation) {
 }
 
 // A continuous-time run: x(t) = (0, -1.25) + t (0.5, 0.25). Enters box when x0 reaches 1 (t = 2; y
-// is inside from t = 1 on), leaves it at x0 = 2 (t = 4), enters box2 at x0 = 3 (t = 6), leaves it at
-// x0 = 4 (t = 8). The motion is straight, so CVODE takes steps far longer than a passage through
+// is inside from t = 1 on), leaves it at x0 = 2 (t = 4), enters box2 at x0 = 3 (t = 6), leaves it
+// at x0 = 4 (t = 8). The motion is straight, so CVODE takes steps far longer than a passage through
 // a box: the crossings are found only because each face has its own (monotone) witness.
 TEST(GuardMonitorTest, WitnessesStopTheSimulationAtTheAnalyticCrossings) {
   DiagramBuilder builder;
@@ -119,13 +120,14 @@ TEST(GuardMonitorTest, WitnessesStopTheSimulationAtTheAnalyticCrossings) {
     return EventStatus::DidNothing();
   });
   simulator.Initialize();
-  EXPECT_EQ(monitor->GetRecordedMode(diagram->GetSubsystemContext(*monitor, simulator.get_context())),
-            0);
+  EXPECT_EQ(
+      monitor->GetRecordedMode(diagram->GetSubsystemContext(*monitor, simulator.get_context())), 0);
   simulator.AdvanceTo(10.0);
 
   std::vector<std::pair<double, int>> changes;  // (crossing time, new mode)
   for (size_t i = 1; i < trace.size(); ++i) {
-    if (trace[i].second != trace[i - 1].second) changes.emplace_back(trace[i - 1].first, trace[i].second);
+    if (trace[i].second != trace[i - 1].second)
+      changes.emplace_back(trace[i - 1].first, trace[i].second);
   }
   const std::vector<std::pair<double, int>> expected = {{2.0, 1}, {4.0, 0}, {6.0, 2}, {8.0, 0}};
   ASSERT_EQ(changes.size(), expected.size());
@@ -168,14 +170,15 @@ TEST(GuardMonitorTest, ConfidenceIsTheExactGaussianMassOfEachRegion) {
   GuardMonitor monitor(TwoBoxes(), GuardMonitor::Input::kBelief);
   EXPECT_THROW(monitor.state_input(), std::logic_error);
   auto context = monitor.CreateDefaultContext();
-  const std::vector<Eigen::Vector2d> means = {Eigen::Vector2d(1.8, 0.2), Eigen::Vector2d(3.1, -0.4)};
-  const std::vector<Eigen::Vector2d> sigmas = {Eigen::Vector2d(0.7, 0.5), Eigen::Vector2d(0.4, 1.3)};
+  const std::vector<Eigen::Vector2d> means = {Eigen::Vector2d(1.8, 0.2),
+                                              Eigen::Vector2d(3.1, -0.4)};
+  const std::vector<Eigen::Vector2d> sigmas = {Eigen::Vector2d(0.7, 0.5),
+                                               Eigen::Vector2d(0.4, 1.3)};
   const Eigen::Vector2d alpha(0.3, 0.7);
-  const HybridBelief belief(
-      alpha, {means[0], means[1]},
-      {Eigen::MatrixXd(sigmas[0].cwiseAbs2().asDiagonal()),
-       Eigen::MatrixXd(sigmas[1].cwiseAbs2().asDiagonal())},
-      Eigen::Vector3d(0.2, 0.5, 0.3));
+  const HybridBelief belief(alpha, {means[0], means[1]},
+                            {Eigen::MatrixXd(sigmas[0].cwiseAbs2().asDiagonal()),
+                             Eigen::MatrixXd(sigmas[1].cwiseAbs2().asDiagonal())},
+                            Eigen::Vector3d(0.2, 0.5, 0.3));
   monitor.belief_input().FixValue(context.get(), belief);
   const Eigen::VectorXd& confidence = monitor.output().Eval(*context);
   ASSERT_EQ(confidence.size(), 3);
@@ -193,8 +196,9 @@ TEST(GuardMonitorTest, ConfidenceIsTheExactGaussianMassOfEachRegion) {
 
   // A single Gaussian centred in box with a tiny spread: confidence ~ (0, 1, 0).
   monitor.belief_input().FixValue(
-      context.get(), HybridBelief::Gaussian(Eigen::Vector2d(1.5, 0.0), 1e-4 * Eigen::Matrix2d::Identity(),
-                                            Eigen::Vector3d(1.0, 0.0, 0.0)));
+      context.get(),
+      HybridBelief::Gaussian(Eigen::Vector2d(1.5, 0.0), 1e-4 * Eigen::Matrix2d::Identity(),
+                             Eigen::Vector3d(1.0, 0.0, 0.0)));
   const Eigen::VectorXd& sharp = monitor.output().Eval(*context);
   EXPECT_NEAR(sharp(1), 1.0, 1e-12);
   EXPECT_NEAR(sharp(0), 0.0, 1e-12);

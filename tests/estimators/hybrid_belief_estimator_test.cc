@@ -34,7 +34,8 @@ struct LinearGaussian {
 
 // The textbook Kalman filter, written out: predict, then update with the standard form
 // P = (I - K C) P (the block uses the Joseph form; both are exact in exact arithmetic).
-void KalmanStep(const LinearGaussian& s, double u, double z, Eigen::Vector2d* x, Eigen::Matrix2d* P) {
+void KalmanStep(const LinearGaussian& s, double u, double z, Eigen::Vector2d* x,
+                Eigen::Matrix2d* P) {
   *x = s.A * *x + s.B * u + s.c;
   *P = s.A * *P * s.A.transpose() + s.V;
   const double S = (s.C * *P * s.C.transpose())(0, 0) + s.W;
@@ -44,8 +45,7 @@ void KalmanStep(const LinearGaussian& s, double u, double z, Eigen::Vector2d* x,
 }
 
 HybridBelief InitialBelief() {
-  return HybridBelief::Gaussian(Eigen::Vector2d(1.0, -0.5),
-                                Eigen::Matrix2d{{2.0, 0.3}, {0.3, 1.0}},
+  return HybridBelief::Gaussian(Eigen::Vector2d(1.0, -0.5), Eigen::Matrix2d{{2.0, 0.3}, {0.3, 1.0}},
                                 Eigen::VectorXd::Ones(1));
 }
 
@@ -201,11 +201,13 @@ TEST(HybridBeliefEstimatorTest, DomainLimitsTruncateTheBelief) {
   HybridBeliefEstimatorOptions options;
   options.domain_lower = Eigen::VectorXd::Constant(1, -1.0);
   options.domain_upper = Eigen::VectorXd::Constant(1, 1.0);
-  const HybridBelief start = HybridBelief::Gaussian(
-      Eigen::VectorXd::Constant(1, 0.2), Eigen::MatrixXd::Constant(1, 1, 1.5), Eigen::VectorXd::Ones(1));
+  const HybridBelief start =
+      HybridBelief::Gaussian(Eigen::VectorXd::Constant(1, 0.2),
+                             Eigen::MatrixXd::Constant(1, 1, 1.5), Eigen::VectorXd::Ones(1));
   HybridBeliefEstimator estimator(model, start, options);
   Simulator simulator(estimator);
-  estimator.control_input().FixValue(&simulator.get_mutable_context(), Eigen::VectorXd::Constant(1, 0.6));
+  estimator.control_input().FixValue(&simulator.get_mutable_context(),
+                                     Eigen::VectorXd::Constant(1, 0.6));
   estimator.measurement_input().FixValue(&simulator.get_mutable_context(),
                                          Eigen::VectorXd::Constant(1, 1.4));
   simulator.AdvanceTo(0.5);

@@ -6,9 +6,9 @@
 #include <numbers>
 #include <random>
 
+#include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <gtest/gtest.h>
 
 #include "tests/estimators/walled_domain.h"
 
@@ -45,7 +45,8 @@ Eigen::VectorXd SampleGaussian(const Eigen::MatrixXd& cov, std::mt19937_64* rng)
 TEST(HybridBeliefUpdate, OneModeEqualsTextbookKalmanFilter) {
   std::mt19937_64 rng(42);
   const int n = 3, m = 2, k = 2;
-  // A stable A (spectral radius < 1) keeps the state O(1), so 1e-12 is an absolute and relative bound.
+  // A stable A (spectral radius < 1) keeps the state O(1), so 1e-12 is an absolute and relative
+  // bound.
   const Eigen::MatrixXd A = 0.9 * Eigen::MatrixXd::Identity(n, n) + RandomMatrix(n, n, &rng, 0.05);
   const Eigen::MatrixXd B = RandomMatrix(n, m, &rng, 1.0);
   const Eigen::VectorXd c = RandomMatrix(n, 1, &rng, 0.1);
@@ -84,9 +85,9 @@ TEST(HybridBeliefUpdate, MixtureWeightsFollowBayes) {
   // One mode, L = 2: alpha_l' ∝ alpha_l N(z; C mu_l^-, C P_l^- C' + W), computed by hand.
   const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
   const Eigen::Matrix2d W = Eigen::Vector2d(0.5, 2.0).asDiagonal();
-  const HybridModel model(2, 2, 2, {ModeSpec::Affine("m", I, I, Eigen::Vector2d::Zero(), I,
-                                                     Eigen::Vector2d::Zero(), 0.1 * I, W,
-                                                     std::nullopt)});
+  const HybridModel model(2, 2, 2,
+                          {ModeSpec::Affine("m", I, I, Eigen::Vector2d::Zero(), I,
+                                            Eigen::Vector2d::Zero(), 0.1 * I, W, std::nullopt)});
   const HybridBeliefUpdate update(model);
   auto ws = update.MakeWorkspace(2);
   const HybridBelief b(Eigen::Vector2d(0.3, 0.7), {Eigen::Vector2d(0, 0), Eigen::Vector2d(3, 1)},
@@ -97,7 +98,8 @@ TEST(HybridBeliefUpdate, MixtureWeightsFollowBayes) {
   auto lik = [&](const Eigen::Vector2d& mu, const Eigen::Matrix2d& P) {
     const Eigen::Matrix2d S = P + W;
     const Eigen::Vector2d r = z - mu;
-    return std::exp(-0.5 * r.dot(S.inverse() * r)) / (2 * std::numbers::pi * std::sqrt(S.determinant()));
+    return std::exp(-0.5 * r.dot(S.inverse() * r)) /
+           (2 * std::numbers::pi * std::sqrt(S.determinant()));
   };
   const double l0 = 0.3 * lik(Eigen::Vector2d(0.5, -0.5), I + 0.1 * I);
   const double l1 = 0.7 * lik(Eigen::Vector2d(3.5, 0.5), 2.0 * I + 0.1 * I);
@@ -114,8 +116,8 @@ TEST(HybridBeliefUpdate, WalledDomainLocalizesAtTheLeftWall) {
   std::mt19937_64 rng(2018);
   std::normal_distribution<double> nd;
   Eigen::Vector2d x_true(0.0, 14.0);
-  HybridBelief belief = HybridBelief::Gaussian(Eigen::Vector2d(0.6, 13.5), Eigen::Matrix2d::Identity(),
-                                               Eigen::Vector4d(1, 0, 0, 0));
+  HybridBelief belief = HybridBelief::Gaussian(
+      Eigen::Vector2d(0.6, 13.5), Eigen::Matrix2d::Identity(), Eigen::Vector4d(1, 0, 0, 0));
   const Eigen::Vector2d u(-0.5, -0.012);  // push into the wall while sliding down along it
   // Free-space Kalman filter (W = 15, V = 0, x-variance recursion independent of data).
   double kf_var = 1.0;
@@ -147,7 +149,8 @@ TEST(HybridBeliefUpdate, WalledDomainLocalizesAtTheLeftWall) {
   EXPECT_GE(correct, 950) << "most likely mode right in " << correct << " of " << steps;
   EXPECT_GT(wall_left_prob_sum / (steps - 100), 0.95);
   EXPECT_LT(var_at_20, 0.1 * kf_at_20) << var_at_20 << " vs " << kf_at_20;
-  EXPECT_LT(belief.covariance(0)(0, 0), 0.1 * kf_var) << belief.covariance(0)(0, 0) << " vs " << kf_var;
+  EXPECT_LT(belief.covariance(0)(0, 0), 0.1 * kf_var)
+      << belief.covariance(0)(0, 0) << " vs " << kf_var;
   EXPECT_NEAR(belief.mean(0)(0), x_true(0), 0.2);
   EXPECT_NEAR(belief.mean(0)(1), x_true(1), 1.0);
   // The y-variance (along the wall) is only reduced by the W = 15 readings: like the free filter.
@@ -163,8 +166,8 @@ TEST(HybridBeliefUpdate, UnreachableModeGetsEpsilon) {
   auto ws = update.MakeWorkspace(1);
   Eigen::Vector4d bq = Eigen::Vector4d::Zero();
   bq(wall_left) = 1.0;
-  const HybridBelief b = HybridBelief::Gaussian(Eigen::Vector2d(-2, 5),
-                                                Eigen::Vector2d(1e-4, 1).asDiagonal().toDenseMatrix(), bq);
+  const HybridBelief b = HybridBelief::Gaussian(
+      Eigen::Vector2d(-2, 5), Eigen::Vector2d(1e-4, 1).asDiagonal().toDenseMatrix(), bq);
   HybridBelief next;
   update.Update(b, Eigen::Vector2d(-0.5, 0), Eigen::Vector2d(0, 0), &ws, &next);
   const double p = ws.prior.mode_probabilities()(goal);
@@ -184,27 +187,30 @@ TEST(HybridBeliefUpdate, FarAwayBeliefFallsBackWithoutNaN) {
   const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
   const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
   std::vector<ModeSpec> modes;
-  modes.push_back(ModeSpec::Affine("left", I, I, zero, I, zero, 0.0 * I, I,
-                                   GuardSet::Box(Eigen::Vector2d(-kInf, -kInf), Eigen::Vector2d(0, kInf))));
-  modes.push_back(ModeSpec::Affine("right", I, I, zero, I, zero, 0.0 * I, 2.0 * I,
-                                   GuardSet::Box(Eigen::Vector2d(0, -kInf), Eigen::Vector2d(1, kInf))));
+  modes.push_back(
+      ModeSpec::Affine("left", I, I, zero, I, zero, 0.0 * I, I,
+                       GuardSet::Box(Eigen::Vector2d(-kInf, -kInf), Eigen::Vector2d(0, kInf))));
+  modes.push_back(
+      ModeSpec::Affine("right", I, I, zero, I, zero, 0.0 * I, 2.0 * I,
+                       GuardSet::Box(Eigen::Vector2d(0, -kInf), Eigen::Vector2d(1, kInf))));
   const HybridModel model(2, 2, 2, std::move(modes));
   const HybridBeliefUpdate update(model);
   auto ws = update.MakeWorkspace(1);
-  const HybridBelief b = HybridBelief::Gaussian(Eigen::Vector2d(1e3, 0), 0.01 * I,
-                                                Eigen::Vector2d(0.3, 0.7));
+  const HybridBelief b =
+      HybridBelief::Gaussian(Eigen::Vector2d(1e3, 0), 0.01 * I, Eigen::Vector2d(0.3, 0.7));
   HybridBelief next;
   update.Update(b, zero, Eigen::Vector2d(1e3, 0), &ws, &next);
   EXPECT_EQ(ws.transition_fallback_rows, 2);
   EXPECT_NEAR(ws.prior.mode_probabilities()(0), 0.3, 1e-6);
   EXPECT_TRUE(next.mode_probabilities().allFinite());
   EXPECT_TRUE(next.mean(0).allFinite());
-  // A wildly far observation: the likelihoods underflow in linear space (exp(-1e16)) but the log-space
-  // normalization still gives a proper distribution.
+  // A wildly far observation: the likelihoods underflow in linear space (exp(-1e16)) but the
+  // log-space normalization still gives a proper distribution.
   const HybridModel walled = testing::MakeWalledModel();
   const HybridBeliefUpdate u2(walled);
   auto ws2 = u2.MakeWorkspace(1);
-  const HybridBelief b2 = HybridBelief::Gaussian(Eigen::Vector2d(5, 5), I, Eigen::Vector4d(1, 0, 0, 0));
+  const HybridBelief b2 =
+      HybridBelief::Gaussian(Eigen::Vector2d(5, 5), I, Eigen::Vector4d(1, 0, 0, 0));
   HybridBelief n2;
   u2.Update(b2, zero, Eigen::Vector2d(1e8, -1e8), &ws2, &n2);
   EXPECT_TRUE(n2.mode_probabilities().allFinite());
@@ -217,14 +223,14 @@ TEST(HybridBeliefUpdate, FarAwayBeliefFallsBackWithoutNaN) {
 
 TEST(HybridBeliefUpdate, EstimatorsAgreeAndMonteCarloNeedsSeed) {
   const HybridModel model = testing::MakeWalledModel();
-  const HybridBelief b = HybridBelief::Gaussian(Eigen::Vector2d(-1.7, -1.6),
-                                                Eigen::Vector2d(0.09, 0.16).asDiagonal().toDenseMatrix(),
-                                                Eigen::Vector4d(0.7, 0.1, 0.2, 0.0));
+  const HybridBelief b = HybridBelief::Gaussian(
+      Eigen::Vector2d(-1.7, -1.6), Eigen::Vector2d(0.09, 0.16).asDiagonal().toDenseMatrix(),
+      Eigen::Vector4d(0.7, 0.1, 0.2, 0.0));
   const Eigen::Vector2d u(-0.1, -0.1), z(-1.9, -1.8);
   Eigen::MatrixXd Pi[3];
   int i = 0;
-  for (MassEstimator est : {MassEstimator::kExact, MassEstimator::kFixedSamples,
-                            MassEstimator::kMonteCarlo}) {
+  for (MassEstimator est :
+       {MassEstimator::kExact, MassEstimator::kFixedSamples, MassEstimator::kMonteCarlo}) {
     BeliefUpdateOptions opt;
     opt.transition.mass.estimator = est;
     opt.transition.mass.num_samples = 20000;
@@ -246,8 +252,9 @@ TEST(HybridBeliefUpdate, EstimatorsAgreeAndMonteCarloNeedsSeed) {
 }
 
 TEST(HybridBeliefUpdate, PosteriorCombinationIsTheMixtureMoments) {
-  // CalcPosterior on a given prior (mode probabilities = b_q_hat): per-mode Kalman updates written here,
-  // combined with p(q | z) ∝ b_q_hat[q] N(z; mu, P + W_q) (default) or with b_q_hat (eq. (6) option).
+  // CalcPosterior on a given prior (mode probabilities = b_q_hat): per-mode Kalman updates written
+  // here, combined with p(q | z) ∝ b_q_hat[q] N(z; mu, P + W_q) (default) or with b_q_hat (eq. (6)
+  // option).
   const HybridModel model = testing::MakeWalledModel();
   Eigen::Matrix2d P;
   P << 0.2, 0.03, 0.03, 0.5;
@@ -280,7 +287,7 @@ TEST(HybridBeliefUpdate, PosteriorCombinationIsTheMixtureMoments) {
     double w[4];
     for (int q = 0; q < 4; ++q) {
       w[q] = combine == BeliefUpdateOptions::Combine::kPosteriorModeWeights ? post[q] / total
-                                                                             : bq_hat(q);
+                                                                            : bq_hat(q);
       m += w[q] * means[q];
     }
     for (int q = 0; q < 4; ++q) C += w[q] * (covs[q] + (means[q] - m) * (means[q] - m).transpose());

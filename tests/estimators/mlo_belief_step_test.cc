@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "hpomdp/estimators/hybrid_belief_update.h"
 #include "tests/estimators/walled_domain.h"
@@ -131,7 +131,9 @@ void CheckDerivatives(MassEstimator est, double tol) {
   }
 }
 
-TEST(MloBeliefStep, AutoDiffMatchesCentralDifferencesExact) { CheckDerivatives(MassEstimator::kExact, 1e-6); }
+TEST(MloBeliefStep, AutoDiffMatchesCentralDifferencesExact) {
+  CheckDerivatives(MassEstimator::kExact, 1e-6);
+}
 
 TEST(MloBeliefStep, AutoDiffMatchesCentralDifferencesFixedSamples) {
   CheckDerivatives(MassEstimator::kFixedSamples, 1e-6);

@@ -11,8 +11,8 @@ namespace {
 
 const double kInf = std::numeric_limits<double>::infinity();
 
-// Independent reference: Phi2(h, k; rho) = int_{-inf}^{h} phi(x) Phi((k - rho x)/sqrt(1 - rho^2)) dx,
-// composite Simpson on [-10, h] with 20000 intervals (Phi from std::erfc).
+// Independent reference: Phi2(h, k; rho) = int_{-inf}^{h} phi(x) Phi((k - rho x)/sqrt(1 - rho^2))
+// dx, composite Simpson on [-10, h] with 20000 intervals (Phi from std::erfc).
 double ReferenceBvn(double h, double k, double rho) {
   auto phi = [](double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi); };
   auto Phi = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
@@ -36,7 +36,8 @@ TEST(NormalDistribution, CdfKnownValues) {
 }
 
 TEST(NormalDistribution, QuantileInvertsCdf) {
-  for (double p : {1e-300, 1e-12, 1e-5, 0.01, 0.02425, 0.1, 0.3, 0.5, 0.77, 0.97, 0.999, 1 - 1e-9}) {
+  for (double p :
+       {1e-300, 1e-12, 1e-5, 0.01, 0.02425, 0.1, 0.3, 0.5, 0.77, 0.97, 0.999, 1 - 1e-9}) {
     const double x = NormalQuantile(p);
     const double back = p < 0.5 ? NormalCdf(x) : 1.0 - NormalCdf(-x);
     EXPECT_NEAR(back / p, 1.0, p < 0.5 ? 1e-13 : 1e-9) << "p = " << p;
@@ -112,20 +113,21 @@ TEST(NormalDistribution, AutoDiffDerivativesMatchCentralDifferences) {
   }
   for (double rho : {-0.6, 0.0, 0.3, 0.95}) {
     const double h = 0.4, k = -0.8;
-    const AutoDiff r = BivariateNormalCdf(AutoDiff(h, 3, 0), AutoDiff(k, 3, 1), AutoDiff(rho, 3, 2));
+    const AutoDiff r =
+        BivariateNormalCdf(AutoDiff(h, 3, 0), AutoDiff(k, 3, 1), AutoDiff(rho, 3, 2));
     EXPECT_NEAR(r.value(), BivariateNormalCdf(h, k, rho), 0.0);
-    EXPECT_NEAR(r.derivatives()(0),
-                (BivariateNormalCdf(h + step, k, rho) - BivariateNormalCdf(h - step, k, rho)) /
-                    (2 * step),
-                1e-8);
-    EXPECT_NEAR(r.derivatives()(1),
-                (BivariateNormalCdf(h, k + step, rho) - BivariateNormalCdf(h, k - step, rho)) /
-                    (2 * step),
-                1e-8);
-    EXPECT_NEAR(r.derivatives()(2),
-                (BivariateNormalCdf(h, k, rho + step) - BivariateNormalCdf(h, k, rho - step)) /
-                    (2 * step),
-                1e-8);
+    EXPECT_NEAR(
+        r.derivatives()(0),
+        (BivariateNormalCdf(h + step, k, rho) - BivariateNormalCdf(h - step, k, rho)) / (2 * step),
+        1e-8);
+    EXPECT_NEAR(
+        r.derivatives()(1),
+        (BivariateNormalCdf(h, k + step, rho) - BivariateNormalCdf(h, k - step, rho)) / (2 * step),
+        1e-8);
+    EXPECT_NEAR(
+        r.derivatives()(2),
+        (BivariateNormalCdf(h, k, rho + step) - BivariateNormalCdf(h, k, rho - step)) / (2 * step),
+        1e-8);
   }
 }
 

@@ -23,17 +23,17 @@ inline HybridModel MakeWalledModel() {
   const Eigen::Matrix2d V = Eigen::Matrix2d::Zero();
   std::vector<ModeSpec> modes;
   modes.push_back(ModeSpec::Affine("free", I, I, zero, I, zero, V, 15.0 * I, std::nullopt));
-  modes.push_back(ModeSpec::Affine("wall_left", I, Eigen::Vector2d(0, 1).asDiagonal(), zero, I,
-                                   zero, V, Eigen::Vector2d(0.01, 15).asDiagonal(),
-                                   GuardSet::Box(Eigen::Vector2d(-inf, -inf),
-                                                 Eigen::Vector2d(-1.9, inf))));
-  modes.push_back(ModeSpec::Affine("wall_bottom", I, Eigen::Vector2d(1, 0).asDiagonal(), zero, I,
-                                   zero, V, Eigen::Vector2d(15, 0.01).asDiagonal(),
-                                   GuardSet::Box(Eigen::Vector2d(-1.9, -inf),
-                                                 Eigen::Vector2d(inf, -1.9))));
-  modes.push_back(ModeSpec::Affine("goal", I, I, zero, I, zero, V, 15.0 * I,
-                                   GuardSet::Box(Eigen::Vector2d(-0.2, -0.2),
-                                                 Eigen::Vector2d(0.2, 0.2))));
+  modes.push_back(
+      ModeSpec::Affine("wall_left", I, Eigen::Vector2d(0, 1).asDiagonal(), zero, I, zero, V,
+                       Eigen::Vector2d(0.01, 15).asDiagonal(),
+                       GuardSet::Box(Eigen::Vector2d(-inf, -inf), Eigen::Vector2d(-1.9, inf))));
+  modes.push_back(
+      ModeSpec::Affine("wall_bottom", I, Eigen::Vector2d(1, 0).asDiagonal(), zero, I, zero, V,
+                       Eigen::Vector2d(15, 0.01).asDiagonal(),
+                       GuardSet::Box(Eigen::Vector2d(-1.9, -inf), Eigen::Vector2d(inf, -1.9))));
+  modes.push_back(
+      ModeSpec::Affine("goal", I, I, zero, I, zero, V, 15.0 * I,
+                       GuardSet::Box(Eigen::Vector2d(-0.2, -0.2), Eigen::Vector2d(0.2, 0.2))));
   return HybridModel(2, 2, 2, std::move(modes));
 }
 

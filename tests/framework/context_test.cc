@@ -31,8 +31,7 @@ class TicketProbe final : public LeafSystem {
     DeclareNumericParameter(Eigen::VectorXd::Constant(1, 4.0));
     DeclareAbstractParameter(5);
     DeclareVectorOutputPort("time", 1, &TicketProbe::CalcTime, kTimeTicket);
-    DeclareVectorOutputPort("continuous", 1, &TicketProbe::CalcContinuous,
-                            kContinuousStateTicket);
+    DeclareVectorOutputPort("continuous", 1, &TicketProbe::CalcContinuous, kContinuousStateTicket);
     DeclareVectorOutputPort("discrete", 1, &TicketProbe::CalcDiscrete, kDiscreteStateTicket);
     DeclareVectorOutputPort("abstract", 1, &TicketProbe::CalcAbstract, kAbstractStateTicket);
     DeclareVectorOutputPort("parameters", 1, &TicketProbe::CalcParameters, kParametersTicket);

@@ -34,7 +34,8 @@ class SineCrossing final : public LeafSystem {
     (*xdot)(0) = x(1);
     (*xdot)(1) = -x(0);
   }
-  void DoGetWitnessFunctions(const Context&, std::vector<const WitnessFunction*>* w) const override {
+  void DoGetWitnessFunctions(const Context&,
+                             std::vector<const WitnessFunction*>* w) const override {
     w->push_back(witness_.get());
   }
   double Witness(const Context& context) const {

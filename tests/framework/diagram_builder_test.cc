@@ -15,12 +15,12 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 // Expects `statement` to throw E with a message containing every substring.
-#define EXPECT_THROW_WITH(statement, E, matcher)      \
-  try {                                               \
-    statement;                                        \
-    ADD_FAILURE() << "expected " #E;                  \
-  } catch (const E& e) {                              \
-    EXPECT_THAT(std::string(e.what()), matcher);      \
+#define EXPECT_THROW_WITH(statement, E, matcher) \
+  try {                                          \
+    statement;                                   \
+    ADD_FAILURE() << "expected " #E;             \
+  } catch (const E& e) {                         \
+    EXPECT_THAT(std::string(e.what()), matcher); \
   }
 
 TEST(DiagramBuilderTest, ThreeBlocksMatchHandMath) {
@@ -107,9 +107,9 @@ TEST(DiagramBuilderTest, InputConnectedTwice) {
   auto* s2 = builder.AddNamedSystem<test::Constant>("s2", Eigen::Vector2d(1, 2));
   auto* through = builder.AddNamedSystem<test::Through>("through", 2);
   builder.Connect(*s1, *through);
-  EXPECT_THROW_WITH(builder.Connect(*s2, *through), std::logic_error,
-                    AllOf(HasSubstr("input port 'u'"), HasSubstr("through"),
-                          HasSubstr("already connected")));
+  EXPECT_THROW_WITH(
+      builder.Connect(*s2, *through), std::logic_error,
+      AllOf(HasSubstr("input port 'u'"), HasSubstr("through"), HasSubstr("already connected")));
   EXPECT_THROW_WITH(builder.ExportInput(through->get_input_port()), std::logic_error,
                     HasSubstr("already connected"));
 }
@@ -176,9 +176,9 @@ TEST(DiagramBuilderTest, EvaluatingAnUnconnectedInput) {
   builder.ExportOutput(a->get_output_port());
   auto diagram = builder.Build("d");
   auto context = diagram->CreateDefaultContext();
-  EXPECT_THROW_WITH(diagram->get_output_port(0).Eval(*context), std::logic_error,
-                    AllOf(HasSubstr("input port 'u' of system ::d::a"),
-                          HasSubstr("not connected")));
+  EXPECT_THROW_WITH(
+      diagram->get_output_port(0).Eval(*context), std::logic_error,
+      AllOf(HasSubstr("input port 'u' of system ::d::a"), HasSubstr("not connected")));
 }
 
 TEST(DiagramBuilderTest, FixedInputValueIsUsedAndChecked) {
@@ -202,9 +202,7 @@ TEST(DiagramBuilderTest, WrongContextIsRejected) {
 TEST(DiagramBuilderTest, AbstractTypeMismatch) {
   class AbstractOut final : public LeafSystem {
    public:
-    AbstractOut() {
-      DeclareAbstractOutputPort("s", std::string(), &AbstractOut::Calc);
-    }
+    AbstractOut() { DeclareAbstractOutputPort("s", std::string(), &AbstractOut::Calc); }
     void Calc(const Context&, std::string* s) const { *s = "hello"; }
   };
   class AbstractIn final : public LeafSystem {

@@ -50,8 +50,8 @@ struct Nested {
 Nested MakeNested() {
   Nested n;
   DiagramBuilder inner_builder;
-  n.gain = inner_builder.AddNamedSystem<test::MatrixGain>("gain",
-                                                          Eigen::MatrixXd::Constant(1, 1, 3.0));
+  n.gain =
+      inner_builder.AddNamedSystem<test::MatrixGain>("gain", Eigen::MatrixXd::Constant(1, 1, 3.0));
   n.adder = inner_builder.AddNamedSystem<test::Adder2>("adder", 1);
   inner_builder.ExportInput(n.gain->get_input_port(), "u0");
   inner_builder.ExportInput(n.adder->get_input_port(1), "u1");
@@ -178,8 +178,7 @@ TEST(DiagramTest, ClonedDiagramContextIsIndependent) {
   auto context = n.outer->CreateDefaultContext();
   EXPECT_EQ(n.outer->get_output_port(0).Eval(*context)(0), 11.0);
   auto copy = context->Clone();
-  n.outer->GetMutableSubsystemContext(*n.other, copy.get()).get_mutable_discrete_state(0)(0) =
-      -5.0;
+  n.outer->GetMutableSubsystemContext(*n.other, copy.get()).get_mutable_discrete_state(0)(0) = -5.0;
   EXPECT_EQ(n.outer->get_output_port(0).Eval(*copy)(0), 1.0);      // 3 (2) - 5
   EXPECT_EQ(n.outer->get_output_port(0).Eval(*context)(0), 11.0);  // the original is unchanged
 }

@@ -69,8 +69,8 @@ class Oscillator final : public LeafSystem {
     return EventStatus::Succeeded();
   }
   EventStatus Log(const Context& context, State* state) const {
-    state->get_mutable_abstract_state<std::vector<double>>(log_index_).push_back(
-        context.get_time());
+    state->get_mutable_abstract_state<std::vector<double>>(log_index_)
+        .push_back(context.get_time());
     return EventStatus::Succeeded();
   }
 

@@ -254,7 +254,8 @@ class DiscreteCounter final : public LeafSystem {
     next->get_mutable_value(0)(0) = x + 1;
     return EventStatus::Succeeded();
   }
-  void DoGetWitnessFunctions(const Context&, std::vector<const WitnessFunction*>* w) const override {
+  void DoGetWitnessFunctions(const Context&,
+                             std::vector<const WitnessFunction*>* w) const override {
     w->push_back(crossing_.get());
   }
   double Witness(const Context& context) const { return context.get_discrete_state(0)(0) - 2.5; }

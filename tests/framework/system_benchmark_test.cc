@@ -91,9 +91,9 @@ TEST(SystemBenchmarkTest, AnAllocatingStepIsCountedOncePerStep) {
   })->Iterations(3);
   const CounterReporter reporter = RunBenchmarks("SystemBenchmarkTest/allocating");
   EXPECT_EQ(simulator.get_context().get_time(), 0.5 * (10 + 30));
-  EXPECT_EQ(reporter.counters.at("SystemBenchmarkTest/allocating/iterations:3")
-                .at("allocs_per_step"),
-            1.0);
+  EXPECT_EQ(
+      reporter.counters.at("SystemBenchmarkTest/allocating/iterations:3").at("allocs_per_step"),
+      1.0);
 }
 
 TEST(SystemBenchmarkTest, TimeDerivativesOfALeafInADiagram) {

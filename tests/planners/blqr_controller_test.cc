@@ -28,10 +28,9 @@ HybridModel TwoModes() {
   std::vector<ModeSpec> modes;
   modes.push_back(ModeSpec::Affine("slow", kASlow, kBSlow, Eigen::Vector2d(0.3, -0.1), I,
                                    Eigen::Vector2d::Zero(), 0.01 * I, I, std::nullopt));
-  modes.push_back(ModeSpec::Affine("fast", kAFast, kBFast, Eigen::Vector2d(-1.0, 2.0), I,
-                                   Eigen::Vector2d::Zero(), 0.01 * I, I,
-                                   GuardSet::Box(Eigen::Vector2d(100.0, -kInf),
-                                                 Eigen::Vector2d(kInf, kInf))));
+  modes.push_back(ModeSpec::Affine(
+      "fast", kAFast, kBFast, Eigen::Vector2d(-1.0, 2.0), I, Eigen::Vector2d::Zero(), 0.01 * I, I,
+      GuardSet::Box(Eigen::Vector2d(100.0, -kInf), Eigen::Vector2d(kInf, kInf))));
   return HybridModel(2, 2, 2, std::move(modes));
 }
 
@@ -64,7 +63,8 @@ PlanAndStep MakeStatus(const std::vector<int>& modes, int step) {
     plan.times.push_back(t);
     plan.means.push_back(Eigen::Vector2d(1.0 + 0.5 * t, -0.3 * t));
     plan.covariances.push_back(Eigen::Matrix2d::Identity());
-    plan.mode_weights.push_back(modes[t] == 0 ? Eigen::Vector2d(0.8, 0.2) : Eigen::Vector2d(0.4, 0.6));
+    plan.mode_weights.push_back(modes[t] == 0 ? Eigen::Vector2d(0.8, 0.2)
+                                              : Eigen::Vector2d(0.4, 0.6));
     if (t < kHorizon) plan.controls.push_back(Eigen::Vector2d(0.1 * t - 0.2, 0.05 * t));
   }
   plan.mode_names = {"slow", "fast"};
@@ -74,8 +74,8 @@ PlanAndStep MakeStatus(const std::vector<int>& modes, int step) {
 
 // The first gain of the finite-horizon LQR over (A_i, B_i), i = 0..N-1, by the textbook recursion
 // M = R + B'PB, K = M^-1 B'PA, P <- Q + A'PA - A'PB M^-1 B'PA, P_N = Q_final.
-Eigen::Matrix2d FirstGain(const std::vector<Eigen::Matrix2d>& A, const std::vector<Eigen::Matrix2d>& B,
-                          const BlqrControllerOptions& o) {
+Eigen::Matrix2d FirstGain(const std::vector<Eigen::Matrix2d>& A,
+                          const std::vector<Eigen::Matrix2d>& B, const BlqrControllerOptions& o) {
   Eigen::Matrix2d P = o.Q_final;
   Eigen::Matrix2d K = Eigen::Matrix2d::Zero();
   for (int i = static_cast<int>(A.size()) - 1; i >= 0; --i) {
@@ -134,7 +134,9 @@ TEST(BlqrControllerTest, OneModeControlIsNominalMinusRiccatiGainTimesDeviation) 
   // The gain really is state feedback: the deviation changed the control.
   const PlanAndStep status = MakeStatus(all_slow, 0);
   EXPECT_GT((ExpectedControl(status, Eigen::Vector2d(status.plan.means[0]) + mean_offset, options) -
-             status.plan.controls[0]).norm(), 0.1);
+             status.plan.controls[0])
+                .norm(),
+            0.1);
 }
 
 TEST(BlqrControllerTest, LinearizesWithTheMostLikelyModeAtEachStep) {
@@ -202,15 +204,17 @@ TEST(BlqrControllerTest, HoldsTheControlBetweenUpdates) {
   EXPECT_EQ(controller.control_output().Eval(simulator.get_context()), u1);
   simulator.AdvanceTo(1.5);  // the update at t = 1 read the new belief
   EXPECT_NEAR((controller.control_output().Eval(simulator.get_context()) -
-               ExpectedControl(status, mean2, options)).norm(), 0.0, 1e-12);
+               ExpectedControl(status, mean2, options))
+                  .norm(),
+              0.0, 1e-12);
 }
 
 TEST(BlqrControllerTest, RejectsNonAffineModelsAndBadPeriods) {
   std::vector<ModeSpec> modes;
-  modes.push_back(ModeSpec{"nonlinear",
-                           NonlinearDynamics([](const auto& x, const auto& u) { return (x + u).eval(); }),
-                           AffineObservation{Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero()},
-                           Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Identity(), std::nullopt});
+  modes.push_back(ModeSpec{
+      "nonlinear", NonlinearDynamics([](const auto& x, const auto& u) { return (x + u).eval(); }),
+      AffineObservation{Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero()},
+      Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Identity(), std::nullopt});
   EXPECT_THROW(BlqrController(HybridModel(2, 2, 2, std::move(modes)), Options()),
                std::invalid_argument);
   BlqrControllerOptions bad = Options();

@@ -70,7 +70,8 @@ LqOptimum SolveLinearQuadratic(const LinearGaussianBeliefDynamics& dyn,
       G.block(n * i, m * j, n, m) = blk;
     }
   }
-  Eigen::MatrixXd Qb = Eigen::MatrixXd::Zero(n * M, n * M), Rb = Eigen::MatrixXd::Zero(m * M, m * M);
+  Eigen::MatrixXd Qb = Eigen::MatrixXd::Zero(n * M, n * M),
+                  Rb = Eigen::MatrixXd::Zero(m * M, m * M);
   for (int i = 0; i < M; ++i) {
     Qb.block(n * i, n * i, n, n) = o.Q;
     Rb.block(m * i, m * i, m, m) = o.R;
@@ -86,8 +87,8 @@ LqOptimum SolveLinearQuadratic(const LinearGaussianBeliefDynamics& dyn,
   Eigen::MatrixXd P = P0;
   for (int t = 0; t < o.horizon; ++t) {
     const Eigen::MatrixXd Pp = dyn.A() * P * dyn.A().transpose() + dyn.V();
-    const Eigen::MatrixXd K = Pp * dyn.C().transpose() *
-                              (dyn.C() * Pp * dyn.C().transpose() + dyn.W()).inverse();
+    const Eigen::MatrixXd K =
+        Pp * dyn.C().transpose() * (dyn.C() * Pp * dyn.C().transpose() + dyn.W()).inverse();
     P = (Eigen::MatrixXd::Identity(n, n) - K * dyn.C()) * Pp;
   }
   cost += o.Lambda(0, 0) * P.squaredNorm();
@@ -121,8 +122,7 @@ TEST_P(DirectPlannerLq, SolvesLinearQuadraticProblemToTheNormalEquationsOptimum)
   }
   ASSERT_EQ(static_cast<int>(plan.segment_controls.size()), M);
   for (int i = 0; i < M; ++i) {
-    EXPECT_LT((plan.segment_controls[i] - ref.u[i]).norm(), lbfgs ? 1e-3 : 1e-6)
-        << "segment " << i;
+    EXPECT_LT((plan.segment_controls[i] - ref.u[i]).norm(), lbfgs ? 1e-3 : 1e-6) << "segment " << i;
   }
   EXPECT_NEAR(plan.cost, ref.cost, (lbfgs ? 1e-6 : 1e-10) * ref.cost);
   // The per-step nominal holds each segment's control and ends at the knots.
@@ -242,8 +242,8 @@ TEST(DirectTranscription, ObjectiveGradientAndJacobianMatchCentralDifferences) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> Nd(0.0, 1.0);
   const Eigen::Vector2d goal(0.5, -0.5);
-  const Eigen::VectorXd b0 = MakeBeliefVector(Eigen::Vector2d(2.0, 1.0),
-                                              Eigen::Matrix2d(Eigen::Vector2d(3.0, 2.0).asDiagonal()));
+  const Eigen::VectorXd b0 = MakeBeliefVector(
+      Eigen::Vector2d(2.0, 1.0), Eigen::Matrix2d(Eigen::Vector2d(3.0, 2.0).asDiagonal()));
   auto ws = problem.MakeWorkspace(b0, goal);
   for (int trial = 0; trial < 3; ++trial) {
     Eigen::VectorXd x(N);
@@ -314,8 +314,8 @@ TEST(DirectTranscription, ObjectiveGradientAndJacobianMatchCentralDifferences) {
 TEST(DirectPlanner, WarmStartFromThePreviousPlanReconvergesFaster) {
   auto dyn = MakeLinear2d();
   DirectPlanner planner(dyn, Options2d(20, 5));
-  const Eigen::VectorXd b0 = MakeBeliefVector(Eigen::Vector2d(5.0, 4.0),
-                                              Eigen::Matrix2d(Eigen::Vector2d(11.5, 6.0).asDiagonal()));
+  const Eigen::VectorXd b0 = MakeBeliefVector(
+      Eigen::Vector2d(5.0, 4.0), Eigen::Matrix2d(Eigen::Vector2d(11.5, 6.0).asDiagonal()));
   const Eigen::Vector2d goal(0.0, -1.0);
   const BeliefPlan cold = planner.Plan(b0, goal);
   const BeliefPlan warm = planner.WarmStart(b0, goal, cold, 0);
@@ -329,8 +329,9 @@ TEST(DirectPlanner, WarmStartFromThePreviousPlanReconvergesFaster) {
 // (5, 4) and the mixture covariance diag(7.5, 6) + diag(2^2, 0) = diag(11.5, 6).
 HybridBelief TwoComponentBelief() {
   const Eigen::MatrixXd S = Eigen::Vector2d(7.5, 6.0).asDiagonal();
-  return HybridBelief(Eigen::Vector2d(0.5, 0.5), {Eigen::Vector2d(3.0, 4.0), Eigen::Vector2d(7.0, 4.0)},
-                      {S, S}, Eigen::VectorXd::Ones(1));
+  return HybridBelief(Eigen::Vector2d(0.5, 0.5),
+                      {Eigen::Vector2d(3.0, 4.0), Eigen::Vector2d(7.0, 4.0)}, {S, S},
+                      Eigen::VectorXd::Ones(1));
 }
 
 // As a BeliefPlanner, the first plan is made from the belief's mixture moments:

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <random>
 
+#include "hpomdp/framework/benchmarking/allocation_counter.h"
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
 #include "tests/planners/walled_model.h"
-#include "hpomdp/framework/benchmarking/allocation_counter.h"
 
 namespace hpomdp {
 namespace {
@@ -84,9 +84,9 @@ TEST(HybridBeliefDynamics, WalledJacobiansMatchCentralDifferences) {
       const Eigen::VectorXd fp = wf.next;
       dyn.Calc(bm, um, &wf);
       const Eigen::VectorXd fd = (fp - wf.next) / (2 * h);
-      const Eigen::VectorXd ad =
-          k < dyn.belief_size() ? Eigen::VectorXd(ws.Fb.col(k))
-                                : Eigen::VectorXd(ws.Fu.col(k - dyn.belief_size()));
+      const Eigen::VectorXd ad = k < dyn.belief_size()
+                                     ? Eigen::VectorXd(ws.Fb.col(k))
+                                     : Eigen::VectorXd(ws.Fu.col(k - dyn.belief_size()));
       EXPECT_LT((fd - ad).norm(), 2e-6 * (1 + fd.norm())) << "trial " << trial << " input " << k;
     }
   }
@@ -105,9 +105,8 @@ TEST(HybridBeliefDynamics, ModeWeightsOfABeliefAreItsRegionMasses) {
   ASSERT_EQ(w.size(), 4);
   const double left = Phi((-1.9 - mu(0)) / sx);
   const double bottom = (1.0 - Phi((-1.9 - mu(0)) / sx)) * Phi((-1.9 - mu(1)) / sy);
-  const double goal =
-      (Phi((0.2 - mu(0)) / sx) - Phi((-0.2 - mu(0)) / sx)) *
-      (Phi((0.2 - mu(1)) / sy) - Phi((-0.2 - mu(1)) / sy));
+  const double goal = (Phi((0.2 - mu(0)) / sx) - Phi((-0.2 - mu(0)) / sx)) *
+                      (Phi((0.2 - mu(1)) / sy) - Phi((-0.2 - mu(1)) / sy));
   EXPECT_NEAR(w(1), left, 1e-12);
   EXPECT_NEAR(w(2), bottom, 1e-12);
   EXPECT_NEAR(w(3), goal, 1e-12);
@@ -131,9 +130,9 @@ TEST(HybridBeliefDynamics, WalledDirectPlanUsesTheWallsToShrinkTheCovariance) {
   o.x_lower = Eigen::Vector2d(-2, -2);
   o.x_upper = Eigen::Vector2d(15, 15);
   const DirectPlanner planner(dyn, o);
-  const BeliefPlan plan = planner.Plan(
-      Eigen::Vector2d(5, 5), Eigen::Matrix2d(Eigen::Vector2d(11.5, 11.5).asDiagonal()),
-      Eigen::Vector2d(0, 0));
+  const BeliefPlan plan =
+      planner.Plan(Eigen::Vector2d(5, 5), Eigen::Matrix2d(Eigen::Vector2d(11.5, 11.5).asDiagonal()),
+                   Eigen::Vector2d(0, 0));
   EXPECT_TRUE(plan.stats.status == "Solve_Succeeded" ||
               plan.stats.status == "Solved_To_Acceptable_Level")
       << plan.stats.status;

@@ -101,8 +101,7 @@ TEST(LinearGaussianBeliefDynamics, MloCovarianceSequenceIsKalmanRiccati) {
 TEST(LinearGaussianBeliefDynamics, ScalarInformationAddsUp) {
   LinearGaussianBeliefDynamics dyn(Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Ones(1, 1),
                                    Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Ones(1, 1),
-                                   15.0 * Eigen::MatrixXd::Ones(1, 1),
-                                   Eigen::MatrixXd::Zero(1, 1));
+                                   15.0 * Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1));
   auto ws = dyn.MakeWorkspace();
   Eigen::VectorXd b(2);
   b << 5.0, 11.5;

@@ -38,10 +38,11 @@ BeliefPlan MakePlan(const Eigen::Vector2d& start, int tag) {
 // throws on the calls listed in failing_calls (1-based).
 class FakePlanner final : public BeliefPlanner {
  public:
-  explicit FakePlanner(std::set<int> failing_calls = {}) : failing_calls_(std::move(failing_calls)) {}
+  explicit FakePlanner(std::set<int> failing_calls = {})
+      : failing_calls_(std::move(failing_calls)) {}
 
-  BeliefPlan Plan(const HybridBelief& belief, const Eigen::VectorXd& goal, const BeliefPlan* previous,
-                  int steps_elapsed) const override {
+  BeliefPlan Plan(const HybridBelief& belief, const Eigen::VectorXd& goal,
+                  const BeliefPlan* previous, int steps_elapsed) const override {
     ++calls;
     had_previous.push_back(previous != nullptr);
     previous_costs.push_back(previous != nullptr ? previous->cost : -1.0);
@@ -82,7 +83,8 @@ HybridBelief Gaussian(const Eigen::Vector2d& mean, const Eigen::Matrix2d& cov) {
 // The belief the plan expects at step t, moved by d_mean and d_cov.
 HybridBelief PlannedBelief(const BeliefPlan& plan, int t, const Eigen::Vector2d& d_mean = {0, 0},
                            const Eigen::Matrix2d& d_cov = Eigen::Matrix2d::Zero()) {
-  return Gaussian(Eigen::Vector2d(plan.means[t]) + d_mean, Eigen::Matrix2d(plan.covariances[t]) + d_cov);
+  return Gaussian(Eigen::Vector2d(plan.means[t]) + d_mean,
+                  Eigen::Matrix2d(plan.covariances[t]) + d_cov);
 }
 
 // A block in a Simulator, with the belief fed by FixValue before each update.
@@ -215,7 +217,8 @@ TEST(PlannerBlockTest, AFailedReplanKeepsTheOldPlanAndIsCounted) {
   Harness h(std::make_shared<FakePlanner>(std::set<int>{2}));
   h.Update(0, Gaussian(kStart, kStartCov));
   const BeliefPlan first = h.plan();
-  h.Update(1, PlannedBelief(first, 1, Eigen::Vector2d(2.0, 0.0)));  // deviation 2 > threshold: replan throws
+  h.Update(1, PlannedBelief(first, 1,
+                            Eigen::Vector2d(2.0, 0.0)));  // deviation 2 > threshold: replan throws
   EXPECT_EQ(h.planner->calls, 2);
   EXPECT_EQ(h.status().failed_replans, 1);
   EXPECT_NE(h.status().last_failure.find("did not converge on call 2"), std::string::npos)
@@ -256,8 +259,9 @@ TEST(PlannerBlockTest, AFailedFirstPlanFailsTheSimulationNamingTheBlock) {
 TEST(PlannerBlockTest, TerminatesWhenThePapersTestHolds) {
   Harness h(std::make_shared<FakePlanner>());
   // |mean - goal| = 0.1 sqrt(2) <= 0.2 and eig([[0.6, 0.3], [0.3, 0.6]]) = {0.9, 0.3}: 0.9 < 1.
-  h.block.belief_input().FixValue(&h.simulator->get_mutable_context(),
-                                  Gaussian(Eigen::Vector2d(10.1, 9.9), Eigen::Matrix2d{{0.6, 0.3}, {0.3, 0.6}}));
+  h.block.belief_input().FixValue(
+      &h.simulator->get_mutable_context(),
+      Gaussian(Eigen::Vector2d(10.1, 9.9), Eigen::Matrix2d{{0.6, 0.3}, {0.3, 0.6}}));
   const SimulatorStatus status = h.simulator->AdvanceTo(10.0);
   EXPECT_TRUE(status.reached_termination());
   // The first update (t = 0.5) terminated, before any plan. (The Simulator reports status.time
@@ -272,13 +276,16 @@ TEST(PlannerBlockTest, TerminatesWhenThePapersTestHolds) {
   EXPECT_FALSE(block.GoalReached(
       Gaussian(Eigen::Vector2d(10.1, 9.9), Eigen::Matrix2d{{0.6, 0.41}, {0.41, 0.6}})));
   // 0.21 from the goal: not reached; 0.19: reached.
-  EXPECT_FALSE(block.GoalReached(Gaussian(Eigen::Vector2d(10.0, 10.21), 0.5 * Eigen::Matrix2d::Identity())));
-  EXPECT_TRUE(block.GoalReached(Gaussian(Eigen::Vector2d(10.0, 10.19), 0.5 * Eigen::Matrix2d::Identity())));
+  EXPECT_FALSE(
+      block.GoalReached(Gaussian(Eigen::Vector2d(10.0, 10.21), 0.5 * Eigen::Matrix2d::Identity())));
+  EXPECT_TRUE(
+      block.GoalReached(Gaussian(Eigen::Vector2d(10.0, 10.19), 0.5 * Eigen::Matrix2d::Identity())));
   // The test is on the mixture: two tight components 1 to each side of the goal have mixture mean
   // at the goal but mixture variance 0.1 + 1 = 1.1 along x.
-  const HybridBelief split(Eigen::Vector2d(0.5, 0.5), {Eigen::Vector2d(9.0, 10.0), Eigen::Vector2d(11.0, 10.0)},
-                           {0.1 * Eigen::MatrixXd::Identity(2, 2), 0.1 * Eigen::MatrixXd::Identity(2, 2)},
-                           Eigen::Vector2d(1.0, 0.0));
+  const HybridBelief split(
+      Eigen::Vector2d(0.5, 0.5), {Eigen::Vector2d(9.0, 10.0), Eigen::Vector2d(11.0, 10.0)},
+      {0.1 * Eigen::MatrixXd::Identity(2, 2), 0.1 * Eigen::MatrixXd::Identity(2, 2)},
+      Eigen::Vector2d(1.0, 0.0));
   EXPECT_FALSE(block.GoalReached(split));
 
   // Far from the goal the block plans instead of terminating.
@@ -292,7 +299,8 @@ TEST(PlannerBlockTest, DeviationIsTheLargerOfTheMeanAndFrobeniusCovarianceErrors
   // Two components, weights 0.25 / 0.75: mixture mean (2.5, 1.5); mixture covariance by hand
   //   0.25 (diag(1, 2) + 2.25 J) + 0.75 ([[0.5, 0.1], [0.1, 0.3]] + 0.25 J)
   //   = [[1.375, 0.825], [0.825, 1.475]]   (J = all ones, deviations (-1.5, -1.5) and (0.5, 0.5)).
-  const HybridBelief belief(Eigen::Vector2d(0.25, 0.75), {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(3.0, 2.0)},
+  const HybridBelief belief(Eigen::Vector2d(0.25, 0.75),
+                            {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(3.0, 2.0)},
                             {Eigen::MatrixXd(Eigen::Vector2d(1.0, 2.0).asDiagonal()),
                              Eigen::MatrixXd(Eigen::Matrix2d{{0.5, 0.1}, {0.1, 0.3}})},
                             Eigen::Vector2d(0.5, 0.5));

@@ -33,9 +33,9 @@ Eigen::MatrixXd Scalar(double v) { return Eigen::MatrixXd::Constant(1, 1, v); }
 HybridModel Line() {
   std::vector<ModeSpec> modes;
   modes.push_back(Mode("low", Scalar(0.0), Scalar(1.0), Eigen::VectorXd::Zero(1), std::nullopt));
-  modes.push_back(Mode("high", Scalar(0.0), Scalar(2.0), Eigen::VectorXd::Zero(1),
-                       GuardSet::Box(Eigen::VectorXd::Constant(1, 1.0),
-                                     Eigen::VectorXd::Constant(1, 3.0))));
+  modes.push_back(
+      Mode("high", Scalar(0.0), Scalar(2.0), Eigen::VectorXd::Zero(1),
+           GuardSet::Box(Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Constant(1, 3.0))));
   return HybridModel(1, 1, 1, std::move(modes));
 }
 
@@ -103,10 +103,12 @@ TEST(ContinuousHybridPlantTest, WitnessSetDependsOnTheRecordedMode) {
     for (const auto* w : witnesses) out.push_back(w->description());
     return out;
   };
-  EXPECT_EQ(names(), (std::vector<std::string>{"enter high at x[0] = 1", "enter high at x[0] = 3"}));
+  EXPECT_EQ(names(),
+            (std::vector<std::string>{"enter high at x[0] = 1", "enter high at x[0] = 3"}));
   plant.SetState(context.get(), Eigen::VectorXd::Constant(1, 2.0));
   EXPECT_EQ(plant.GetMode(*context), 1);
-  EXPECT_EQ(names(), (std::vector<std::string>{"leave high at x[0] = 1", "leave high at x[0] = 3"}));
+  EXPECT_EQ(names(),
+            (std::vector<std::string>{"leave high at x[0] = 1", "leave high at x[0] = 3"}));
   plant.SetState(context.get(), Eigen::VectorXd::Constant(1, 7.0));
   EXPECT_EQ(plant.GetMode(*context), 0);
 }
@@ -148,8 +150,8 @@ TEST(ContinuousHybridPlantTest, RotationEntersAndLeavesAtAnalyticTimes) {
   ModeTrace trace(&simulator, plant);
   plant.control_input().FixValue(&simulator.get_mutable_context(), Eigen::VectorXd::Zero(1));
   simulator.AdvanceTo(2.5 * kPi);
-  ExpectChanges(trace.Changes(),
-                {{kPi / 6, 1}, {kPi / 2, 0}, {11 * kPi / 6, 1}, {13 * kPi / 6, 0}}, 1e-8);
+  ExpectChanges(trace.Changes(), {{kPi / 6, 1}, {kPi / 2, 0}, {11 * kPi / 6, 1}, {13 * kPi / 6, 0}},
+                1e-8);
   // At 5 pi/2 the angle is 5 pi/6 + (5 pi/2 - 13 pi/6) = 7 pi/6; the radius stays 2. (The
   // state carries CVODE's global error over 8 s of rotation at rtol 1e-10, about 2e-8.)
   const Eigen::VectorXd x = plant.state_output().Eval(simulator.get_context());
@@ -162,7 +164,8 @@ TEST(ContinuousHybridPlantTest, PolytopeRegionsAreLocatedToo) {
   // From the origin, x + y = 2 t reaches 4 at t = 2 and the state stops at (2, 2).
   std::vector<ModeSpec> modes;
   const Eigen::Matrix2d Z = Eigen::Matrix2d::Zero();
-  modes.push_back(Mode("before", Z, Eigen::Vector2d::Zero(), Eigen::Vector2d(1.0, 1.0), std::nullopt));
+  modes.push_back(
+      Mode("before", Z, Eigen::Vector2d::Zero(), Eigen::Vector2d(1.0, 1.0), std::nullopt));
   modes.push_back(Mode("past", Z, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
                        GuardSet::HalfSpace(Eigen::Vector2d(-1.0, -1.0), -4.0)));
   ContinuousHybridPlant plant(HybridModel(2, 1, 2, std::move(modes)), Eigen::Vector2d::Zero());
@@ -196,10 +199,11 @@ TEST(ContinuousHybridPlantTest, RejectsBadModelsAndStates) {
   EXPECT_THROW(simulator.AdvanceTo(1.0), std::runtime_error);
   // A predicate region cannot be located.
   std::vector<ModeSpec> predicate;
-  predicate.push_back(Mode("free", Scalar(0.0), Scalar(1.0), Eigen::VectorXd::Zero(1), std::nullopt));
+  predicate.push_back(
+      Mode("free", Scalar(0.0), Scalar(1.0), Eigen::VectorXd::Zero(1), std::nullopt));
   predicate.push_back(Mode("odd", Scalar(0.0), Scalar(1.0), Eigen::VectorXd::Zero(1),
-                           GuardSet::Predicate(1, [](const Eigen::VectorXd& x) { return x(0) > 2; },
-                                               "x > 2")));
+                           GuardSet::Predicate(
+                               1, [](const Eigen::VectorXd& x) { return x(0) > 2; }, "x > 2")));
   try {
     ContinuousHybridPlant p(HybridModel(1, 1, 1, std::move(predicate)), Eigen::VectorXd::Zero(1));
     FAIL() << "a predicate region was accepted";

@@ -26,8 +26,7 @@ TEST(GuardSet, BadBoxesNameTheCoordinate) {
     GuardSet::Box(Eigen::Vector2d(0, 2), Eigen::Vector2d(1, 1));
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("coordinate 1 has lower 2 > upper 1"),
-                      std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("coordinate 1 has lower 2 > upper 1"), std::string::npos)
         << e.what();
   }
   EXPECT_THROW(GuardSet::Box(Eigen::Vector2d(0, 0), Eigen::Vector3d(1, 1, 1)),
@@ -56,9 +55,9 @@ TEST(GuardSet, BoxSeparationIsExact) {
   const GuardSet left = GuardSet::Box(Eigen::Vector2d(-kInf, -kInf), Eigen::Vector2d(-1.9, kInf));
   const GuardSet bottom = GuardSet::Box(Eigen::Vector2d(-1.9, -kInf), Eigen::Vector2d(kInf, -1.9));
   const GuardSet goal = GuardSet::Box(Eigen::Vector2d(-0.2, -0.2), Eigen::Vector2d(0.2, 0.2));
-  EXPECT_FALSE(left.IsPositivelySeparatedFrom(bottom));  // share the line x = -1.9
-  EXPECT_TRUE(left.IsPositivelySeparatedFrom(goal));     // gap 1.7 in x
-  EXPECT_TRUE(goal.IsPositivelySeparatedFrom(bottom));   // gap 1.7 in y
+  EXPECT_FALSE(left.IsPositivelySeparatedFrom(bottom));   // share the line x = -1.9
+  EXPECT_TRUE(left.IsPositivelySeparatedFrom(goal));      // gap 1.7 in x
+  EXPECT_TRUE(goal.IsPositivelySeparatedFrom(bottom));    // gap 1.7 in y
   EXPECT_FALSE(left.OverlapsWithPositiveVolume(bottom));  // touching is not overlapping
   const GuardSet big = GuardSet::Box(Eigen::Vector2d(-3, -3), Eigen::Vector2d(0, 0));
   EXPECT_TRUE(big.OverlapsWithPositiveVolume(goal));
@@ -78,7 +77,8 @@ TEST(GuardSet, PolytopeSeparationIsConservative) {
   EXPECT_TRUE(h1.IsPositivelySeparatedFrom(GuardSet::HalfSpace(Eigen::Vector2d(-2, 0), -2.0)));
   EXPECT_FALSE(h1.IsPositivelySeparatedFrom(GuardSet::HalfSpace(Eigen::Vector2d(-1, 0), 0.0)));
   // Predicates are never proven separated.
-  const GuardSet p = GuardSet::Predicate(2, [](const Eigen::VectorXd&) { return false; }, "empty");
+  const GuardSet p = GuardSet::Predicate(
+      2, [](const Eigen::VectorXd&) { return false; }, "empty");
   EXPECT_FALSE(p.IsPositivelySeparatedFrom(goal));
 }
 

@@ -134,38 +134,37 @@ TEST(HybridModel, BadInputNamesModeAndField) {
       {"mode 'wall_left': B is 2x3, expected 2x2"});
   ExpectInvalid(
       [&] {
-        HybridModel(2, 2, 2,
-                    {ModeSpec::Affine("free", I, I, Eigen::Vector3d::Zero(), I, zero, I, I,
-                                      std::nullopt)});
+        HybridModel(
+            2, 2, 2,
+            {ModeSpec::Affine("free", I, I, Eigen::Vector3d::Zero(), I, zero, I, I, std::nullopt)});
       },
       {"mode 'free': c has 3 entries, expected 2"});
   Eigen::Matrix2d W_asym;
   W_asym << 1, 0.5, 0.1, 1;
   ExpectInvalid(
       [&] {
-        HybridModel(2, 2, 2, {ModeSpec::Affine("free", I, I, zero, I, zero, I, W_asym,
-                                               std::nullopt)});
+        HybridModel(2, 2, 2,
+                    {ModeSpec::Affine("free", I, I, zero, I, zero, I, W_asym, std::nullopt)});
       },
       {"mode 'free': W is not symmetric"});
   Eigen::Matrix2d W_indef;
   W_indef << 1, 2, 2, 1;
   ExpectInvalid(
       [&] {
-        HybridModel(2, 2, 2, {ModeSpec::Affine("goal", I, I, zero, I, zero, I, W_indef,
-                                               std::nullopt)});
+        HybridModel(2, 2, 2,
+                    {ModeSpec::Affine("goal", I, I, zero, I, zero, I, W_indef, std::nullopt)});
       },
       {"mode 'goal': W is not positive definite"});
   ExpectInvalid(
       [&] {
-        HybridModel(2, 2, 2, {ModeSpec::Affine("goal", I, I, zero, I, zero,
-                                               Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Zero(),
-                                               std::nullopt)});
+        HybridModel(2, 2, 2,
+                    {ModeSpec::Affine("goal", I, I, zero, I, zero, Eigen::Matrix2d::Zero(),
+                                      Eigen::Matrix2d::Zero(), std::nullopt)});
       },
       {"mode 'goal': W is not positive definite"});
   ExpectInvalid(
       [&] {
-        HybridModel(2, 2, 2, {ModeSpec::Affine("free", I, I, zero, I, zero, -I, I,
-                                               std::nullopt)});
+        HybridModel(2, 2, 2, {ModeSpec::Affine("free", I, I, zero, I, zero, -I, I, std::nullopt)});
       },
       {"mode 'free': V is not positive semi-definite"});
   ExpectInvalid(
@@ -182,15 +181,23 @@ TEST(HybridModel, BadInputNamesModeAndField) {
                      FreeMode("b", GuardSet::Box(Eigen::Vector2d(1, 1), Eigen::Vector2d(3, 3)))});
       },
       {"modes 'a'", "'b'", "overlap"});
-  ExpectInvalid([&] { HybridModel(2, 2, 2, {FreeMode("a"), FreeMode("b")}); },
-                {"'a'", "'b'", "default mode"});
-  ExpectInvalid([&] { HybridModel(2, 2, 2, {FreeMode("a"), FreeMode("a", GuardSet::Box(
-      Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)))}); },
-                {"duplicate mode name 'a'"});
   ExpectInvalid(
       [&] {
-        HybridModel(2, 2, 2, {FreeMode("a", GuardSet::Box(Eigen::Vector3d::Zero(),
-                                                          Eigen::Vector3d::Ones()))});
+        HybridModel(2, 2, 2, {FreeMode("a"), FreeMode("b")});
+      },
+      {"'a'", "'b'", "default mode"});
+  ExpectInvalid(
+      [&] {
+        HybridModel(2, 2, 2,
+                    {FreeMode("a"),
+                     FreeMode("a", GuardSet::Box(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)))});
+      },
+      {"duplicate mode name 'a'"});
+  ExpectInvalid(
+      [&] {
+        HybridModel(
+            2, 2, 2,
+            {FreeMode("a", GuardSet::Box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()))});
       },
       {"mode 'a': region has dimension 3, expected 2"});
   // Overlap allowed when not required disjoint; the overlap then gives an edge.

@@ -33,7 +33,8 @@ TEST(HybridPlantTest, NoiseFreeStepsFollowTheActiveModeAndTheWalls) {
   options.domain_upper = Eigen::VectorXd::Constant(1, 50.0);
   HybridPlant plant(TwoModeLine(0.0), Eigen::VectorXd::Constant(1, 4.0), options);
   Simulator simulator(plant);
-  plant.control_input().FixValue(&simulator.get_mutable_context(), Eigen::VectorXd::Constant(1, 3.0));
+  plant.control_input().FixValue(&simulator.get_mutable_context(),
+                                 Eigen::VectorXd::Constant(1, 3.0));
   // By hand: 4 -> 0.5*4+3+1 = 6 -> 7 -> 7.5 -> 7.75 ... while below 10.
   double x = 4.0;
   for (int k = 0; k < 6; ++k) {

@@ -115,7 +115,7 @@ TEST(InsertionSceneTest, ContactNamesMatchWhereTheGearIs) {
   SceneRun run(scene);
   run.Place(Eigen::Vector3d(2.0, -10.0, kLocalizationZ));
   const std::vector<Eigen::Vector3d> moves = {
-      {1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.5, -1.0, 0.0}, {0.5, -1.0, 0.0},
+      {1.0, 0.0, 0.0},  {1.0, 0.0, 0.0},  {1.0, 0.0, 0.0},  {0.5, -1.0, 0.0},  {0.5, -1.0, 0.0},
       {0.5, -1.0, 0.0}, {0.5, -1.0, 0.0}, {0.5, -1.0, 0.0}, {-1.0, -0.5, 0.0}, {-1.0, -0.5, 0.0},
       {-1.0, 0.0, 0.0}, {0.0, 1.0, 0.0},  {0.0, 1.0, 0.0}};
   std::vector<int> seen(5, 0);
@@ -126,7 +126,9 @@ TEST(InsertionSceneTest, ContactNamesMatchWhereTheGearIs) {
     ++seen[static_cast<int>(c)];
     const bool x_band = p.x() >= 4.0 && p.x() <= 4.5;
     switch (c) {
-      case InsertionContact::kEdgeX: EXPECT_TRUE(x_band && p.y() > -13.5) << p.transpose(); break;
+      case InsertionContact::kEdgeX:
+        EXPECT_TRUE(x_band && p.y() > -13.5) << p.transpose();
+        break;
       case InsertionContact::kEdgeY:
         EXPECT_TRUE(p.x() < 4.0 && p.y() >= -14.0 && p.y() <= -13.0) << p.transpose();
         break;
@@ -137,7 +139,8 @@ TEST(InsertionSceneTest, ContactNamesMatchWhereTheGearIs) {
         EXPECT_TRUE(p.x() < scene.edge_x() - 0.25 - 1e-3 || p.y() > scene.edge_y() + 0.25 + 1e-3)
             << p.transpose();
         break;
-      case InsertionContact::kSurface: ADD_FAILURE() << "surface contact at " << p.transpose();
+      case InsertionContact::kSurface:
+        ADD_FAILURE() << "surface contact at " << p.transpose();
     }
   }
   for (int mode = 0; mode < 4; ++mode) {

@@ -9,8 +9,7 @@ namespace {
 
 TEST(MatrixGainTest, ProductWithARectangularMatrix) {
   Eigen::MatrixXd D(2, 3);
-  D << 1, 2, 3,
-       -1, 0, 0.5;
+  D << 1, 2, 3, -1, 0, 0.5;
   const MatrixGain gain(D);
   EXPECT_EQ(gain.input().size(), 3);
   EXPECT_EQ(gain.output().size(), 2);

@@ -21,16 +21,15 @@ HybridModel TwoModes() {
   modes.push_back(ModeSpec::Affine("far", I, I, Eigen::Vector2d::Zero(), I,
                                    Eigen::Vector2d(1.0, -1.0), Eigen::Matrix2d::Zero(),
                                    Eigen::Vector2d(4.0, 1.0).asDiagonal(), std::nullopt));
-  modes.push_back(ModeSpec::Affine("touch", I, I, Eigen::Vector2d::Zero(), I,
-                                   Eigen::Vector2d::Zero(), Eigen::Matrix2d::Zero(), W_touch,
-                                   GuardSet::Box(Eigen::Vector2d(-kInf, -kInf),
-                                                 Eigen::Vector2d(0.0, kInf))));
+  modes.push_back(ModeSpec::Affine(
+      "touch", I, I, Eigen::Vector2d::Zero(), I, Eigen::Vector2d::Zero(), Eigen::Matrix2d::Zero(),
+      W_touch, GuardSet::Box(Eigen::Vector2d(-kInf, -kInf), Eigen::Vector2d(0.0, kInf))));
   return HybridModel(2, 2, 2, std::move(modes));
 }
 
 // Sample mean and covariance of z over many periods with the given mode.
-void Moments(const NoisySensor& sensor, int mode, const Eigen::Vector2d& x,
-             Eigen::Vector2d* mean, Eigen::Matrix2d* cov) {
+void Moments(const NoisySensor& sensor, int mode, const Eigen::Vector2d& x, Eigen::Vector2d* mean,
+             Eigen::Matrix2d* cov) {
   Simulator simulator(sensor);
   sensor.SetSeed(&simulator.get_mutable_context(), 11);
   sensor.state_input().FixValue(&simulator.get_mutable_context(), Eigen::VectorXd(x));

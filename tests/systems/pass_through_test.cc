@@ -75,9 +75,7 @@ TEST(PassThroughTest, LoopThroughAnAdderIsAnAlgebraicLoop) {
   }
 }
 
-TEST(PassThroughTest, BadArgumentsThrow) {
-  EXPECT_THROW(PassThrough(0), std::invalid_argument);
-}
+TEST(PassThroughTest, BadArgumentsThrow) { EXPECT_THROW(PassThrough(0), std::invalid_argument); }
 
 }  // namespace
 }  // namespace hpomdp
