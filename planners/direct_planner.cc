@@ -223,12 +223,12 @@ BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& b0, const Eigen::VectorXd&
     // One Gauss-Newton step of the segment's mean map toward the line's knot.
     const Eigen::VectorXd target = b0.head(n) + (goal - b0.head(n)) * (i + 1.0) / M;
     problem_.CalcSegment(b, zero, /*derivatives=*/true, &ws);
-    Eigen::VectorXd u =
-        ws.Ju.topRows(n).completeOrthogonalDecomposition().solve(target - ws.cur.head(n));
+    Eigen::VectorXd u = ws.segment_u.topRows(n).completeOrthogonalDecomposition().solve(
+        target - ws.segment.head(n));
     Clamp(o.u_lower, o.u_upper, u);
     controls[i] = u;
     problem_.CalcSegment(b, u, /*derivatives=*/false, &ws);
-    b = ws.cur;
+    b = ws.segment;
   }
   return Solve(b0, goal, std::move(controls));
 }
@@ -296,7 +296,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
   for (int i = 0; i < M; ++i) {
     Clamp(o.u_lower, o.u_upper, controls[i]);
     problem_.CalcSegment(b, controls[i], /*derivatives=*/false, &ws);
-    b = ws.cur;
+    b = ws.segment;
     x0.segment(problem_.control_index(i), m) = controls[i];
     x0.segment(problem_.knot_index(i + 1), nb) = b;
     Clamp(o.x_lower, o.x_upper, x0.segment(problem_.knot_index(i + 1), n));
@@ -363,6 +363,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
 
   // The per-step nominal: the solved controls rolled out from b0.
   b = b0;
+  BeliefDynamicsWorkspace rollout = dyn.MakeWorkspace();
   Eigen::VectorXd mean(n), weights;
   Eigen::MatrixXd cov(n, n);
   dyn.CalcModeWeights(b, &weights);
@@ -375,9 +376,9 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     if (t == o.horizon) break;
     const Eigen::VectorXd& u = plan.segment_controls[t / steps_per_segment];
     plan.controls.push_back(u);
-    dyn.Calc(b, u, &ws.step);
-    b = ws.step.next;
-    weights = ws.step.mode_weights;
+    dyn.Calc(b, u, &rollout);
+    b = rollout.next;
+    weights = rollout.mode_weights;
   }
   stats.wall_time_s = Seconds(Clock::now() - start);
   stats.solver_time_s = stats.wall_time_s - stats.dynamics_time_s - stats.derivatives_time_s;

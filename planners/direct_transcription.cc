@@ -111,6 +111,23 @@ DirectTranscription::DirectTranscription(std::shared_ptr<const BeliefDynamics> d
   }
 }
 
+DirectTranscriptionWorkspace::DirectTranscriptionWorkspace(const DirectTranscription& problem,
+                                                           const Eigen::VectorXd& b0,
+                                                           const Eigen::VectorXd& goal)
+    : b0_(b0), goal_(goal), step_(problem.dynamics().MakeWorkspace()) {
+  const int nb = problem.dynamics().belief_size(), m = problem.dynamics().control_size();
+  const int n = problem.dynamics().state_size(), M = problem.num_segments();
+  segment = Eigen::VectorXd::Zero(nb);
+  segment_b = Eigen::MatrixXd::Zero(nb, nb);
+  segment_u = Eigen::MatrixXd::Zero(nb, m);
+  phi.assign(M, Eigen::VectorXd::Zero(nb));
+  phi_b.assign(M, Eigen::MatrixXd::Zero(nb, nb));
+  phi_u.assign(M, Eigen::MatrixXd::Zero(nb, m));
+  error_ = Eigen::VectorXd::Zero(n);
+  tmp_b_ = Eigen::MatrixXd::Zero(nb, nb);
+  tmp_u_ = Eigen::MatrixXd::Zero(nb, m);
+}
+
 DirectTranscription::Workspace DirectTranscription::MakeWorkspace(
     const Eigen::VectorXd& b0, const Eigen::VectorXd& goal) const {
   if (b0.size() != nb_ || goal.size() != n_) {
@@ -122,20 +139,7 @@ DirectTranscription::Workspace DirectTranscription::MakeWorkspace(
   if (!b0.allFinite() || !goal.allFinite()) {
     throw std::invalid_argument("DirectPlanner: initial belief or goal is not finite");
   }
-  Workspace ws;
-  ws.b0 = b0;
-  ws.goal = goal;
-  ws.phi.assign(M_, Eigen::VectorXd::Zero(nb_));
-  ws.phi_b.assign(M_, Eigen::MatrixXd::Zero(nb_, nb_));
-  ws.phi_u.assign(M_, Eigen::MatrixXd::Zero(nb_, m_));
-  ws.step = dynamics_->MakeWorkspace();
-  ws.cur = Eigen::VectorXd::Zero(nb_);
-  ws.e = Eigen::VectorXd::Zero(n_);
-  ws.Jb = Eigen::MatrixXd::Zero(nb_, nb_);
-  ws.Ju = Eigen::MatrixXd::Zero(nb_, m_);
-  ws.tmp_b = Eigen::MatrixXd::Zero(nb_, nb_);
-  ws.tmp_u = Eigen::MatrixXd::Zero(nb_, m_);
-  return ws;
+  return Workspace(*this, b0, goal);
 }
 
 void DirectTranscription::CalcBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
@@ -162,10 +166,10 @@ double DirectTranscription::CalcObjective(const double* x, Workspace* ws) const 
   for (int i = 0; i < M_; ++i) {
     Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
     f += u.dot(options_.R * u);
-    ws->e = Eigen::Map<const Eigen::VectorXd>(x + knot_index(i + 1), n_) - ws->goal;
-    f += ws->e.dot(options_.Q * ws->e);
+    ws->error_ = Eigen::Map<const Eigen::VectorXd>(x + knot_index(i + 1), n_) - ws->goal_;
+    f += ws->error_.dot(options_.Q * ws->error_);
   }
-  f += ws->e.dot(Q_T_ * ws->e);  // ws->e is the final knot's error
+  f += ws->error_.dot(Q_T_ * ws->error_);  // ws->error_ is the final knot's error
   Eigen::Map<const Eigen::VectorXd> s(x + knot_index(M_) + n_, nt);
   f += s.dot(Lambda_tri_ * s);
   return f;
@@ -179,10 +183,10 @@ void DirectTranscription::CalcObjectiveGradient(const double* x, Workspace* ws,
   for (int i = 0; i < M_; ++i) {
     Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
     g.segment(control_index(i), m_).noalias() = 2.0 * options_.R * u;
-    ws->e = Eigen::Map<const Eigen::VectorXd>(x + knot_index(i + 1), n_) - ws->goal;
-    g.segment(knot_index(i + 1), n_).noalias() = 2.0 * options_.Q * ws->e;
+    ws->error_ = Eigen::Map<const Eigen::VectorXd>(x + knot_index(i + 1), n_) - ws->goal_;
+    g.segment(knot_index(i + 1), n_).noalias() = 2.0 * options_.Q * ws->error_;
   }
-  g.segment(knot_index(M_), n_).noalias() += 2.0 * Q_T_ * ws->e;
+  g.segment(knot_index(M_), n_).noalias() += 2.0 * Q_T_ * ws->error_;
   Eigen::Map<const Eigen::VectorXd> s(x + knot_index(M_) + n_, nt);
   g.segment(knot_index(M_) + n_, nt).noalias() = 2.0 * Lambda_tri_ * s;
 }
@@ -190,24 +194,24 @@ void DirectTranscription::CalcObjectiveGradient(const double* x, Workspace* ws,
 void DirectTranscription::CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b,
                                       const Eigen::Ref<const Eigen::VectorXd>& u, bool derivatives,
                                       Workspace* ws) const {
-  ws->cur = b;
+  ws->segment = b;
   if (!derivatives) {
     for (int k = 0; k < steps_per_segment_; ++k) {
-      dynamics_->Calc(ws->cur, u, &ws->step);
-      ws->cur = ws->step.next;
+      dynamics_->Calc(ws->segment, u, &ws->step_);
+      ws->segment = ws->step_.next;
     }
     return;
   }
   // Phi_b = Fb_{d-1} ... Fb_0, Phi_u = sum_k Fb_{d-1} ... Fb_{k+1} Fu_k.
-  ws->Jb.setIdentity();
-  ws->Ju.setZero();
+  ws->segment_b.setIdentity();
+  ws->segment_u.setZero();
   for (int k = 0; k < steps_per_segment_; ++k) {
-    dynamics_->CalcDiff(ws->cur, u, &ws->step);
-    ws->tmp_b.noalias() = ws->step.Fb * ws->Jb;
-    ws->Jb = ws->tmp_b;
-    ws->tmp_u.noalias() = ws->step.Fb * ws->Ju;
-    ws->Ju = ws->tmp_u + ws->step.Fu;
-    ws->cur = ws->step.next;
+    dynamics_->CalcDiff(ws->segment, u, &ws->step_);
+    ws->tmp_b_.noalias() = ws->step_.Fb * ws->segment_b;
+    ws->segment_b = ws->tmp_b_;
+    ws->tmp_u_.noalias() = ws->step_.Fb * ws->segment_u;
+    ws->segment_u = ws->tmp_u_ + ws->step_.Fu;
+    ws->segment = ws->step_.next;
   }
 }
 
@@ -216,12 +220,12 @@ void DirectTranscription::CalcSegments(const double* x, bool derivatives, Worksp
   try {
     for (int i = 0; i < M_; ++i) {
       Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
-      Eigen::Map<const Eigen::VectorXd> b(i == 0 ? ws->b0.data() : x + knot_index(i), nb_);
+      Eigen::Map<const Eigen::VectorXd> b(i == 0 ? ws->b0_.data() : x + knot_index(i), nb_);
       CalcSegment(b, u, derivatives, ws);
-      ws->phi[i] = ws->cur;
+      ws->phi[i] = ws->segment;
       if (derivatives) {
-        ws->phi_b[i] = ws->Jb;
-        ws->phi_u[i] = ws->Ju;
+        ws->phi_b[i] = ws->segment_b;
+        ws->phi_u[i] = ws->segment_u;
       }
     }
   } catch (...) {

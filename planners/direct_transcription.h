@@ -10,6 +10,40 @@
 
 namespace hpomdp {
 
+class DirectTranscription;
+
+/// The scratch and results of one problem (b0 to goal) of a DirectTranscription, in the project's
+/// one workspace shape (docs/design.md): made by DirectTranscription::MakeWorkspace, sized by its
+/// own constructor; public members are the outputs and diagnostics of the last call, private
+/// members the buffers. A copyable value; one per thread.
+class DirectTranscriptionWorkspace {
+ public:
+  /// The problem: the fixed initial belief b_0 and the goal mean.
+  const Eigen::VectorXd& b0() const { return b0_; }
+  const Eigen::VectorXd& goal() const { return goal_; }
+
+  /// Phi(b, u) of the last CalcSegment and, if derivatives were asked, its chained Jacobians.
+  Eigen::VectorXd segment;
+  Eigen::MatrixXd segment_b, segment_u;
+  /// Per segment i = 0..M-1, from the last CalcSegments: Phi(b_i, u_i), d Phi / d b_i, d Phi / d
+  /// u_i.
+  std::vector<Eigen::VectorXd> phi;
+  std::vector<Eigen::MatrixXd> phi_b, phi_u;
+  /// Wall time spent in the belief dynamics and in their derivatives, summed over calls.
+  double dynamics_time_s = 0.0;
+  double derivatives_time_s = 0.0;
+
+ private:
+  friend class DirectTranscription;
+  DirectTranscriptionWorkspace(const DirectTranscription& problem, const Eigen::VectorXd& b0,
+                               const Eigen::VectorXd& goal);
+
+  Eigen::VectorXd b0_, goal_;
+  BeliefDynamicsWorkspace step_;
+  Eigen::VectorXd error_;
+  Eigen::MatrixXd tmp_b_, tmp_u_;
+};
+
 /// The nonlinear program of the direct transcription over M segments (paper
 /// appendix A), independent of the solver. Decision variables, segment by
 /// segment: x = [u_0, b_1, u_1, b_2, ..., u_{M-1}, b_M] (u_i the control held
@@ -21,19 +55,7 @@ namespace hpomdp {
 /// Immutable; all scratch lives in a Workspace.
 class DirectTranscription {
  public:
-  /// Per-problem scratch: the initial belief, goal, segment values and
-  /// Jacobians, and the time spent in the dynamics.
-  struct Workspace {
-    Eigen::VectorXd b0, goal;
-    std::vector<Eigen::VectorXd> phi;    // Phi(b_i, u_i), i = 0..M-1
-    std::vector<Eigen::MatrixXd> phi_b;  // d Phi / d b_i
-    std::vector<Eigen::MatrixXd> phi_u;  // d Phi / d u_i
-    BeliefDynamicsWorkspace step;
-    Eigen::VectorXd cur, e;
-    Eigen::MatrixXd Jb, Ju, tmp_b, tmp_u;
-    double dynamics_time_s = 0.0;
-    double derivatives_time_s = 0.0;
-  };
+  using Workspace = DirectTranscriptionWorkspace;
 
   /// Validates the options against the dynamics' sizes; throws
   /// std::invalid_argument naming the option.
@@ -65,7 +87,8 @@ class DirectTranscription {
   double CalcObjective(const double* x, Workspace* ws) const;
   void CalcObjectiveGradient(const double* x, Workspace* ws, double* grad) const;
 
-  /// Phi(b, u) and, with derivatives, its chained Jacobians into ws->Jb, ws->Ju.
+  /// Phi(b, u) into ws->segment and, with derivatives, its chained Jacobians into ws->segment_b,
+  /// ws->segment_u.
   void CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b,
                    const Eigen::Ref<const Eigen::VectorXd>& u, bool derivatives,
                    Workspace* ws) const;
