@@ -15,7 +15,7 @@
 
 namespace hpomdp {
 
-/// The closed loop of DESIGN.md as one diagram, and its blocks.
+/// The closed loop (docs/design.md) as one diagram, and its blocks.
 ///
 /// Every block runs once per step T = 1, in this order within the step
 /// (the offsets make the order explicit, so each block sees the others'

@@ -57,7 +57,7 @@ struct ExperimentSummary {
 ExperimentSummary SummarizeExperiment(const Scenario& scenario, uint64_t seed,
                                       const std::vector<PlannerRuns>& results);
 
-/// summary.json of DESIGN.md.
+/// summary.json (its fields: docs/closed_loop.md, "Outputs").
 std::string SummaryJson(const ExperimentSummary& summary);
 
 /// The results table printed by `hpomdp run`.

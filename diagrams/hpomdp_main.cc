@@ -1,4 +1,4 @@
-// The hpomdp command-line tool; see `hpomdp --help` and DESIGN.md.
+// The hpomdp command-line tool; see `hpomdp --help` and the README.
 // Exit status: 0 success, 2 bad input (one line on stderr), 1 internal failure.
 #include <CLI/CLI.hpp>
 #include <cstdio>
