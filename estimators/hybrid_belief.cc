@@ -36,9 +36,15 @@ HybridBelief HybridBelief::Gaussian(Eigen::VectorXd mean, Eigen::MatrixXd covari
 }
 
 Eigen::VectorXd HybridBelief::MixtureMean() const {
-  Eigen::VectorXd mu = Eigen::VectorXd::Zero(num_states());
-  for (int l = 0; l < num_components(); ++l) mu += weights_(l) * means_[l];
+  Eigen::VectorXd mu;
+  CalcMixtureMean(&mu);
   return mu;
+}
+
+void HybridBelief::CalcMixtureMean(Eigen::VectorXd* mean) const {
+  mean->resize(num_states());
+  mean->setZero();
+  for (int l = 0; l < num_components(); ++l) *mean += weights_(l) * means_[l];
 }
 
 Eigen::MatrixXd HybridBelief::MixtureCovariance() const {

@@ -47,6 +47,8 @@ class HybridBelief {
 
   /// Mean of the mixture sum_l alpha_l mu_l.
   Eigen::VectorXd MixtureMean() const;
+  /// The mixture mean into *mean (resized to n; no allocation once it has that size).
+  void CalcMixtureMean(Eigen::VectorXd* mean) const;
   /// Covariance of the mixture sum_l alpha_l (Sigma_l + (mu_l - mu)(mu_l - mu)').
   Eigen::MatrixXd MixtureCovariance() const;
   /// Index of the largest mode probability (first on ties).

@@ -43,10 +43,7 @@ EventStatus BlqrController::Update(const Context& context, DiscreteValues* next)
   }
   blqr_.ComputeGains(ws.A, ws.B, &ws.gains);
   const auto& belief = belief_input().Eval<HybridBelief>(context);
-  // HybridBelief::MixtureMean(), summed in the same order, into the workspace (no temporary).
-  ws.mean.resize(belief.num_states());
-  ws.mean.setZero();
-  for (int l = 0; l < belief.num_components(); ++l) ws.mean += belief.weight(l) * belief.mean(l);
+  belief.CalcMixtureMean(&ws.mean);  // into the workspace: no temporary per step
   blqr_.CalcControl(ws.gains, 0, ws.mean, plan.means[t0], plan.controls[t0], &u);
   return EventStatus::Succeeded();
 }
