@@ -38,6 +38,53 @@ std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario)
   return std::make_shared<DirectPlanner>(dynamics, options);
 }
 
+TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder) {
+  BlqrControllerOptions control;
+  control.period = kPeriod;
+  control.offset = 0.2 * kPeriod;
+  control.Q = scenario.Q;
+  control.R = scenario.R;
+  control.Q_final = scenario.Q;
+  control.u_lower = scenario.u_lower;
+  control.u_upper = scenario.u_upper;
+  auto* controller = builder->AddSystem(std::make_unique<BlqrController>(scenario.model, control));
+  controller->set_name("blqr");
+
+  HybridPlantOptions plant_options;
+  plant_options.period = kPeriod;
+  plant_options.offset = 0.4 * kPeriod;
+  plant_options.domain_lower = scenario.domain_lower;
+  plant_options.domain_upper = scenario.domain_upper;
+  auto* plant = builder->AddSystem(
+      std::make_unique<HybridPlant>(scenario.plant_model, scenario.true_start, plant_options));
+  plant->set_name("plant");
+
+  NoisySensorOptions sensor_options;
+  sensor_options.period = kPeriod;
+  sensor_options.offset = 0.6 * kPeriod;
+  auto* sensor =
+      builder->AddSystem(std::make_unique<NoisySensor>(scenario.plant_model, sensor_options));
+  sensor->set_name("sensor");
+
+  HybridBeliefEstimatorOptions estimator_options;
+  estimator_options.period = kPeriod;
+  estimator_options.offset = 0.8 * kPeriod;
+  estimator_options.update.transition.epsilon = scenario.epsilon;
+  estimator_options.domain_lower = scenario.domain_lower;
+  estimator_options.domain_upper = scenario.domain_upper;
+  auto* estimator = builder->AddSystem(std::make_unique<HybridBeliefEstimator>(
+      scenario.model, InitialBelief(scenario), estimator_options));
+  estimator->set_name("estimator");
+
+  builder->Connect(estimator->belief_output(), controller->belief_input());
+  builder->Connect(controller->control_output(), plant->control_input());
+  builder->Connect(plant->state_output(), sensor->state_input());
+  builder->Connect(plant->mode_output(), sensor->mode_input());
+  builder->Connect(controller->control_output(), estimator->control_input());
+  builder->Connect(sensor->measurement_output(), estimator->measurement_input());
+  return {controller, plant, sensor, estimator};
+}
+
 ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner) {
   const int n = scenario.model.num_states();
   const int Q = scenario.model.num_modes();
@@ -55,69 +102,28 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
       builder.AddSystem(std::make_unique<PlannerBlock>(std::move(planner), n, Q, planner_options));
   planner_block->set_name("planner");
 
-  BlqrControllerOptions control;
-  control.period = kPeriod;
-  control.offset = 0.2 * kPeriod;
-  control.Q = scenario.Q;
-  control.R = scenario.R;
-  control.Q_final = scenario.Q;
-  control.u_lower = scenario.u_lower;
-  control.u_upper = scenario.u_upper;
-  auto* controller = builder.AddSystem(std::make_unique<BlqrController>(scenario.model, control));
-  controller->set_name("blqr");
-
-  HybridPlantOptions plant_options;
-  plant_options.period = kPeriod;
-  plant_options.offset = 0.4 * kPeriod;
-  plant_options.domain_lower = scenario.domain_lower;
-  plant_options.domain_upper = scenario.domain_upper;
-  auto* plant = builder.AddSystem(
-      std::make_unique<HybridPlant>(scenario.plant_model, scenario.true_start, plant_options));
-  plant->set_name("plant");
-
-  NoisySensorOptions sensor_options;
-  sensor_options.period = kPeriod;
-  sensor_options.offset = 0.6 * kPeriod;
-  auto* sensor =
-      builder.AddSystem(std::make_unique<NoisySensor>(scenario.plant_model, sensor_options));
-  sensor->set_name("sensor");
-
-  HybridBeliefEstimatorOptions estimator_options;
-  estimator_options.period = kPeriod;
-  estimator_options.offset = 0.8 * kPeriod;
-  estimator_options.update.transition.epsilon = scenario.epsilon;
-  estimator_options.domain_lower = scenario.domain_lower;
-  estimator_options.domain_upper = scenario.domain_upper;
-  auto* estimator = builder.AddSystem(std::make_unique<HybridBeliefEstimator>(
-      scenario.model, InitialBelief(scenario), estimator_options));
-  estimator->set_name("estimator");
+  const TrackingLoop tracking = AddTrackingLoop(scenario, &builder);
 
   auto* monitor = builder.AddSystem(
       std::make_unique<GuardMonitor>(scenario.plant_model, GuardMonitor::Input::kState));
   monitor->set_name("guard_monitor");
 
-  builder.Connect(estimator->belief_output(), planner_block->belief_input());
-  builder.Connect(estimator->belief_output(), controller->belief_input());
-  builder.Connect(planner_block->plan_output(), controller->plan_input());
-  builder.Connect(planner_block->plan_step_output(), controller->plan_step_input());
-  builder.Connect(controller->control_output(), plant->control_input());
-  builder.Connect(plant->state_output(), sensor->state_input());
-  builder.Connect(plant->mode_output(), sensor->mode_input());
-  builder.Connect(controller->control_output(), estimator->control_input());
-  builder.Connect(sensor->measurement_output(), estimator->measurement_input());
-  builder.Connect(plant->state_output(), monitor->state_input());
-  builder.ExportOutput(plant->state_output(), "true_state");
-  builder.ExportOutput(estimator->belief_output(), "belief");
-  builder.ExportOutput(controller->control_output(), "u");
+  builder.Connect(tracking.estimator->belief_output(), planner_block->belief_input());
+  builder.Connect(planner_block->plan_output(), tracking.controller->plan_input());
+  builder.Connect(planner_block->plan_step_output(), tracking.controller->plan_step_input());
+  builder.Connect(tracking.plant->state_output(), monitor->state_input());
+  builder.ExportOutput(tracking.plant->state_output(), "true_state");
+  builder.ExportOutput(tracking.estimator->belief_output(), "belief");
+  builder.ExportOutput(tracking.controller->control_output(), "u");
   builder.ExportOutput(planner_block->plan_output(), "plan");
   builder.ExportOutput(planner_block->status_output(), "planner_status");
 
   loop.diagram = builder.Build(scenario.name + "_closed_loop");
-  loop.plant = plant;
-  loop.sensor = sensor;
-  loop.estimator = estimator;
+  loop.plant = tracking.plant;
+  loop.sensor = tracking.sensor;
+  loop.estimator = tracking.estimator;
   loop.planner = planner_block;
-  loop.controller = controller;
+  loop.controller = tracking.controller;
   loop.guard_monitor = monitor;
   return loop;
 }

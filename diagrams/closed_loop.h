@@ -7,6 +7,7 @@
 #include "hpomdp/estimators/hybrid_belief.h"
 #include "hpomdp/estimators/hybrid_belief_estimator.h"
 #include "hpomdp/framework/diagram.h"
+#include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/planners/belief_planner.h"
 #include "hpomdp/planners/blqr_controller.h"
 #include "hpomdp/planners/planner_block.h"
@@ -35,6 +36,21 @@ struct ClosedLoop {
   /// Watches the true state's mode (for logs).
   const GuardMonitor* guard_monitor = nullptr;
 };
+
+/// The closed loop without its planner: the B-LQR controller, plant, sensor and belief estimator,
+/// each with the scenario's options and its offset in the step (see ClosedLoop).
+struct TrackingLoop {
+  BlqrController* controller = nullptr;
+  HybridPlant* plant = nullptr;
+  NoisySensor* sensor = nullptr;
+  HybridBeliefEstimator* estimator = nullptr;
+};
+
+/// Adds the TrackingLoop's blocks to *builder (named "blqr", "plant", "sensor", "estimator") and
+/// connects them to each other: controller -> plant -> sensor -> estimator -> controller. The
+/// controller's "plan" and "plan_step" inputs are left to the caller (BuildClosedLoop feeds them
+/// from the planner block).
+TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder);
 
 /// The belief the scenario starts from: N(belief_mean, belief_covariance)
 /// with mode probabilities = its mass in each mode's region.

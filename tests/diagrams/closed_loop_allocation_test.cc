@@ -1,5 +1,5 @@
 // Counts heap allocations in the steady-state step of the closed loop of
-// diagrams/closed_loop.cc, the planner aside: plant, sensor, belief estimator
+// diagrams/closed_loop.cc, the planner aside (AddTrackingLoop): plant, sensor, belief estimator
 // and B-LQR controller, the controller tracking a fixed plan given on its plan
 // input. A count, not a timing: deterministic for a given build.
 
@@ -28,50 +28,19 @@ struct PlanlessLoop {
   const BlqrController* controller = nullptr;
 };
 
-// The blocks, options and wiring of BuildClosedLoop, with the controller's
-// plan and plan-step inputs exported as the diagram's inputs 0 and 1 instead of
-// fed by the planner.
+// The loop of BuildClosedLoop without its planner (AddTrackingLoop: the same blocks, options
+// and wiring), with the controller's plan and plan-step inputs exported as the diagram's inputs 0
+// and 1 instead of fed by the planner.
 PlanlessLoop BuildPlanlessLoop(const Scenario& scenario) {
   DiagramBuilder builder;
-  BlqrControllerOptions control;
-  control.offset = 0.2;
-  control.Q = scenario.Q;
-  control.R = scenario.R;
-  control.Q_final = scenario.Q;
-  control.u_lower = scenario.u_lower;
-  control.u_upper = scenario.u_upper;
-  auto* controller = builder.AddNamedSystem<BlqrController>("blqr", scenario.model, control);
-  HybridPlantOptions plant_options;
-  plant_options.offset = 0.4;
-  plant_options.domain_lower = scenario.domain_lower;
-  plant_options.domain_upper = scenario.domain_upper;
-  auto* plant = builder.AddNamedSystem<HybridPlant>("plant", scenario.plant_model,
-                                                    scenario.true_start, plant_options);
-  NoisySensorOptions sensor_options;
-  sensor_options.offset = 0.6;
-  auto* sensor =
-      builder.AddNamedSystem<NoisySensor>("sensor", scenario.plant_model, sensor_options);
-  HybridBeliefEstimatorOptions estimator_options;
-  estimator_options.offset = 0.8;
-  estimator_options.update.transition.epsilon = scenario.epsilon;
-  estimator_options.domain_lower = scenario.domain_lower;
-  estimator_options.domain_upper = scenario.domain_upper;
-  auto* estimator = builder.AddNamedSystem<HybridBeliefEstimator>(
-      "estimator", scenario.model, InitialBelief(scenario), estimator_options);
-
-  builder.ExportInput(controller->plan_input(), "plan");
-  builder.ExportInput(controller->plan_step_input(), "plan_step");
-  builder.Connect(estimator->belief_output(), controller->belief_input());
-  builder.Connect(controller->control_output(), plant->control_input());
-  builder.Connect(plant->state_output(), sensor->state_input());
-  builder.Connect(plant->mode_output(), sensor->mode_input());
-  builder.Connect(controller->control_output(), estimator->control_input());
-  builder.Connect(sensor->measurement_output(), estimator->measurement_input());
+  const TrackingLoop tracking = AddTrackingLoop(scenario, &builder);
+  builder.ExportInput(tracking.controller->plan_input(), "plan");
+  builder.ExportInput(tracking.controller->plan_step_input(), "plan_step");
   PlanlessLoop loop;
   loop.diagram = builder.Build("planless_loop");
-  loop.plant = plant;
-  loop.estimator = estimator;
-  loop.controller = controller;
+  loop.plant = tracking.plant;
+  loop.estimator = tracking.estimator;
+  loop.controller = tracking.controller;
   return loop;
 }
 
