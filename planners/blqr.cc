@@ -14,8 +14,12 @@ std::string Dims(const Eigen::MatrixXd& M) {
   return std::to_string(M.rows()) + "x" + std::to_string(M.cols());
 }
 
+[[noreturn]] void Fail(const std::string& message) {
+  throw std::invalid_argument("Blqr: " + message);
+}
+
 void Require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument("Blqr: " + message);
+  if (!ok) Fail(message);
 }
 
 bool Symmetric(const Eigen::MatrixXd& M) {
@@ -55,18 +59,18 @@ void Blqr::CheckGainInputs(const std::vector<Eigen::MatrixXd>& A,
                            const std::vector<Eigen::MatrixXd>& B, const BlqrGains* gains) const {
   const int n = state_size(), m = control_size();
   const int T = static_cast<int>(A.size());
-  if (gains == nullptr) Require(false, "null gains");
+  if (gains == nullptr) Fail("null gains");
   if (static_cast<int>(B.size()) != T) {
-    Require(false, "got " + std::to_string(T) + " A matrices but " + std::to_string(B.size()) +
-                       " B matrices");
+    Fail("got " + std::to_string(T) + " A matrices but " + std::to_string(B.size()) +
+         " B matrices");
   }
   for (int t = 0; t < T; ++t) {
     if (A[t].rows() != n || A[t].cols() != n) {
-      Require(false, "A[" + std::to_string(t) + "] is " + Dims(A[t]) + ", expected " + Dims(Q_));
+      Fail("A[" + std::to_string(t) + "] is " + Dims(A[t]) + ", expected " + Dims(Q_));
     }
     if (B[t].rows() != n || B[t].cols() != m) {
-      Require(false, "B[" + std::to_string(t) + "] is " + Dims(B[t]) + ", expected " +
-                         std::to_string(n) + "x" + std::to_string(m));
+      Fail("B[" + std::to_string(t) + "] is " + Dims(B[t]) + ", expected " + std::to_string(n) +
+           "x" + std::to_string(m));
     }
   }
 }
@@ -118,14 +122,14 @@ void Blqr::CalcControl(const BlqrGains& gains, int t, const Eigen::Ref<const Eig
                        const Eigen::Ref<const Eigen::VectorXd>& u_nom, Eigen::VectorXd* u) const {
   const int n = state_size(), m = control_size();
   if (t < 0 || t >= gains.horizon()) {
-    Require(false, "step " + std::to_string(t) + " is outside the gains' horizon [0, " +
-                       std::to_string(gains.horizon()) + ")");
+    Fail("step " + std::to_string(t) + " is outside the gains' horizon [0, " +
+         std::to_string(gains.horizon()) + ")");
   }
   if (mu.size() != n || mu_nom.size() != n || u_nom.size() != m || u == nullptr) {
-    Require(false, "CalcControl: mean, nominal mean (size " + std::to_string(n) +
-                       ") or nominal control (size " + std::to_string(m) + ") has the wrong size");
+    Fail("CalcControl: mean, nominal mean (size " + std::to_string(n) +
+         ") or nominal control (size " + std::to_string(m) + ") has the wrong size");
   }
-  if (n > kMaxStates) Require(false, "CalcControl: at most 32 states");
+  if (n > kMaxStates) Fail("CalcControl: at most 32 states");
   u->resize(m);
   *u = u_nom;
   // The deviation on the stack: a heap temporary per control otherwise.
