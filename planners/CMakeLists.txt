@@ -1,4 +1,5 @@
-# planners: belief dynamics (MLO), the direct planner (Ipopt), B-LQR math.
+# planners: belief dynamics (MLO), the direct planner (Ipopt), the hierarchical planner
+# (mode sequences, Algorithm 1 on pagmo2's differential evolution), B-LQR math.
 hpomdp_add_library(planners
   SOURCES
     belief_dynamics.cc
@@ -6,8 +7,12 @@ hpomdp_add_library(planners
     hybrid_belief_dynamics.cc
     direct_transcription.cc
     direct_planner.cc
+    mode_sequences.cc
+    rbf_interpolant.cc
+    mode_goals.cc
+    hierarchical_planner.cc
     blqr.cc
     planner_block.cc
     blqr_controller.cc
   PUBLIC_DEPS Eigen3::Eigen hpomdp::framework hpomdp::systems hpomdp::estimators
-  PRIVATE_DEPS PkgConfig::IPOPT Threads::Threads)
+  PRIVATE_DEPS PkgConfig::IPOPT Pagmo::pagmo Threads::Threads)

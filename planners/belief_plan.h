@@ -30,6 +30,45 @@ struct BeliefPlanStats {
   double max_constraint_violation = 0.0;
 };
 
+/// One candidate mode sequence of a hierarchical plan, as ranked.
+struct PlanCandidate {
+  /// Mode names: the start mode, the intermediate modes, the goal mode.
+  std::vector<std::string> sequence;
+  /// Number of legs (intermediate modes + 1).
+  int legs = 0;
+  /// False when one of its legs failed (`error` says which and why); it is then not ranked.
+  bool feasible = false;
+  std::string error;
+  /// Sum of its legs' objective values.
+  double cost = 0.0;
+  /// Hellinger distance of the final planned belief's mode distribution from the goal mode's
+  /// one-hot vector, and the ranking score (hellinger + length_penalty x intermediate modes).
+  double hellinger = 1.0;
+  double score = 1.0;
+  /// Solve time of its legs, shared legs counted in every candidate that uses them (s).
+  double time_s = 0.0;
+};
+
+/// What the hierarchical planner adds to a plan (empty for a direct plan).
+struct HierarchicalPlanInfo {
+  /// The chosen candidate's mode names (start, intermediates, goal mode).
+  std::vector<std::string> mode_sequence;
+  /// Step at which each leg starts (leg_starts[0] = 0) and each leg's goal point (the mode goals
+  /// of the intermediate modes, then the task goal).
+  std::vector<int> leg_starts;
+  std::vector<Eigen::VectorXd> leg_goals;
+  /// Every candidate, in enumeration order (the direct one first); `chosen` indexes it.
+  std::vector<PlanCandidate> candidates;
+  int chosen = -1;
+  /// Distinct legs solved (each once per planning call).
+  int legs_solved = 0;
+  /// Solve time of all legs, and of ranking and stitching (s).
+  double legs_time_s = 0.0;
+  double ranking_time_s = 0.0;
+  /// Set when the candidate cap cut the enumeration (the message says so), otherwise empty.
+  std::string note;
+};
+
 /// A nominal belief-space plan: beliefs at every step t = 0..T under the
 /// maximum-likely observation, and the control applied at every step.
 struct BeliefPlan {
@@ -54,6 +93,8 @@ struct BeliefPlan {
   /// Optimal objective value (the transcription's cost at the solution).
   double cost = 0.0;
   BeliefPlanStats stats;
+  /// Filled by the hierarchical planner.
+  HierarchicalPlanInfo hierarchical;
 
   /// Horizon T in steps.
   int horizon() const { return static_cast<int>(controls.size()); }

@@ -8,3 +8,6 @@ hpomdp_add_test(hybrid_belief_dynamics_test
   SOURCES hybrid_belief_dynamics_test.cc LIBS hpomdp::planners hpomdp::benchmarking)
 hpomdp_add_test(planner_block_test SOURCES planner_block_test.cc LIBS hpomdp::planners)
 hpomdp_add_test(blqr_controller_test SOURCES blqr_controller_test.cc LIBS hpomdp::planners)
+hpomdp_add_test(mode_sequences_test SOURCES mode_sequences_test.cc LIBS hpomdp::planners)
+hpomdp_add_test(rbf_interpolant_test SOURCES rbf_interpolant_test.cc LIBS hpomdp::planners)
+hpomdp_add_test(mode_goals_test SOURCES mode_goals_test.cc LIBS hpomdp::planners)
