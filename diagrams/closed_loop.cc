@@ -3,6 +3,7 @@
 #include "hpomdp/estimators/mode_transition.h"
 #include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/planners/direct_planner.h"
+#include "hpomdp/planners/hierarchical_planner.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 
 namespace hpomdp {
@@ -20,10 +21,15 @@ HybridBelief InitialBelief(const Scenario& scenario) {
   return HybridBelief::Gaussian(scenario.belief_mean, scenario.belief_covariance, masses);
 }
 
-std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario) {
+namespace {
+
+std::shared_ptr<const BeliefDynamics> PlanningDynamics(const Scenario& scenario) {
   MloOptions mlo;
   mlo.transition.epsilon = scenario.epsilon;
-  auto dynamics = std::make_shared<HybridBeliefDynamics>(scenario.model, mlo);
+  return std::make_shared<HybridBeliefDynamics>(scenario.model, mlo);
+}
+
+DirectPlannerOptions DirectOptions(const Scenario& scenario) {
   DirectPlannerOptions options;
   options.horizon = scenario.horizon;
   options.num_segments = scenario.num_segments;
@@ -35,7 +41,18 @@ std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario)
   options.u_upper = scenario.u_upper;
   options.x_lower = scenario.domain_lower;
   options.x_upper = scenario.domain_upper;
-  return std::make_shared<DirectPlanner>(dynamics, options);
+  return options;
+}
+
+}  // namespace
+
+std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario) {
+  return std::make_shared<DirectPlanner>(PlanningDynamics(scenario), DirectOptions(scenario));
+}
+
+std::shared_ptr<const HierarchicalPlanner> MakeHierarchicalPlanner(const Scenario& scenario) {
+  return std::make_shared<HierarchicalPlanner>(scenario.model, PlanningDynamics(scenario),
+                                               DirectOptions(scenario), scenario.hierarchical);
 }
 
 TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder) {

@@ -10,6 +10,7 @@
 #include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/planners/belief_planner.h"
 #include "hpomdp/planners/blqr_controller.h"
+#include "hpomdp/planners/hierarchical_planner.h"
 #include "hpomdp/planners/planner_block.h"
 #include "hpomdp/systems/hybrid_plant.h"
 #include "hpomdp/systems/noisy_sensor.h"
@@ -58,6 +59,10 @@ HybridBelief InitialBelief(const Scenario& scenario);
 
 /// The direct planner of the scenario (section 4.2, appendix A).
 std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario);
+
+/// The hierarchical planner of the scenario (section 4.3): the direct planner's options for its
+/// legs, scenario.hierarchical for the rest. Runs Algorithm 1 (the mode goals) once, here.
+std::shared_ptr<const HierarchicalPlanner> MakeHierarchicalPlanner(const Scenario& scenario);
 
 /// Assembles plant, sensor, estimator, planner block, B-LQR and guard
 /// monitor for `scenario` with `planner`.

@@ -28,11 +28,7 @@ struct UsageError : std::invalid_argument {
 std::shared_ptr<const BeliefPlanner> MakePlanner(const Scenario& scenario,
                                                  const std::string& kind) {
   if (kind == "direct") return MakeDirectPlanner(scenario);
-  if (kind == "hierarchical") {
-    throw UsageError(
-        "--planner hierarchical: the hierarchical planner is not available in this "
-        "version yet (use --planner direct)");
-  }
+  if (kind == "hierarchical") return MakeHierarchicalPlanner(scenario);
   throw UsageError("--planner: unknown planner '" + kind + "' (direct, hierarchical, both)");
 }
 
@@ -90,11 +86,81 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   return 0;
 }
 
+std::string Join(const std::vector<std::string>& names, const char* separator) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : separator) + n;
+  return out;
+}
+
+std::vector<double> ToVector(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+// The hierarchical planner's part of `hpomdp plan --json`.
+nlohmann::json HierarchicalJson(const HierarchicalPlanner& planner, const BeliefPlan& plan) {
+  const HierarchicalPlanInfo& h = plan.hierarchical;
+  nlohmann::json j;
+  j["chosen_sequence"] = h.mode_sequence;
+  j["leg_starts"] = h.leg_starts;
+  for (const auto& g : h.leg_goals) j["leg_goals"].push_back(ToVector(g));
+  j["mode_goals_time_s"] = planner.mode_goals_time_s();
+  j["legs_solved"] = h.legs_solved;
+  j["legs_time_s"] = h.legs_time_s;
+  j["ranking_time_s"] = h.ranking_time_s;
+  if (!h.note.empty()) j["note"] = h.note;
+  for (const ModeGoal& g : planner.mode_goals()) {
+    if (g.mode < 0) continue;
+    j["mode_goals"].push_back({{"mode", plan.mode_names[g.mode]},
+                               {"point", ToVector(g.point)},
+                               {"confidence", g.confidence},
+                               {"hellinger", g.cost}});
+  }
+  for (const PlanCandidate& c : h.candidates) {
+    nlohmann::json cj{
+        {"sequence", c.sequence},   {"legs", c.legs},   {"feasible", c.feasible}, {"cost", c.cost},
+        {"hellinger", c.hellinger}, {"score", c.score}, {"time_s", c.time_s}};
+    if (!c.error.empty()) cj["error"] = c.error;
+    j["candidates"].push_back(cj);
+  }
+  return j;
+}
+
+// The hierarchical planner's part of `hpomdp plan`: mode goals, candidates, the choice.
+void PrintHierarchical(const HierarchicalPlanner& planner, const BeliefPlan& plan) {
+  const HierarchicalPlanInfo& h = plan.hierarchical;
+  std::printf("mode goals (Algorithm 1, once per model, %.4f s):\n", planner.mode_goals_time_s());
+  for (const ModeGoal& g : planner.mode_goals()) {
+    if (g.mode < 0) continue;
+    std::printf("  %-14s (%8.4f, %8.4f)  confidence %.4f  hellinger %.4f\n",
+                plan.mode_names[g.mode].c_str(), g.point(0), g.point.size() > 1 ? g.point(1) : 0.0,
+                g.confidence, g.cost);
+  }
+  std::printf("candidates (%d distinct legs, %.4f s; ranking %.6f s):\n", h.legs_solved,
+              h.legs_time_s, h.ranking_time_s);
+  std::printf("  %-3s %-44s %4s %12s %10s %10s %9s\n", "", "sequence", "legs", "cost", "hellinger",
+              "score", "time (s)");
+  for (std::size_t i = 0; i < h.candidates.size(); ++i) {
+    const PlanCandidate& c = h.candidates[i];
+    std::printf("  %-3s %-44s %4d", static_cast<int>(i) == h.chosen ? "->" : "",
+                Join(c.sequence, " > ").c_str(), c.legs);
+    if (c.feasible) {
+      std::printf(" %12.6g %10.4f %10.4f %9.4f\n", c.cost, c.hellinger, c.score, c.time_s);
+    } else {
+      std::printf("  failed: %s\n", c.error.c_str());
+    }
+  }
+  if (!h.note.empty()) std::printf("note: %s\n", h.note.c_str());
+  std::printf("chosen: %s (legs start at steps", Join(h.mode_sequence, " > ").c_str());
+  for (int t : h.leg_starts) std::printf(" %d", t);
+  std::printf(")\n");
+}
+
 int Plan(const std::string& name, const std::string& planner_kind, bool json) {
   const Scenario scenario = MakeScenario(name);
   auto planner = MakePlanner(scenario, planner_kind);
   const BeliefPlan plan = planner->Plan(InitialBelief(scenario), scenario.goal, nullptr, 0);
   const auto modes = PlanModeSequence(plan);
+  const auto* hierarchical = dynamic_cast<const HierarchicalPlanner*>(planner.get());
   if (json) {
     nlohmann::json j;
     j["scenario"] = scenario.name;
@@ -114,13 +180,15 @@ int Plan(const std::string& name, const std::string& planner_kind, bool json) {
     for (const auto& u : plan.controls) {
       j["controls"].push_back(std::vector<double>(u.data(), u.data() + u.size()));
     }
+    if (hierarchical) j["hierarchical"] = HierarchicalJson(*hierarchical, plan);
     std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::printf("%s plan for %s: cost %.6g, %s after %d iterations, %.4f s\n",
               planner->name().c_str(), scenario.name.c_str(), plan.cost, plan.stats.status.c_str(),
               plan.stats.iterations, plan.stats.wall_time_s);
-  std::printf("modes:");
+  if (hierarchical) PrintHierarchical(*hierarchical, plan);
+  std::printf("most likely modes along the plan:");
   for (const auto& m : modes) std::printf(" %s", m.c_str());
   std::printf("\n%4s %24s %12s %24s\n", "t", "mean", "max cov", "control");
   for (size_t t = 0; t < plan.means.size(); ++t) {
@@ -160,14 +228,14 @@ int Main(int argc, char** argv) {
   CLI::App app{"hpomdp: hierarchical POMDP planning under uncertainty with hybrid dynamics"};
   app.require_subcommand(1);
 
-  std::string scenario, planner = "direct", out;
+  std::string scenario, run_planner = "both", plan_planner = "direct", out;
   int runs = 20, threads = 1;
   uint64_t seed = 1;
   bool no_progress = false, json = false;
 
   auto* run = app.add_subcommand("run", "run closed-loop experiments and write results");
   run->add_option("scenario", scenario, "built-in scenario name")->required();
-  run->add_option("--planner", planner, "hierarchical, direct or both")
+  run->add_option("--planner", run_planner, "hierarchical, direct or both (default both)")
       ->check(CLI::IsMember({"hierarchical", "direct", "both"}));
   run->add_option("--runs", runs, "number of runs per planner");
   run->add_option("--seed", seed, "seed of all randomness");
@@ -177,7 +245,7 @@ int Main(int argc, char** argv) {
 
   auto* plan = app.add_subcommand("plan", "make the first plan from the initial belief");
   plan->add_option("scenario", scenario, "built-in scenario name")->required();
-  plan->add_option("--planner", planner, "hierarchical or direct")
+  plan->add_option("--planner", plan_planner, "hierarchical or direct (default direct)")
       ->check(CLI::IsMember({"hierarchical", "direct"}));
   plan->add_option("--seed", seed, "seed (planning is deterministic)");
   plan->add_flag("--json", json, "print the plan as JSON");
@@ -203,8 +271,8 @@ int Main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return Run(scenario, planner, runs, seed, threads, out, !no_progress);
-    if (*plan) return Plan(scenario, planner, json);
+    if (*run) return Run(scenario, run_planner, runs, seed, threads, out, !no_progress);
+    if (*plan) return Plan(scenario, plan_planner, json);
     if (*diagram) {
       const Scenario s = MakeScenario(scenario);
       std::cout << BuildClosedLoop(s, MakeDirectPlanner(s)).diagram->GetGraphvizString();

@@ -85,6 +85,16 @@ Scenario MakeWalledScenario(bool constrained_walls) {
   s.goal_radius = 0.2;
   s.max_covariance = 1.0;
   s.goal_tolerance = 0.2;
+  // Hierarchical planner: the goal mode is `goal`; Algorithm 1's confidence is that of a belief
+  // with the termination test's covariance (max_covariance I), flat minima resolved toward the
+  // task goal.
+  s.hierarchical.goal_mode = "goal";
+  // Legs of 12 steps in 3 segments: the direct planner's 4 steps per segment, long enough to
+  // cross the domain from the start to a wall and from a wall to the goal.
+  s.hierarchical.leg_horizon = 12;
+  s.hierarchical.leg_segments = 3;
+  s.hierarchical.goals.confidence_covariance = s.max_covariance * I;
+  s.hierarchical.goals.tie_break_point = s.goal;
   return s;
 }
 

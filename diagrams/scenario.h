@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "hpomdp/planners/hierarchical_planner_options.h"
 #include "hpomdp/systems/hybrid/hybrid_model.h"
 
 namespace hpomdp {
@@ -35,6 +36,9 @@ struct Scenario {
   Eigen::VectorXd u_lower{}, u_upper{};
   /// Probability of transitions without an edge (eq. 4).
   double epsilon = 1e-6;
+  /// The hierarchical planner's own settings (goal mode, legs, Algorithm 1, ranking); the
+  /// costs and bounds above are its legs' too.
+  HierarchicalPlannerOptions hierarchical{};
 
   // ---- execution ----
   /// Replan when the belief deviates from the plan by more than this (state

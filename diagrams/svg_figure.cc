@@ -48,6 +48,26 @@ void Path(std::ostream& out, const Canvas& c, const Points& points, const char* 
   out << "' fill='none' " << style << "/>\n";
 }
 
+// A hierarchical plan's legs: a cross at each intermediate mode goal (named), a square where
+// each leg after the first starts.
+void MarkLegs(std::ostream& out, const Canvas& c, const BeliefPlan& plan) {
+  const HierarchicalPlanInfo& h = plan.hierarchical;
+  for (std::size_t l = 0; l + 1 < h.leg_goals.size(); ++l) {
+    const double x = c.X(h.leg_goals[l](0)), y = c.Y(h.leg_goals[l](1));
+    out << "<path d='M" << x - 6 << "," << y - 6 << " L" << x + 6 << "," << y + 6 << " M" << x - 6
+        << "," << y + 6 << " L" << x + 6 << "," << y - 6
+        << "' stroke='#7d3c98' stroke-width='2.5'><title>goal of mode "
+        << (l + 1 < h.mode_sequence.size() ? h.mode_sequence[l + 1] : std::string())
+        << "</title></path>\n";
+  }
+  for (std::size_t l = 1; l < h.leg_starts.size(); ++l) {
+    const Eigen::VectorXd& p = plan.means.at(static_cast<std::size_t>(h.leg_starts[l]));
+    out << "<rect x='" << c.X(p(0)) - 4 << "' y='" << c.Y(p(1)) - 4
+        << "' width='8' height='8' fill='none' stroke='#7d3c98' stroke-width='2'><title>leg " << l
+        << " starts (step " << h.leg_starts[l] << ")</title></rect>\n";
+  }
+}
+
 }  // namespace
 
 std::string TrajectoryFigureSvg(const Scenario& scenario, const std::string& planner,
@@ -106,6 +126,7 @@ std::string TrajectoryFigureSvg(const Scenario& scenario, const std::string& pla
             "fill='none' stroke='#1f4e99' stroke-opacity='0.35' stroke-dasharray='3,3'");
   }
   Path(out, c, run.first_plan.means, "stroke='#1f4e99' stroke-width='2' stroke-dasharray='6,4'");
+  MarkLegs(out, c, run.first_plan);
   Path(out, c, means, "stroke='#2e8b57' stroke-width='1.5'");
   Path(out, c, truth, "stroke='#c0392b' stroke-width='2'");
   out << "<circle cx='" << c.X(scenario.goal(0)) << "' cy='" << c.Y(scenario.goal(1)) << "' r='"
@@ -116,7 +137,12 @@ std::string TrajectoryFigureSvg(const Scenario& scenario, const std::string& pla
       << " in " << run.steps << " steps, " << run.replans << " replans</text>\n";
   out << "<text x='" << kMargin << "' y='" << legend + 18
       << "'><tspan fill='#1f4e99'>- - first plan (1-sigma)</tspan>   <tspan fill='#2e8b57'>"
-         "belief mean (1-sigma)</tspan>   <tspan fill='#c0392b'>true state</tspan></text>\n";
+         "belief mean (1-sigma)</tspan>   <tspan fill='#c0392b'>true state</tspan>";
+  if (!run.first_plan.hierarchical.leg_starts.empty()) {
+    out << "   <tspan fill='#7d3c98'>x mode goal, [] leg start: "
+        << run.first_plan.hierarchical.mode_sequence.size() << "-mode sequence</tspan>";
+  }
+  out << "</text>\n";
   out << "</svg>\n";
   return out.str();
 }

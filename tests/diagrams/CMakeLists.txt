@@ -15,3 +15,6 @@ set_tests_properties(walled_golden_outputs PROPERTIES LABELS long TIMEOUT 600)
 # hpomdp::benchmarking's).
 hpomdp_add_test(closed_loop_allocation_test SOURCES closed_loop_allocation_test.cc
   LIBS hpomdp::diagrams hpomdp::benchmarking)
+# The hierarchical planner on walled (a few plans, about 10 s in the release build).
+hpomdp_add_test(hierarchical_planner_test SOURCES hierarchical_planner_test.cc
+  LIBS hpomdp::diagrams)

@@ -35,6 +35,29 @@ TEST(ClosedLoopTest, WalledDirectReachesTheGoalInNineOfTenSeeds) {
   EXPECT_GE(successes, 9);
 }
 
+// The same with the hierarchical planner (a replan reruns its candidate search from the current
+// belief): at least 9 of 10 seeds, and every run's first plan visits a wall before the goal.
+TEST(ClosedLoopTest, WalledHierarchicalReachesTheGoalInNineOfTenSeeds) {
+  const Scenario scenario = MakeWalledScenario();
+  ExperimentOptions options;
+  options.runs = 10;
+  options.seed = 2024;
+  options.threads = 2;
+  const PlannerRuns result = RunPlanner(scenario, MakeHierarchicalPlanner(scenario), options);
+  EXPECT_EQ(result.planner, "hierarchical");
+  int successes = 0;
+  for (const auto& run : result.runs) {
+    successes += run.success ? 1 : 0;
+    if (run.success) {
+      EXPECT_TRUE(run.terminated);
+      EXPECT_LE(run.final_error.norm(), scenario.goal_tolerance);
+      EXPECT_LT(run.final_max_cov_eig, scenario.max_covariance);
+    }
+    EXPECT_GE(run.first_plan.hierarchical.mode_sequence.size(), 3u) << "seed " << run.seed;
+  }
+  EXPECT_GE(successes, 9);
+}
+
 // Same seed, same run, whatever the thread count.
 TEST(ClosedLoopTest, RunsAreDeterministicAcrossThreadCounts) {
   Scenario scenario = MakeWalledScenario();

@@ -1,4 +1,4 @@
-# Behaviour identity: runs `hpomdp run walled --runs 20 --seed 1` and compares its outputs with the
+# Behaviour identity: runs `hpomdp run walled --planner direct --runs 20 --seed 1` and compares its outputs with the
 # committed ones in golden/walled_seed1: every CSV log byte for byte, and summary.json with the timing
 # fields (plan_time_s, total_time_s) removed. A refactoring must pass this unchanged; a change that
 # is meant to change results regenerates the folder in the same commit and says why.
@@ -10,7 +10,8 @@ foreach(var TOOL GOLDEN OUT)
 endforeach()
 
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${TOOL} run walled --runs 20 --seed 1 --threads 2 --out ${OUT} --no-progress
+execute_process(COMMAND ${TOOL} run walled --planner direct --runs 20 --seed 1 --threads 2
+  --out ${OUT} --no-progress
   RESULT_VARIABLE status OUTPUT_QUIET)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "golden_check: hpomdp run exited with ${status}")
