@@ -1,6 +1,7 @@
 #include "hpomdp/diagrams/experiment_summary.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -19,13 +20,16 @@ SummaryStats Summarize(std::vector<double> values) {
   s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
   s.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(n);
   s.max = values.back();
+  double squares = 0;
+  for (double v : values) squares += (v - s.mean) * (v - s.mean);
+  s.stddev = n > 1 ? std::sqrt(squares / static_cast<double>(n - 1)) : 0.0;
   return s;
 }
 
-double Mean(const std::vector<EpisodeResult>& runs, double (*f)(const EpisodeResult&)) {
-  double sum = 0;
-  for (const auto& r : runs) sum += f(r);
-  return runs.empty() ? 0.0 : sum / static_cast<double>(runs.size());
+SummaryStats Summarize(const std::vector<EpisodeResult>& runs, double (*f)(const EpisodeResult&)) {
+  std::vector<double> values;
+  for (const auto& r : runs) values.push_back(f(r));
+  return Summarize(std::move(values));
 }
 
 PlannerSummary SummarizePlanner(const Scenario& scenario, const PlannerRuns& p) {
@@ -33,36 +37,34 @@ PlannerSummary SummarizePlanner(const Scenario& scenario, const PlannerRuns& p) 
   PlannerSummary s;
   s.planner = p.planner;
   s.runs = static_cast<int>(runs.size());
-  std::vector<double> plan_times, total_times;
   Eigen::VectorXd error_sum = Eigen::VectorXd::Zero(scenario.goal.size());
-  double error_norm = 0;
   for (const auto& r : runs) {
-    plan_times.push_back(r.first_plan_time_s);
-    total_times.push_back(r.total_plan_time_s);
     s.successes += r.success ? 1 : 0;
     s.terminated += r.terminated ? 1 : 0;
     error_sum += r.final_error;
-    error_norm += r.final_error.norm();
+    if (!r.first_plan.hierarchical.mode_sequence.empty()) {
+      s.chosen_sequences.push_back(r.first_plan.hierarchical.mode_sequence);
+    }
   }
   // Divided by at least 1, so that no runs give zeros.
   const double count = std::max<double>(1.0, static_cast<double>(runs.size()));
   s.success_rate = runs.empty() ? 0.0 : s.successes / count;
-  s.plan_time_s = Summarize(plan_times);
-  s.total_time_s = Summarize(total_times);
+  using R = EpisodeResult;
+  s.plan_time_s = Summarize(runs, [](const R& r) { return r.first_plan_time_s; });
+  s.total_time_s = Summarize(runs, [](const R& r) { return r.total_plan_time_s; });
   s.final_error_mean = error_sum / count;
-  s.final_error_mean_norm = error_norm / count;
-  s.final_max_cov_eig_mean = Mean(runs, [](const EpisodeResult& r) { return r.final_max_cov_eig; });
-  s.replans_mean =
-      Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.replans); });
-  s.failed_replans_mean =
-      Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.failed_replans); });
-  s.steps_mean = Mean(runs, [](const EpisodeResult& r) { return static_cast<double>(r.steps); });
+  s.final_error_norm = Summarize(runs, [](const R& r) { return r.final_error.norm(); });
+  s.final_max_cov_eig = Summarize(runs, [](const R& r) { return r.final_max_cov_eig; });
+  s.replans = Summarize(runs, [](const R& r) { return static_cast<double>(r.replans); });
+  s.failed_replans =
+      Summarize(runs, [](const R& r) { return static_cast<double>(r.failed_replans); });
+  s.steps = Summarize(runs, [](const R& r) { return static_cast<double>(r.steps); });
   if (!runs.empty()) s.mode_sequence = runs.front().mode_sequence;
   return s;
 }
 
 nlohmann::json StatsJson(const SummaryStats& s) {
-  return {{"median", s.median}, {"mean", s.mean}, {"max", s.max}};
+  return {{"median", s.median}, {"mean", s.mean}, {"max", s.max}, {"stddev", s.stddev}};
 }
 
 nlohmann::json PlannerJson(const PlannerSummary& s) {
@@ -75,12 +77,14 @@ nlohmann::json PlannerJson(const PlannerSummary& s) {
   pj["total_time_s"] = StatsJson(s.total_time_s);
   const Eigen::VectorXd& e = s.final_error_mean;
   pj["final_error"] = {{"mean", std::vector<double>(e.data(), e.data() + e.size())},
-                       {"mean_norm", s.final_error_mean_norm}};
-  pj["final_max_cov_eig"] = {{"mean", s.final_max_cov_eig_mean}};
-  pj["replans"] = {{"mean", s.replans_mean}};
-  pj["failed_replans"] = {{"mean", s.failed_replans_mean}};
-  pj["steps"] = {{"mean", s.steps_mean}};
+                       {"mean_norm", s.final_error_norm.mean},
+                       {"norm", StatsJson(s.final_error_norm)}};
+  pj["final_max_cov_eig"] = StatsJson(s.final_max_cov_eig);
+  pj["replans"] = StatsJson(s.replans);
+  pj["failed_replans"] = StatsJson(s.failed_replans);
+  pj["steps"] = StatsJson(s.steps);
   pj["mode_sequence"] = s.mode_sequence;
+  if (!s.chosen_sequences.empty()) pj["chosen_sequences"] = s.chosen_sequences;
   return pj;
 }
 
@@ -118,39 +122,80 @@ std::string SummaryJson(const ExperimentSummary& summary) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+std::string MeanSd(const char* format, const SummaryStats& s) {
+  return Format(format, s.mean) + " +- " + Format(format, s.stddev);
+}
+
+// The direct/hierarchical ratio of a figure when both planners ran, otherwise empty.
+std::string Ratio(const ExperimentSummary& summary, double (*f)(const PlannerSummary&)) {
+  const PlannerSummary *direct = nullptr, *hierarchical = nullptr;
+  for (const PlannerSummary& s : summary.planners) {
+    if (s.planner == "direct") direct = &s;
+    if (s.planner == "hierarchical") hierarchical = &s;
+  }
+  if (direct == nullptr || hierarchical == nullptr || f(*hierarchical) == 0.0) return "";
+  return Format("%.2f", f(*direct) / f(*hierarchical));
+}
+
+}  // namespace
+
 std::string ResultsTable(const ExperimentSummary& summary) {
   std::ostringstream out;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-34s", ("scenario " + summary.scenario).c_str());
+  char line[320];
+  const bool ratios = !Ratio(summary, [](const PlannerSummary&) { return 1.0; }).empty();
+  std::snprintf(line, sizeof line, "%-36s", ("scenario " + summary.scenario).c_str());
   out << line;
   for (const PlannerSummary& s : summary.planners) {
-    std::snprintf(line, sizeof line, " %16s", s.planner.c_str());
+    std::snprintf(line, sizeof line, " %20s", s.planner.c_str());
     out << line;
   }
-  out << "\n";
-  auto row = [&](const char* label, const std::function<std::string(const PlannerSummary&)>& cell) {
-    std::snprintf(line, sizeof line, "%-34s", label);
+  out << (ratios ? "   direct/hierarchical\n" : "\n");
+  using S = PlannerSummary;
+  auto row = [&](const char* label, const std::function<std::string(const S&)>& cell,
+                 double (*ratio)(const S&)) {
+    std::snprintf(line, sizeof line, "%-36s", label);
     out << line;
-    for (const PlannerSummary& s : summary.planners) {
-      std::snprintf(line, sizeof line, " %16s", cell(s).c_str());
+    for (const S& s : summary.planners) {
+      std::snprintf(line, sizeof line, " %20s", cell(s).c_str());
       out << line;
     }
+    if (ratios && ratio != nullptr) out << "   " << Ratio(summary, ratio);
     out << "\n";
   };
-  using S = PlannerSummary;
-  row("runs", [](const S& s) { return std::to_string(s.runs); });
-  row("successes", [](const S& s) { return std::to_string(s.successes); });
-  row("first plan time, median (s)",
-      [](const S& s) { return Format("%.4f", s.plan_time_s.median); });
-  row("total planning time, mean (s)",
-      [](const S& s) { return Format("%.4f", s.total_time_s.mean); });
-  row("final error, mean", [](const S& s) { return VectorText(s.final_error_mean); });
-  row("final error norm, mean", [](const S& s) { return Format("%.3f", s.final_error_mean_norm); });
-  row("final max covariance, mean",
-      [](const S& s) { return Format("%.4f", s.final_max_cov_eig_mean); });
-  row("steps, mean", [](const S& s) { return Format("%.1f", s.steps_mean); });
-  row("replans, mean", [](const S& s) { return Format("%.1f", s.replans_mean); });
-  row("failed replans, mean", [](const S& s) { return Format("%.1f", s.failed_replans_mean); });
+  row(
+      "runs", [](const S& s) { return std::to_string(s.runs); }, nullptr);
+  row(
+      "successes",
+      [](const S& s) {
+        return std::to_string(s.successes) + " (" + Format("%.0f", 100 * s.success_rate) + " %)";
+      },
+      nullptr);
+  row(
+      "total planning time per run (s)", [](const S& s) { return MeanSd("%.3f", s.total_time_s); },
+      [](const S& s) { return s.total_time_s.mean; });
+  row(
+      "first plan time, median (s)",
+      [](const S& s) { return Format("%.4f", s.plan_time_s.median); },
+      [](const S& s) { return s.plan_time_s.median; });
+  row(
+      "final error, mean", [](const S& s) { return VectorText(s.final_error_mean); }, nullptr);
+  row(
+      "final error norm", [](const S& s) { return MeanSd("%.3f", s.final_error_norm); },
+      [](const S& s) { return s.final_error_norm.mean; });
+  row(
+      "final max belief uncertainty",
+      [](const S& s) { return MeanSd("%.4f", s.final_max_cov_eig); },
+      [](const S& s) { return s.final_max_cov_eig.mean; });
+  row(
+      "steps", [](const S& s) { return MeanSd("%.1f", s.steps); }, nullptr);
+  row(
+      "replans", [](const S& s) { return MeanSd("%.1f", s.replans); }, nullptr);
+  row(
+      "failed replans", [](const S& s) { return MeanSd("%.1f", s.failed_replans); }, nullptr);
+  out << "(mean +- standard deviation over the runs; final max belief uncertainty is the largest\n"
+         " eigenvalue of the final belief covariance)\n";
   return out.str();
 }
 

@@ -10,11 +10,13 @@
 
 namespace hpomdp {
 
-/// Median, mean and largest of a set of values (all zero for an empty set).
+/// Median, mean, largest and sample standard deviation of a set of values (all zero for an
+/// empty set; the standard deviation is zero for one value).
 struct SummaryStats {
   double median = 0.0;
   double mean = 0.0;
   double max = 0.0;
+  double stddev = 0.0;
 };
 
 /// One planner's figures over its runs (the means are over the runs; all zero
@@ -30,16 +32,19 @@ struct PlannerSummary {
   /// Wall time of the first plan of a run, and of all planning in a run (s).
   SummaryStats plan_time_s;
   SummaryStats total_time_s;
-  /// Mean of the true final state minus the goal, and mean of its norm.
+  /// Mean of the true final state minus the goal, and the statistics of its norm.
   Eigen::VectorXd final_error_mean;
-  double final_error_mean_norm = 0.0;
-  /// Mean of the largest eigenvalue of the final belief covariance.
-  double final_max_cov_eig_mean = 0.0;
-  double replans_mean = 0.0;
-  double failed_replans_mean = 0.0;
-  double steps_mean = 0.0;
+  SummaryStats final_error_norm;
+  /// The largest eigenvalue of the final belief covariance.
+  SummaryStats final_max_cov_eig;
+  SummaryStats replans;
+  SummaryStats failed_replans;
+  SummaryStats steps;
   /// Most likely modes along the first run's first plan, repeats removed.
   std::vector<std::string> mode_sequence;
+  /// The hierarchical planner's chosen mode sequence of each run's first plan (empty for other
+  /// planners).
+  std::vector<std::vector<std::string>> chosen_sequences;
 };
 
 /// The summary of an experiment, computed once by SummarizeExperiment; the

@@ -68,12 +68,12 @@ TEST(ExperimentSummaryTest, SummarizesTheRunsByHand) {
   ASSERT_EQ(p.final_error_mean.size(), 2);
   EXPECT_NEAR(p.final_error_mean(0), 0.1, 1e-15);
   EXPECT_NEAR(p.final_error_mean(1), -0.1, 1e-15);
-  EXPECT_NEAR(p.final_error_mean_norm, (0.1 + std::hypot(0.1, 0.1) + std::hypot(0.2, 0.1)) / 3.0,
+  EXPECT_NEAR(p.final_error_norm.mean, (0.1 + std::hypot(0.1, 0.1) + std::hypot(0.2, 0.1)) / 3.0,
               1e-15);
-  EXPECT_DOUBLE_EQ(p.final_max_cov_eig_mean, 0.5);
-  EXPECT_DOUBLE_EQ(p.replans_mean, 1.0);
-  EXPECT_DOUBLE_EQ(p.failed_replans_mean, 1.0);
-  EXPECT_DOUBLE_EQ(p.steps_mean, 11.0);
+  EXPECT_DOUBLE_EQ(p.final_max_cov_eig.mean, 0.5);
+  EXPECT_DOUBLE_EQ(p.replans.mean, 1.0);
+  EXPECT_DOUBLE_EQ(p.failed_replans.mean, 1.0);
+  EXPECT_DOUBLE_EQ(p.steps.mean, 11.0);
   EXPECT_EQ(p.mode_sequence, (std::vector<std::string>{"free", "wall_left"}));
 }
 
@@ -86,7 +86,7 @@ TEST(ExperimentSummaryTest, NoRunsGiveZeros) {
   EXPECT_EQ(p.success_rate, 0.0);
   EXPECT_EQ(p.plan_time_s.median, 0.0);
   EXPECT_EQ(p.final_error_mean, Eigen::VectorXd::Zero(2));
-  EXPECT_EQ(p.steps_mean, 0.0);
+  EXPECT_EQ(p.steps.mean, 0.0);
   EXPECT_TRUE(p.mode_sequence.empty());
   EXPECT_EQ(SummarizeExperiment(MakeWalledScenario(), 1, {}).runs, 0);
 }
@@ -112,7 +112,7 @@ TEST(ExperimentSummaryTest, SummaryJsonHasTheDocumentedFields) {
   EXPECT_EQ(p["total_time_s"]["mean"].get<double>(), s.total_time_s.mean);
   EXPECT_EQ(p["final_error"]["mean"][0].get<double>(), s.final_error_mean(0));
   EXPECT_EQ(p["final_error"]["mean"][1].get<double>(), s.final_error_mean(1));
-  EXPECT_EQ(p["final_error"]["mean_norm"].get<double>(), s.final_error_mean_norm);
+  EXPECT_EQ(p["final_error"]["mean_norm"].get<double>(), s.final_error_norm.mean);
   EXPECT_EQ(p["final_max_cov_eig"]["mean"].get<double>(), 0.5);
   EXPECT_EQ(p["replans"]["mean"].get<double>(), 1.0);
   EXPECT_EQ(p["failed_replans"]["mean"].get<double>(), 1.0);
@@ -124,7 +124,7 @@ TEST(ExperimentSummaryTest, SummaryJsonHasTheDocumentedFields) {
 TEST(ExperimentSummaryTest, TableAndJsonRenderTheSameSummary) {
   ExperimentSummary summary =
       SummarizeExperiment(MakeWalledScenario(), 7, {ThreeRuns("direct"), ThreeRuns("other")});
-  summary.planners[1].steps_mean = 42.5;
+  summary.planners[1].steps.mean = 42.5;
   summary.planners[1].final_error_mean = Eigen::Vector2d(1.25, -0.5);
   const std::string table = ResultsTable(summary);
   const auto j = nlohmann::json::parse(SummaryJson(summary));
@@ -133,15 +133,49 @@ TEST(ExperimentSummaryTest, TableAndJsonRenderTheSameSummary) {
   const std::string header = Row(table, "scenario walled");
   EXPECT_NE(header.find("other"), std::string::npos) << table;
   EXPECT_LT(header.find("direct"), header.find("other")) << table;
-  EXPECT_NE(Row(table, "steps, mean").find("11.0"), std::string::npos) << table;
-  EXPECT_NE(Row(table, "steps, mean").find("42.5"), std::string::npos) << table;
+  EXPECT_NE(Row(table, "steps").find("11.0 +- 1.0"), std::string::npos) << table;
+  EXPECT_NE(Row(table, "steps").find("42.5 +- 1.0"), std::string::npos) << table;
   EXPECT_NE(Row(table, "final error, mean").find("[0.100, -0.100]"), std::string::npos) << table;
   EXPECT_NE(Row(table, "final error, mean").find("[1.250, -0.500]"), std::string::npos) << table;
   EXPECT_NE(Row(table, "successes").find(" 2"), std::string::npos) << table;
   EXPECT_NE(Row(table, "first plan time, median (s)").find("0.2000"), std::string::npos) << table;
-  EXPECT_NE(Row(table, "total planning time, mean (s)").find("0.4000"), std::string::npos) << table;
-  EXPECT_NE(Row(table, "failed replans, mean").find("1.0"), std::string::npos) << table;
-  EXPECT_NE(Row(table, "final max covariance, mean").find("0.5000"), std::string::npos) << table;
+  EXPECT_NE(Row(table, "total planning time per run (s)").find("0.400 +- 0.200"), std::string::npos)
+      << table;
+  EXPECT_NE(Row(table, "failed replans").find("1.0 +- 1.0"), std::string::npos) << table;
+  EXPECT_NE(Row(table, "final max belief uncertainty").find("0.5000 +- 0.0000"), std::string::npos)
+      << table;
+  EXPECT_EQ(table.find("direct/hierarchical"), std::string::npos) << "no ratios without both";
+}
+
+// Sample standard deviations by hand: total times 0.2, 0.4, 0.6 -> 0.2; steps 10, 11, 12 -> 1;
+// failed replans 0, 2, 1 -> 1.
+TEST(ExperimentSummaryTest, SpreadsAreSampleStandardDeviations) {
+  const PlannerSummary p =
+      SummarizeExperiment(MakeWalledScenario(), 7, {ThreeRuns("direct")}).planners[0];
+  EXPECT_NEAR(p.total_time_s.stddev, 0.2, 1e-15);
+  EXPECT_NEAR(p.steps.stddev, 1.0, 1e-15);
+  EXPECT_NEAR(p.failed_replans.stddev, 1.0, 1e-15);
+  EXPECT_EQ(p.final_max_cov_eig.stddev, 0.0);
+}
+
+// With both planners, the table has a direct/hierarchical column: here the direct runs take
+// twice the hierarchical ones' planning time.
+TEST(ExperimentSummaryTest, BothPlannersGetARatioColumn) {
+  PlannerRuns hierarchical = ThreeRuns("hierarchical");
+  for (auto& r : hierarchical.runs) r.total_plan_time_s /= 2;
+  hierarchical.runs[0].first_plan.hierarchical.mode_sequence = {"free", "wall_left", "goal"};
+  const ExperimentSummary summary =
+      SummarizeExperiment(MakeWalledScenario(), 7, {hierarchical, ThreeRuns("direct")});
+  const std::string table = ResultsTable(summary);
+  EXPECT_NE(Row(table, "scenario walled").find("direct/hierarchical"), std::string::npos) << table;
+  const std::string time_row = Row(table, "total planning time per run (s)");
+  EXPECT_EQ(time_row.substr(time_row.size() - 4), "2.00") << table;
+  EXPECT_EQ(summary.planners[0].chosen_sequences,
+            (std::vector<std::vector<std::string>>{{"free", "wall_left", "goal"}}));
+  const auto j = nlohmann::json::parse(SummaryJson(summary));
+  EXPECT_EQ(j["planners"]["hierarchical"]["chosen_sequences"][0][1].get<std::string>(),
+            "wall_left");
+  EXPECT_FALSE(j["planners"]["direct"].contains("chosen_sequences"));
 }
 
 }  // namespace
