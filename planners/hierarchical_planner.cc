@@ -77,7 +77,8 @@ struct LegContext {
 // Solves one leg (its parent, one depth up, is done). Failures are recorded, never thrown.
 void SolveLeg(const LegContext& c, std::vector<Leg>* legs, int id) {
   Leg& leg = (*legs)[static_cast<std::size_t>(id)];
-  const std::string to = leg.target < 0 ? "the task goal" : "mode '" + c.mode_names[leg.target] + "'";
+  const std::string to =
+      leg.target < 0 ? "the task goal" : "mode '" + c.mode_names[leg.target] + "'";
   if (leg.parent >= 0 && !(*legs)[static_cast<std::size_t>(leg.parent)].ok) {
     leg.error = (*legs)[static_cast<std::size_t>(leg.parent)].error;
     return;
@@ -259,8 +260,8 @@ BeliefPlan HierarchicalPlanner::Plan(const Eigen::VectorXd& mean, const Eigen::M
     dynamics.CalcModeWeights(b0, &weights);
     weights.maxCoeff(&start_mode);
   }
-  const ModeSequenceSet set = EnumerateModeSequences(graph_, start_mode, goal_mode_,
-                                                     options_.sequences);
+  const ModeSequenceSet set =
+      EnumerateModeSequences(graph_, start_mode, goal_mode_, options_.sequences);
   LegTree tree = BuildLegTree(set);
   SolveLegs({direct_, leg_planner_, mode_goals_, mode_names_, b0, goal}, options_.threads, &tree);
   const Clock::time_point ranking_start = Clock::now();

@@ -47,9 +47,8 @@ ModeSequenceSet EnumerateModeSequences(const ModeGraph& graph, int start, int go
   for (int q = 0; q < graph.num_modes(); ++q) {
     if (q != start && q != goal && q != graph.default_mode) intermediates.push_back(q);
   }
-  const int max_length = options.max_intermediate_modes < 0
-                             ? static_cast<int>(intermediates.size())
-                             : options.max_intermediate_modes;
+  const int max_length = options.max_intermediate_modes < 0 ? static_cast<int>(intermediates.size())
+                                                            : options.max_intermediate_modes;
 
   // Breadth first over the length: `frontier` holds the reachable prefixes of the current length
   // (in mode-index order), each extended by one unused intermediate mode.

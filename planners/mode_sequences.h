@@ -51,10 +51,10 @@ struct ModeSequenceSet {
 
 /// The empty sequence (the direct candidate, always), then every sequence of distinct
 /// intermediate modes i_1..i_k (k >= 0) with start -> i_1 -> ... ->
-/// i_k -> goal reachable step by step (ModeGraph::Reachable), shortest first. Intermediate modes are all modes
-/// but the start, the goal and the default mode (the default mode is never a leg's goal: it is
-/// where the robot is when it is in no region). Throws std::invalid_argument for a mode index
-/// outside the graph or a bad option.
+/// i_k -> goal reachable step by step (ModeGraph::Reachable), shortest first. Intermediate modes
+/// are all modes but the start, the goal and the default mode (the default mode is never a leg's
+/// goal: it is where the robot is when it is in no region). Throws std::invalid_argument for a mode
+/// index outside the graph or a bad option.
 ModeSequenceSet EnumerateModeSequences(const ModeGraph& graph, int start, int goal,
                                        const ModeSequenceOptions& options = {});
 

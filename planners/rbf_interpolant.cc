@@ -6,8 +6,8 @@
 
 namespace hpomdp {
 
-RbfInterpolant::RbfInterpolant(Eigen::MatrixXd centers, const Eigen::VectorXd& values,
-                               double shape, double smoothing)
+RbfInterpolant::RbfInterpolant(Eigen::MatrixXd centers, const Eigen::VectorXd& values, double shape,
+                               double smoothing)
     : centers_(std::move(centers)), shape_(shape) {
   const Eigen::Index N = centers_.cols();
   if (N < 1 || centers_.rows() < 1) {

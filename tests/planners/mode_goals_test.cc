@@ -47,7 +47,8 @@ TEST_F(ModeGoalsTest, EachWallGoalLiesInItsRegionAtTheGlobalMinimum) {
   for (const char* name : {"wall_left", "wall_bottom"}) {
     const int q = model_.FindMode(name);
     const ModeGoal goal = ComputeModeGoal(dynamics_, q, options_);
-    EXPECT_TRUE(model_.mode(q).region->Contains(goal.point)) << name << ": " << goal.point.transpose();
+    EXPECT_TRUE(model_.mode(q).region->Contains(goal.point))
+        << name << ": " << goal.point.transpose();
     // No grid point is better by more than the tie tolerance the goal was allowed to give up
     // (plus 1e-6 for differential evolution's own convergence).
     EXPECT_LE(goal.cost, GridMinimum(q) + options_.tie_tolerance + 1e-6) << name;
@@ -80,8 +81,7 @@ TEST_F(ModeGoalsTest, ThePapersSampledPathAgreesWithTheExactOneAcrossTheWall) {
     const ModeGoal exact = ComputeModeGoal(dynamics_, q, options_);
     const ModeGoal paper = ComputeModeGoal(dynamics_, q, sampled);
     EXPECT_LT(std::abs(exact.point(across) - paper.point(across)), 0.35)
-        << name << ": exact " << exact.point.transpose() << ", sampled "
-        << paper.point.transpose();
+        << name << ": exact " << exact.point.transpose() << ", sampled " << paper.point.transpose();
     EXPECT_LT(paper.cost - exact.cost, 0.1) << name;
   }
 }
