@@ -1,0 +1,82 @@
+// The first plan on the `walled` scenario (MakeWalledScenario: free motion, contact readings)
+// from the paper's start, hierarchical and direct, and Algorithm 1 on its own.
+//   build/release/bench/diagrams/hierarchical_planner_bench --benchmark_repetitions=3
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/planners/hybrid_belief_dynamics.h"
+#include "hpomdp/planners/mode_goals.h"
+
+namespace hpomdp {
+namespace {
+
+double MaxEigenvalue(const Eigen::MatrixXd& cov) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(cov).eigenvalues().maxCoeff();
+}
+
+void ReportPlan(const BeliefPlan& plan, benchmark::State* state) {
+  state->counters["cost"] = plan.cost;
+  state->counters["horizon"] = plan.horizon();
+  state->counters["ipopt_iter"] = plan.stats.iterations;
+  state->counters["final_max_var"] = MaxEigenvalue(plan.covariances.back());
+  state->counters["final_err"] = plan.means.back().norm();
+}
+
+// Algorithm 1 for both wall modes (what the planner's constructor does once per model).
+void BM_ModeGoalsWalled(benchmark::State& state) {
+  const Scenario s = MakeWalledScenario();
+  const HybridBeliefDynamics dynamics(s.model);
+  ModeGoalOptions options = s.hierarchical.goals;
+  options.method = static_cast<ModeGoalMethod>(state.range(0));
+  options.lower = s.domain_lower;
+  options.upper = s.domain_upper;
+  if (options.method == ModeGoalMethod::kSampledInterpolated) options.tie_tolerance = 0.05;
+  for (auto _ : state) {
+    for (const char* name : {"wall_left", "wall_bottom"}) {
+      benchmark::DoNotOptimize(ComputeModeGoal(dynamics, s.model.FindMode(name), options));
+    }
+  }
+  state.SetLabel(state.range(0) == 0 ? "exact confidence" : "sampled + RBF (paper)");
+}
+BENCHMARK(BM_ModeGoalsWalled)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The first hierarchical plan: 5 candidates, 9 distinct legs. Counters split the time.
+void BM_HierarchicalPlanWalled(benchmark::State& state) {
+  const Scenario s = MakeWalledScenario();
+  const auto planner = MakeHierarchicalPlanner(s);
+  BeliefPlan plan;
+  double legs_s = 0, ranking_s = 0;
+  for (auto _ : state) {
+    plan = planner->Plan(s.belief_mean, s.belief_covariance, s.goal);
+    legs_s += plan.hierarchical.legs_time_s;
+    ranking_s += plan.hierarchical.ranking_time_s;
+  }
+  const double k = static_cast<double>(state.iterations());
+  state.counters["mode_goals_ms_once"] = 1e3 * planner->mode_goals_time_s();
+  state.counters["legs_ms"] = 1e3 * legs_s / k;
+  state.counters["ranking_ms"] = 1e3 * ranking_s / k;
+  state.counters["legs"] = plan.hierarchical.legs_solved;
+  state.counters["sequence_len"] = static_cast<double>(plan.hierarchical.mode_sequence.size());
+  ReportPlan(plan, &state);
+}
+BENCHMARK(BM_HierarchicalPlanWalled)->Unit(benchmark::kMillisecond);
+
+// The direct plan on the same scenario, for the ratio.
+void BM_DirectPlanWalledScenario(benchmark::State& state) {
+  const Scenario s = MakeWalledScenario();
+  const auto planner = MakeHierarchicalPlanner(s);
+  BeliefPlan plan;
+  for (auto _ : state) {
+    plan = planner->direct_planner().Plan(s.belief_mean, s.belief_covariance, s.goal);
+  }
+  ReportPlan(plan, &state);
+}
+BENCHMARK(BM_DirectPlanWalledScenario)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace hpomdp
+
+BENCHMARK_MAIN();
