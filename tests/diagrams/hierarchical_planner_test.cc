@@ -114,6 +114,21 @@ TEST_F(HierarchicalWalledTest, ParallelLegsGiveTheSerialPlan) {
   }
 }
 
+// Footnote 1's length penalty: at 1 per intermediate mode (Hellinger distances are at most 1) no
+// candidate with a wall can beat the direct one, whose score is its Hellinger distance alone.
+TEST_F(HierarchicalWalledTest, ALengthPenaltyOfOnePrefersTheDirectCandidate) {
+  Scenario scenario = *scenario_;
+  scenario.hierarchical.length_penalty = 1.0;
+  const BeliefPlan plan = Plan(*MakeHierarchicalPlanner(scenario));
+  EXPECT_EQ(plan.hierarchical.chosen, 0);
+  EXPECT_EQ(plan.hierarchical.mode_sequence, (std::vector<std::string>{"free", "goal"}));
+  for (const PlanCandidate& c : plan.hierarchical.candidates) {
+    if (c.feasible) {
+      EXPECT_DOUBLE_EQ(c.score, c.hellinger + (c.legs - 1) * 1.0);
+    }
+  }
+}
+
 TEST(HierarchicalPlannerTest, AnUnknownGoalModeIsRefusedByName) {
   Scenario scenario = MakeWalledScenario();
   scenario.hierarchical.goal_mode = "target";
