@@ -155,8 +155,10 @@ void PrintHierarchical(const HierarchicalPlanner& planner, const BeliefPlan& pla
   std::printf(")\n");
 }
 
-int Plan(const std::string& name, const std::string& planner_kind, bool json) {
-  const Scenario scenario = MakeScenario(name);
+int Plan(const std::string& name, const std::string& planner_kind, int threads, bool json) {
+  if (threads < 1) throw UsageError("--threads must be at least 1");
+  Scenario scenario = MakeScenario(name);
+  scenario.hierarchical.threads = threads;
   auto planner = MakePlanner(scenario, planner_kind);
   const BeliefPlan plan = planner->Plan(InitialBelief(scenario), scenario.goal, nullptr, 0);
   const auto modes = PlanModeSequence(plan);
@@ -248,6 +250,8 @@ int Main(int argc, char** argv) {
   plan->add_option("--planner", plan_planner, "hierarchical or direct (default direct)")
       ->check(CLI::IsMember({"hierarchical", "direct"}));
   plan->add_option("--seed", seed, "seed (planning is deterministic)");
+  plan->add_option("--threads", threads,
+                   "hierarchical: legs of one depth in parallel (the plan does not depend on it)");
   plan->add_flag("--json", json, "print the plan as JSON");
 
   auto* diagram = app.add_subcommand("diagram", "print the closed-loop diagram as Graphviz DOT");
@@ -272,7 +276,7 @@ int Main(int argc, char** argv) {
 
   try {
     if (*run) return Run(scenario, run_planner, runs, seed, threads, out, !no_progress);
-    if (*plan) return Plan(scenario, plan_planner, json);
+    if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {
       const Scenario s = MakeScenario(scenario);
       std::cout << BuildClosedLoop(s, MakeDirectPlanner(s)).diagram->GetGraphvizString();
