@@ -1,5 +1,7 @@
 #include "hpomdp/planners/belief_dynamics.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -29,7 +31,11 @@ BeliefDynamicsWorkspace::BeliefDynamicsWorkspace(int belief_size, int control_si
       Fb(Eigen::MatrixXd::Zero(belief_size, belief_size)),
       Fu(Eigen::MatrixXd::Zero(belief_size, control_size)),
       mode_weights(Eigen::VectorXd::Zero(num_modes)),
-      buffers_(std::move(buffers)) {}
+      hessian(Eigen::MatrixXd::Zero(belief_size + control_size, belief_size + control_size)),
+      buffers_(std::move(buffers)),
+      fd_b_(Eigen::VectorXd::Zero(belief_size)),
+      fd_u_(Eigen::VectorXd::Zero(control_size)),
+      fd_grad_(Eigen::VectorXd::Zero(belief_size + control_size)) {}
 
 BeliefDynamicsWorkspace BeliefDynamics::MakeWorkspace() const {
   return BeliefDynamicsWorkspace(nb_, m_, num_modes_, DoMakeBuffers());
@@ -78,6 +84,58 @@ void BeliefDynamics::CalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,
   }
   w->resize(num_modes_);
   DoCalcModeWeights(b, w);
+}
+
+void BeliefDynamics::CalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                         const Eigen::Ref<const Eigen::VectorXd>& u,
+                                         const Eigen::Ref<const Eigen::VectorXd>& w,
+                                         BeliefDynamicsWorkspace* ws) const {
+  CheckSizes("CalcWeightedHessian", b, u, ws);
+  if (w.size() != nb_) {
+    throw std::invalid_argument("BeliefDynamics::CalcWeightedHessian: weight has size " +
+                                std::to_string(w.size()) + " (expected " + std::to_string(nb_) +
+                                ")");
+  }
+  DoCalcWeightedHessian(b, u, w, ws);
+}
+
+void BeliefDynamics::DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                           const Eigen::Ref<const Eigen::VectorXd>& u,
+                                           const Eigen::Ref<const Eigen::VectorXd>& w,
+                                           BeliefDynamicsWorkspace* ws) const {
+  constexpr double kRelativeStep = 1e-5;
+  const int nz = nb_ + m_;
+  for (int k = 0; k < nz; ++k) {
+    const double z = k < nb_ ? b(k) : u(k - nb_);
+    double h = kRelativeStep * (1.0 + std::abs(z));
+    bool variance = false;
+    for (int j = 0; j < n_ && !variance; ++j) variance = k == n_ + CovarianceEntryIndex(n_, j, j);
+    if (variance && z > 0.0) h = std::min(h, 0.5 * z);
+    for (int side = 0; side < 2; ++side) {
+      const double step = side == 0 ? h : -h;
+      ws->fd_b_ = b;
+      ws->fd_u_ = u;
+      if (k < nb_) {
+        ws->fd_b_(k) += step;
+      } else {
+        ws->fd_u_(k - nb_) += step;
+      }
+      DoCalcDiff(ws->fd_b_, ws->fd_u_, ws);
+      if (side == 0) {
+        ws->fd_grad_.head(nb_).noalias() = ws->Fb.transpose() * w;
+        ws->fd_grad_.tail(m_).noalias() = ws->Fu.transpose() * w;
+      } else {
+        ws->fd_grad_.head(nb_).noalias() -= ws->Fb.transpose() * w;
+        ws->fd_grad_.tail(m_).noalias() -= ws->Fu.transpose() * w;
+      }
+    }
+    ws->hessian.col(k) = ws->fd_grad_ / (2.0 * h);
+  }
+  for (int j = 0; j < nz; ++j) {
+    for (int i = j + 1; i < nz; ++i) {
+      ws->hessian(i, j) = ws->hessian(j, i) = 0.5 * (ws->hessian(i, j) + ws->hessian(j, i));
+    }
+  }
 }
 
 }  // namespace hpomdp

@@ -26,6 +26,9 @@ class BeliefDynamicsWorkspace {
   Eigen::MatrixXd Fu;
   /// Mode weights b^q_{t+1} of the next belief, size num_modes(); sums to 1.
   Eigen::VectorXd mode_weights;
+  /// d^2 (w' b_{t+1}) / d(b_t, u_t)^2 of the last CalcWeightedHessian, symmetric, (belief_size() +
+  /// control_size()) squared; the variables in the order [b_t; u_t].
+  Eigen::MatrixXd hessian;
 
   /// An empty workspace, to be assigned from MakeWorkspace() before use (a call with it throws
   /// std::logic_error).
@@ -36,6 +39,8 @@ class BeliefDynamicsWorkspace {
   BeliefDynamicsWorkspace(int belief_size, int control_size, int num_modes, std::any buffers);
 
   std::any buffers_;  // the making model's buffers (its own type), sized by DoMakeBuffers
+  // Scratch of the default DoCalcWeightedHessian (central differences).
+  Eigen::VectorXd fd_b_, fd_u_, fd_grad_;
 };
 
 /// One step of belief dynamics b_{t+1} = f(b_t, u_t) under the maximum-likely
@@ -77,6 +82,18 @@ class BeliefDynamics {
   /// Writes the mode weights of belief b itself (before any step) into *w.
   void CalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd* w) const;
 
+  /// Writes ws->hessian = d^2 (w' f(b, u)) / d(b, u)^2 for a weight w of size belief_size() (the
+  /// second derivatives the direct planner's Hessian of the Lagrangian needs). Leaves ws->next,
+  /// ws->Fb, ws->Fu and ws->mode_weights unspecified. Throws std::invalid_argument on bad sizes.
+  void CalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                           const Eigen::Ref<const Eigen::VectorXd>& u,
+                           const Eigen::Ref<const Eigen::VectorXd>& w,
+                           BeliefDynamicsWorkspace* ws) const;
+
+  /// True when CalcWeightedHessian is exact to round-off (a closed form); false when it is the
+  /// default, central differences of the exact Jacobians (see DoCalcWeightedHessian).
+  virtual bool has_exact_hessian() const { return false; }
+
  protected:
   BeliefDynamics(int state_size, int control_size, int num_modes);
 
@@ -105,6 +122,14 @@ class BeliefDynamics {
                           BeliefDynamicsWorkspace* ws) const = 0;
   virtual void DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,
                                  Eigen::VectorXd* w) const = 0;
+  /// Default: central differences of the exact gradient [Fb' w; Fu' w] from CalcDiff, one pair per
+  /// variable, step 1e-5 (1 + |z_k|) (a variance's step at most half its value so the perturbed
+  /// covariance stays positive semi-definite), symmetrized. Truncation error O(h^2): a relative
+  /// error about 1e-8 on smooth dynamics. A model with a closed form overrides it.
+  virtual void DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                     const Eigen::Ref<const Eigen::VectorXd>& u,
+                                     const Eigen::Ref<const Eigen::VectorXd>& w,
+                                     BeliefDynamicsWorkspace* ws) const;
 
  private:
   void CheckSizes(const char* what, const Eigen::Ref<const Eigen::VectorXd>& b,

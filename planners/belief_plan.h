@@ -18,12 +18,20 @@ struct BeliefPlanStats {
   int constraint_evaluations = 0;
   int gradient_evaluations = 0;
   int jacobian_evaluations = 0;
-  /// Wall time of the whole plan, seconds (steady clock).
+  /// Evaluations of the Hessian of the Lagrangian (0 unless the Hessian option is kSecondOrder,
+  /// or the objective's with kGaussNewton).
+  int hessian_evaluations = 0;
+  /// Wall time of the plan, seconds (steady clock): the set-up and the solve, not the wait for
+  /// the process-wide Ipopt lock (that is lock_wait_s).
   double wall_time_s = 0.0;
+  /// Wall time spent waiting for the Ipopt lock before the solve (other threads' solves).
+  double lock_wait_s = 0.0;
   /// Part of the wall time spent in the belief dynamics (values only).
   double dynamics_time_s = 0.0;
   /// Part spent in the belief dynamics' derivatives (CalcDiff, chained).
   double derivatives_time_s = 0.0;
+  /// Part spent in the Hessian of the Lagrangian (kSecondOrder only).
+  double hessian_time_s = 0.0;
   /// The rest: Ipopt itself (linear algebra, line search), cost, setup.
   double solver_time_s = 0.0;
   /// Largest |constraint| at the solution (segment defect, infinity norm).

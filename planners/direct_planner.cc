@@ -87,7 +87,9 @@ class IpoptAdapter final : public Ipopt::TNLP {
     n = problem_.num_variables();
     m = problem_.num_constraints();
     nnz_jac_g = problem_.jacobian_nonzeros();
-    nnz_h_lag = gauss_newton() ? problem_.hessian_nonzeros() : 0;
+    nnz_h_lag = gauss_newton()   ? problem_.hessian_nonzeros()
+                : second_order() ? problem_.lagrangian_hessian_nonzeros()
+                                 : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -142,17 +144,32 @@ class IpoptAdapter final : public Ipopt::TNLP {
   }
 
   // Gauss-Newton: the objective's exact Hessian; the multipliers (constraint
-  // curvature) are left out. Not called with the limited-memory option.
-  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number obj_factor, Ipopt::Index,
-              const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
-              Ipopt::Number* values) override {
-    if (!gauss_newton()) return false;
-    if (values == nullptr) {
-      problem_.HessianStructure(iRow, jCol);
-    } else {
-      problem_.FillObjectiveHessian(obj_factor, values);
+  // curvature) are left out. Second order: the Hessian of the Lagrangian. Not
+  // called with the limited-memory option.
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* iRow,
+              Ipopt::Index* jCol, Ipopt::Number* values) override {
+    if (gauss_newton()) {
+      if (values == nullptr) {
+        problem_.HessianStructure(iRow, jCol);
+      } else {
+        problem_.FillObjectiveHessian(obj_factor, values);
+      }
+      return true;
     }
-    return true;
+    if (!second_order()) return false;
+    if (values == nullptr) {
+      problem_.LagrangianHessianStructure(iRow, jCol);
+      return true;
+    }
+    try {
+      problem_.FillLagrangianHessian(x, obj_factor, lambda, &ws_, values);
+    } catch (const std::exception& e) {
+      if (first_error_.empty()) first_error_ = e.what();
+      return false;
+    }
+    const int nnz = problem_.lagrangian_hessian_nonzeros();
+    return Eigen::Map<const Eigen::VectorXd>(values, nnz).allFinite();
   }
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
@@ -165,6 +182,9 @@ class IpoptAdapter final : public Ipopt::TNLP {
 
   bool gauss_newton() const {
     return problem_.options().hessian == DirectPlannerHessian::kGaussNewton;
+  }
+  bool second_order() const {
+    return problem_.options().hessian == DirectPlannerHessian::kSecondOrder;
   }
   const Eigen::VectorXd& solution() const { return x_; }
   double cost() const { return cost_; }
@@ -305,8 +325,11 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
   Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(problem_, &ws, x0);
   Ipopt::ApplicationReturnStatus status;
   BeliefPlanStats stats;
+  double lock_wait_s = 0.0;
   {
+    const Clock::time_point before_lock = Clock::now();
     std::lock_guard<std::mutex> lock(IpoptMutex());
+    lock_wait_s = Seconds(Clock::now() - before_lock);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->RethrowNonIpoptException(false);
     Ipopt::OptionsList& opts = *app->Options();
@@ -330,10 +353,9 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     Ipopt::SmartPtr<Ipopt::SolveStatistics> s = app->Statistics();
     if (Ipopt::IsValid(s)) {
       stats.iterations = s->IterationCount();
-      int hessian_evaluations = 0;
       s->NumberOfEvaluations(stats.objective_evaluations, stats.constraint_evaluations,
                              stats.gradient_evaluations, stats.jacobian_evaluations,
-                             hessian_evaluations);
+                             stats.hessian_evaluations);
     }
   }
   stats.status = StatusName(status);
@@ -346,6 +368,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
   const Eigen::VectorXd x = nlp->solution();
   stats.dynamics_time_s = ws.dynamics_time_s;
   stats.derivatives_time_s = ws.derivatives_time_s;
+  stats.hessian_time_s = ws.hessian_time_s;
 
   BeliefPlan plan;
   plan.goal = goal;
@@ -380,8 +403,10 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     b = rollout.next;
     weights = rollout.mode_weights;
   }
-  stats.wall_time_s = Seconds(Clock::now() - start);
-  stats.solver_time_s = stats.wall_time_s - stats.dynamics_time_s - stats.derivatives_time_s;
+  stats.lock_wait_s = lock_wait_s;
+  stats.wall_time_s = Seconds(Clock::now() - start) - lock_wait_s;
+  stats.solver_time_s =
+      stats.wall_time_s - stats.dynamics_time_s - stats.derivatives_time_s - stats.hessian_time_s;
   plan.stats = stats;
   return plan;
 }

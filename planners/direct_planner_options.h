@@ -15,6 +15,15 @@ enum class DirectPlannerHessian {
   /// constraints' curvature left out: a Gauss-Newton model. Converges in one
   /// or two iterations on linear-Gaussian problems; stalls on the walled domain.
   kGaussNewton,
+  /// The full Hessian of the Lagrangian (Ipopt's exact-Hessian mode): the objective's block plus
+  /// sum_i lambda_i' d^2 g_i, one dense (nb + m)^2 block per segment, from the belief dynamics'
+  /// second derivatives (BeliefDynamics::CalcWeightedHessian) chained through the segment's steps
+  /// by a second-order adjoint (DirectTranscription::CalcSegmentHessian). Exact to round-off when
+  /// the dynamics have a closed form (LinearGaussianBeliefDynamics::has_exact_hessian());
+  /// HybridBeliefDynamics gives central differences of its exact AutoDiff Jacobians
+  /// (docs/planners.md
+  /// says why and how accurate).
+  kSecondOrder,
 };
 
 /// Options of the direct belief-space planner (paper appendix A).

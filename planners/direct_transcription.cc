@@ -126,6 +126,15 @@ DirectTranscriptionWorkspace::DirectTranscriptionWorkspace(const DirectTranscrip
   error_ = Eigen::VectorXd::Zero(n);
   tmp_b_ = Eigen::MatrixXd::Zero(nb, nb);
   tmp_u_ = Eigen::MatrixXd::Zero(nb, m);
+  const int d = problem.steps_per_segment(), nz = nb + m;
+  segment_hessian = Eigen::MatrixXd::Zero(nz, nz);
+  step_b_.assign(d, Eigen::VectorXd::Zero(nb));
+  step_J_.assign(d, Eigen::MatrixXd::Zero(nz, nz));
+  step_Fb_.assign(d, Eigen::MatrixXd::Zero(nb, nb));
+  adjoint_ = Eigen::VectorXd::Zero(nb);
+  adjoint_tmp_ = Eigen::VectorXd::Zero(nb);
+  HJ_ = Eigen::MatrixXd::Zero(nz, nz);
+  block_ = Eigen::MatrixXd::Zero(nz, nz);
 }
 
 DirectTranscription::Workspace DirectTranscription::MakeWorkspace(
@@ -329,6 +338,98 @@ void DirectTranscription::FillObjectiveHessian(double obj_factor, double* values
         if (block == 2) h = 2.0 * Lambda_tri_(r, c);
         values[k++] = obj_factor * h;
       });
+}
+
+void DirectTranscription::CalcSegmentHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                             const Eigen::Ref<const Eigen::VectorXd>& u,
+                                             const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                             Workspace* ws) const {
+  // Forward: b_k, J_k = [[d b_k / d b, d b_k / d u], [0, I]] and Fb_k of every step.
+  ws->segment = b;
+  ws->block_.setIdentity();
+  for (int k = 0; k < steps_per_segment_; ++k) {
+    ws->step_b_[k] = ws->segment;
+    ws->step_J_[k] = ws->block_;
+    dynamics_->CalcDiff(ws->segment, u, &ws->step_);
+    ws->step_Fb_[k] = ws->step_.Fb;
+    ws->HJ_.topRows(nb_).noalias() = ws->step_.Fb * ws->block_.topRows(nb_);
+    ws->HJ_.topRightCorner(nb_, m_) += ws->step_.Fu;
+    ws->block_.topRows(nb_) = ws->HJ_.topRows(nb_);
+    ws->segment = ws->step_.next;
+  }
+  // Backward: second-order adjoint.
+  ws->segment_hessian.setZero();
+  ws->adjoint_ = lambda;
+  for (int k = steps_per_segment_ - 1; k >= 0; --k) {
+    dynamics_->CalcWeightedHessian(ws->step_b_[k], u, ws->adjoint_, &ws->step_);
+    ws->HJ_.noalias() = ws->step_.hessian * ws->step_J_[k];
+    ws->segment_hessian.noalias() += ws->step_J_[k].transpose() * ws->HJ_;
+    ws->adjoint_tmp_.noalias() = ws->step_Fb_[k].transpose() * ws->adjoint_;
+    ws->adjoint_ = ws->adjoint_tmp_;
+  }
+}
+
+int DirectTranscription::lagrangian_hessian_nonzeros() const {
+  const int nz = nb_ + m_;
+  return m_ * (m_ + 1) / 2 + (M_ - 1) * nz * (nz + 1) / 2 + nb_ * (nb_ + 1) / 2;
+}
+
+namespace {
+
+// Lower triangle of a dense square block, column by column.
+template <class F>
+void ForEachLowerEntry(int size, F&& f) {
+  for (int c = 0; c < size; ++c)
+    for (int r = c; r < size; ++r) f(r, c);
+}
+
+}  // namespace
+
+void DirectTranscription::LagrangianHessianStructure(int* rows, int* cols) const {
+  int k = 0;
+  auto block = [&](int offset, int size) {
+    ForEachLowerEntry(size, [&](int r, int c) {
+      rows[k] = offset + r;
+      cols[k] = offset + c;
+      ++k;
+    });
+  };
+  block(control_index(0), m_);
+  for (int i = 1; i < M_; ++i) block(knot_index(i), nb_ + m_);
+  block(knot_index(M_), nb_);
+}
+
+void DirectTranscription::FillLagrangianHessian(const double* x, double obj_factor,
+                                                const double* lambda, Workspace* ws,
+                                                double* values) const {
+  const Clock::time_point start = Clock::now();
+  int k = 0;
+  auto emit = [&](const Eigen::Ref<const Eigen::MatrixXd>& B) {
+    ForEachLowerEntry(static_cast<int>(B.rows()), [&](int r, int c) { values[k++] = B(r, c); });
+  };
+  try {
+    for (int i = 0; i < M_; ++i) {  // block [b_i; u_i]: -d2(lambda_i' Phi) + objective
+      Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
+      Eigen::Map<const Eigen::VectorXd> b(i == 0 ? ws->b0_.data() : x + knot_index(i), nb_);
+      CalcSegmentHessian(b, u, Eigen::Map<const Eigen::VectorXd>(lambda + i * nb_, nb_), ws);
+      ws->block_ = -ws->segment_hessian;
+      ws->block_.bottomRightCorner(m_, m_) += (2.0 * obj_factor) * options_.R;
+      if (i == 0) {
+        emit(ws->block_.bottomRightCorner(m_, m_));
+      } else {
+        ws->block_.topLeftCorner(n_, n_) += (2.0 * obj_factor) * options_.Q;
+        emit(ws->block_);
+      }
+    }
+  } catch (...) {
+    ws->hessian_time_s += Seconds(Clock::now() - start);
+    throw;
+  }
+  ws->block_.setZero();  // b_M: objective only
+  ws->block_.topLeftCorner(n_, n_) = (2.0 * obj_factor) * (options_.Q + Q_T_);
+  ws->block_.block(n_, n_, nb_ - n_, nb_ - n_) = (2.0 * obj_factor) * Lambda_tri_;
+  emit(ws->block_.topLeftCorner(nb_, nb_));
+  ws->hessian_time_s += Seconds(Clock::now() - start);
 }
 
 }  // namespace hpomdp

@@ -29,9 +29,14 @@ class DirectTranscriptionWorkspace {
   /// u_i.
   std::vector<Eigen::VectorXd> phi;
   std::vector<Eigen::MatrixXd> phi_b, phi_u;
-  /// Wall time spent in the belief dynamics and in their derivatives, summed over calls.
+  /// d^2 (lambda' Phi(b, u)) / d(b, u)^2 of the last CalcSegmentHessian, (nb + m) squared,
+  /// variables in the order [b; u].
+  Eigen::MatrixXd segment_hessian;
+  /// Wall time spent in the belief dynamics, in their derivatives and in the Hessian of the
+  /// Lagrangian, summed over calls.
   double dynamics_time_s = 0.0;
   double derivatives_time_s = 0.0;
+  double hessian_time_s = 0.0;
 
  private:
   friend class DirectTranscription;
@@ -42,6 +47,12 @@ class DirectTranscriptionWorkspace {
   BeliefDynamicsWorkspace step_;
   Eigen::VectorXd error_;
   Eigen::MatrixXd tmp_b_, tmp_u_;
+  // CalcSegmentHessian: per step k of the segment the belief b_k, d b_k / d(b, u) as an (nb + m)
+  // square [[db_k/db, db_k/du], [0, I]], the step's Fb; the adjoint, a product, one dense block.
+  std::vector<Eigen::VectorXd> step_b_;
+  std::vector<Eigen::MatrixXd> step_J_, step_Fb_;
+  Eigen::VectorXd adjoint_, adjoint_tmp_;
+  Eigen::MatrixXd HJ_, block_;
 };
 
 /// The nonlinear program of the direct transcription over M segments (paper
@@ -113,6 +124,26 @@ class DirectTranscription {
   void HessianStructure(int* rows, int* cols) const;
   /// obj_factor times the objective's exact Hessian, in HessianStructure's order.
   void FillObjectiveHessian(double obj_factor, double* values) const;
+
+  /// d^2 (lambda' Phi(b, u)) / d(b, u)^2 into ws->segment_hessian: the segment map's steps
+  /// forward (their Jacobians chained), then backward with the adjoint a_d = lambda,
+  /// a_k = Fb_k' a_{k+1}: sum_k J_k' [d^2 (a_{k+1}' f)(b_k, u)] J_k, J_k = d(b_k, u) / d(b, u),
+  /// the step's second derivatives from BeliefDynamics::CalcWeightedHessian.
+  void CalcSegmentHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                          const Eigen::Ref<const Eigen::VectorXd>& u,
+                          const Eigen::Ref<const Eigen::VectorXd>& lambda, Workspace* ws) const;
+
+  /// Nonzeros of the Hessian of the Lagrangian, lower triangle: u_0's m x m block, per segment
+  /// i = 1..M-1 the dense (nb + m) block of [b_i; u_i] (contiguous in x), b_M's nb x nb block.
+  int lagrangian_hessian_nonzeros() const;
+  /// Row and column (row >= column) of each nonzero, in FillLagrangianHessian's order.
+  void LagrangianHessianStructure(int* rows, int* cols) const;
+  /// Ipopt's Hessian of the Lagrangian at x: obj_factor times the objective's Hessian plus
+  /// sum_i lambda_i' d^2 g_i = -sum_i d^2 (lambda_i' Phi(b_i, u_i)) (lambda: num_constraints(),
+  /// segment by segment as g). Adds its time to ws->hessian_time_s; exceptions of the belief
+  /// dynamics pass through.
+  void FillLagrangianHessian(const double* x, double obj_factor, const double* lambda,
+                             Workspace* ws, double* values) const;
 
  private:
   std::shared_ptr<const BeliefDynamics> dynamics_;

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace hpomdp {
 
@@ -29,11 +30,22 @@ struct LinearGaussianBeliefDynamics::Buffers {
         IKC(n, n),
         G(n, n),
         Sigma_post(n, n),
-        S_llt(Eigen::MatrixXd::Identity(k, k)) {}  // sizes the LLT
+        S_llt(Eigen::MatrixXd::Identity(k, k)),  // sizes the LLT
+        SiC(k, n),
+        H(n, n),
+        Wsym(n, n),
+        Y(n, n),
+        PH(n, n),
+        YPH(n, n),
+        P(CovarianceEntryCount(n), Eigen::MatrixXd::Zero(n, n)) {}
 
   Eigen::VectorXd mean;
   Eigen::MatrixXd Sigma, Sigma_prior, S, CSigma, Kt, IKC, G, Sigma_post;
+  // Second derivatives: S^-1 C, H = C' S^-1 C, the symmetric weight matrix, Y = (I-KC)' W (I-KC),
+  // products, and per covariance entry P = A D A'.
   Eigen::LLT<Eigen::MatrixXd> S_llt;
+  Eigen::MatrixXd SiC, H, Wsym, Y, PH, YPH;
+  std::vector<Eigen::MatrixXd> P;
 };
 
 LinearGaussianBeliefDynamics::LinearGaussianBeliefDynamics(Eigen::MatrixXd A, Eigen::MatrixXd B,
@@ -126,6 +138,44 @@ void LinearGaussianBeliefDynamics::DoCalcDiff(const Eigen::Ref<const Eigen::Vect
           ws->Fb(n + CovarianceEntryIndex(n, r, s), col) = d;
         }
       }
+    }
+  }
+}
+
+void LinearGaussianBeliefDynamics::DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                                         const Eigen::Ref<const Eigen::VectorXd>& u,
+                                                         const Eigen::Ref<const Eigen::VectorXd>& w,
+                                                         BeliefDynamicsWorkspace* ws) const {
+  Buffers& buf = buffers<Buffers>(ws);
+  Step(b, u, ws, &buf);
+  const int n = state_size();
+  buf.SiC = C_;
+  buf.S_llt.solveInPlace(buf.SiC);
+  buf.H.noalias() = C_.transpose() * buf.SiC;
+  // w' vech(X) = trace(Wsym X) for a symmetric X, Wsym = (Wlow + Wlow') / 2.
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      const double wij = w(n + CovarianceEntryIndex(n, i, j));
+      buf.Wsym(i, j) = buf.Wsym(j, i) = i == j ? wij : 0.5 * wij;
+    }
+  }
+  buf.Y.noalias() = buf.IKC.transpose() * buf.Wsym * buf.IKC;
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {  // P = A D A', D = E_ij + E_ji (or E_ii)
+      Eigen::MatrixXd& P = buf.P[CovarianceEntryIndex(n, i, j)];
+      P.noalias() = A_.col(i) * A_.col(j).transpose();
+      if (i != j) P.noalias() += A_.col(j) * A_.col(i).transpose();
+    }
+  }
+  // w' d2Sigma+[Da, Db] = -trace(Y (Pa H Pb + Pb H Pa)) = -2 trace(Y Pa H Pb).
+  ws->hessian.setZero();
+  const int nt = CovarianceEntryCount(n);
+  for (int a = 0; a < nt; ++a) {
+    buf.PH.noalias() = buf.P[a] * buf.H;
+    buf.YPH.noalias() = buf.Y * buf.PH;
+    for (int c = 0; c <= a; ++c) {
+      const double h = -2.0 * buf.YPH.transpose().cwiseProduct(buf.P[c]).sum();
+      ws->hessian(n + a, n + c) = ws->hessian(n + c, n + a) = h;
     }
   }
 }

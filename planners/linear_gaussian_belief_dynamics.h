@@ -15,7 +15,9 @@ namespace hpomdp {
 ///   Sigma- = A Sigma A' + V,  K = Sigma- C' (C Sigma- C' + W)^-1,
 ///   Sigma+ = (I - K C) Sigma-,
 /// the Kalman filter's Riccati recursion. Derivatives are analytic:
-/// dSigma+ = G dSigma G' with G = (I - K C) A.
+/// dSigma+ = G dSigma G' with G = (I - K C) A; second derivatives too (only the covariance
+/// block is nonzero): d2Sigma+[D1, D2] = -(I - K C)(P1 H P2 + P2 H P1)(I - K C)' with
+/// Pk = A Dk A', H = C' S^-1 C, S = C Sigma- C' + W.
 class LinearGaussianBeliefDynamics final : public BeliefDynamics {
  public:
   /// Throws std::invalid_argument naming the matrix when a size disagrees, when
@@ -30,6 +32,9 @@ class LinearGaussianBeliefDynamics final : public BeliefDynamics {
   const Eigen::MatrixXd& W() const { return W_; }
   const Eigen::MatrixXd& V() const { return V_; }
 
+  /// True: CalcWeightedHessian is the closed form above.
+  bool has_exact_hessian() const override { return true; }
+
  private:
   struct Buffers;
 
@@ -42,6 +47,10 @@ class LinearGaussianBeliefDynamics final : public BeliefDynamics {
                   BeliefDynamicsWorkspace* ws) const override;
   void DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,
                          Eigen::VectorXd* w) const override;
+  void DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                             const Eigen::Ref<const Eigen::VectorXd>& u,
+                             const Eigen::Ref<const Eigen::VectorXd>& w,
+                             BeliefDynamicsWorkspace* ws) const override;
 
   // Fills ws->next, ws->mode_weights and the buffers' I - K C.
   void Step(const Eigen::Ref<const Eigen::VectorXd>& b, const Eigen::Ref<const Eigen::VectorXd>& u,

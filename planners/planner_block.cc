@@ -60,8 +60,11 @@ void PlannerBlock::Replan(const HybridBelief& belief, BeliefPlan* plan,
   const auto start = std::chrono::steady_clock::now();
   BeliefPlan next =
       planner_->Plan(belief, options_.goal, status->has_plan ? plan : nullptr, status->step);
+  // The planner's own time: a wait for the process-wide Ipopt lock (other threads' solves) is
+  // not planning.
   const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
+      next.stats.lock_wait_s;
   if (!status->has_plan) {
     status->first_plan_time_s = seconds;
   } else {

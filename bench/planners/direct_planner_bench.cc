@@ -27,14 +27,16 @@ DirectPlannerOptions WalledOptions(int segments) {
   return o;
 }
 
-// Arg: number of segments M.
+// Args: number of segments M, Hessian (0 limited-memory, 1 Gauss-Newton, 2 second order).
 void BM_DirectPlanWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
-  const DirectPlanner planner(dyn, WalledOptions(static_cast<int>(state.range(0))));
+  DirectPlannerOptions o = WalledOptions(static_cast<int>(state.range(0)));
+  o.hessian = static_cast<DirectPlannerHessian>(state.range(1));
+  const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d mean(5, 5), goal(0, 0);
   const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
   BeliefPlan plan;
-  double dyn_s = 0, diff_s = 0, solver_s = 0;
+  double dyn_s = 0, diff_s = 0, hess_s = 0, solver_s = 0;
   for (auto _ : state) {
     try {
       plan = planner.Plan(mean, cov, goal);
@@ -44,6 +46,7 @@ void BM_DirectPlanWalled(benchmark::State& state) {
     }
     dyn_s += plan.stats.dynamics_time_s;
     diff_s += plan.stats.derivatives_time_s;
+    hess_s += plan.stats.hessian_time_s;
     solver_s += plan.stats.solver_time_s;
   }
   const double k = static_cast<double>(state.iterations());
@@ -53,6 +56,8 @@ void BM_DirectPlanWalled(benchmark::State& state) {
   state.counters["jac_evals"] = plan.stats.jacobian_evaluations;
   state.counters["dyn_ms"] = 1e3 * dyn_s / k;
   state.counters["diff_ms"] = 1e3 * diff_s / k;
+  state.counters["hess_ms"] = 1e3 * hess_s / k;
+  state.counters["hess_evals"] = plan.stats.hessian_evaluations;
   state.counters["solver_ms"] = 1e3 * solver_s / k;
   state.counters["cost"] = plan.cost;
   state.counters["mu_x"] = plan.means.back()(0);
@@ -64,10 +69,8 @@ void BM_DirectPlanWalled(benchmark::State& state) {
   state.counters["acceptable"] = plan.stats.status == "Solved_To_Acceptable_Level" ? 1 : 0;
 }
 BENCHMARK(BM_DirectPlanWalled)
-    ->Arg(4)
-    ->Arg(5)
-    ->Arg(10)
-    ->Arg(20)
+    ->ArgNames({"M", "hessian"})
+    ->ArgsProduct({{4, 5, 10, 20}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 

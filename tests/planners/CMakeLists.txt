@@ -8,3 +8,5 @@ hpomdp_add_test(hybrid_belief_dynamics_test
   SOURCES hybrid_belief_dynamics_test.cc LIBS hpomdp::planners hpomdp::benchmarking)
 hpomdp_add_test(planner_block_test SOURCES planner_block_test.cc LIBS hpomdp::planners)
 hpomdp_add_test(blqr_controller_test SOURCES blqr_controller_test.cc LIBS hpomdp::planners)
+hpomdp_add_test(direct_transcription_test
+  SOURCES direct_transcription_test.cc LIBS hpomdp::planners)

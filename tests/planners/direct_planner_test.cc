@@ -139,11 +139,37 @@ TEST_P(DirectPlannerLq, SolvesLinearQuadraticProblemToTheNormalEquationsOptimum)
   EXPECT_EQ(plan.mode_weights.back()(0), 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    SegmentsAndHessians, DirectPlannerLq,
-    ::testing::Combine(::testing::Values(12, 24), ::testing::Values(1, 3, 4, 12),
-                       ::testing::Values(DirectPlannerHessian::kGaussNewton,
-                                         DirectPlannerHessian::kLimitedMemory)));
+INSTANTIATE_TEST_SUITE_P(SegmentsAndHessians, DirectPlannerLq,
+                         ::testing::Combine(::testing::Values(12, 24),
+                                            ::testing::Values(1, 3, 4, 12),
+                                            ::testing::Values(DirectPlannerHessian::kGaussNewton,
+                                                              DirectPlannerHessian::kLimitedMemory,
+                                                              DirectPlannerHessian::kSecondOrder)));
+
+// With the second-order Hessian Ipopt's Newton steps are exact on the linear-quadratic problem:
+// the knot means are affine in the controls and the knot covariances, rolled out from b0, start
+// on their (control-independent) optimum. From a barrier parameter already at the tolerance
+// (mu_init; the default 0.1 spends about four iterations shrinking it for the variance bounds),
+// one or two iterations reach the normal equations' optimum.
+TEST(DirectPlanner, SecondOrderSolvesTheLinearQuadraticProblemInOneOrTwoIterations) {
+  auto dyn = MakeLinear2d();
+  for (const auto& [T, M] : {std::pair{12, 3}, std::pair{24, 4}, std::pair{24, 12}}) {
+    DirectPlannerOptions o = Options2d(T, M);
+    o.hessian = DirectPlannerHessian::kSecondOrder;
+    o.ipopt_options = "mu_init 1e-11\n";
+    DirectPlanner planner(dyn, o);
+    const Eigen::Vector2d mu0(5.0, 4.0), goal(0.0, -1.0);
+    const Eigen::Matrix2d P0 = Eigen::Vector2d(11.5, 6.0).asDiagonal();
+    const BeliefPlan plan = planner.Plan(mu0, P0, goal);
+    const LqOptimum ref = SolveLinearQuadratic(*dyn, o, mu0, P0, goal);
+    EXPECT_EQ(plan.stats.status, "Solve_Succeeded");
+    EXPECT_LE(plan.stats.iterations, 2) << "T " << T << " M " << M;
+    for (int i = 0; i < M; ++i) {
+      EXPECT_LT((plan.segment_controls[i] - ref.u[i]).norm(), 1e-6) << "segment " << i;
+    }
+    EXPECT_NEAR(plan.cost, ref.cost, 1e-10 * ref.cost);
+  }
+}
 
 // 1-D: x+ = x + u, one segment of one step, cost (Q + Q_T) (x1 - g)^2 + R u^2.
 // Unconstrained u* = (Q + Q_T)(g - x0) / (R + Q + Q_T); with |u| <= 0.5 below

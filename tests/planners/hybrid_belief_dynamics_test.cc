@@ -92,6 +92,50 @@ TEST(HybridBeliefDynamics, WalledJacobiansMatchCentralDifferences) {
   }
 }
 
+// The walled step's weighted Hessian (central differences of the AutoDiff gradient) against
+// second differences of the double values w' f (independent of the AutoDiff path), at random
+// beliefs in and near the walls: largest entry error below 1e-4 of the largest entry (the second
+// differences' own error at h = 1e-4 is about 1e-6 relative).
+TEST(HybridBeliefDynamics, WalledWeightedHessianMatchesSecondDifferencesOfTheValues) {
+  HybridBeliefDynamics dyn(MakeWalledModel());
+  EXPECT_FALSE(dyn.has_exact_hessian());
+  auto ws = dyn.MakeWorkspace();
+  auto wf = dyn.MakeWorkspace();
+  std::mt19937_64 rng(2019);
+  std::uniform_real_distribution<double> pos(-2.5, 3.0), var(0.2, 4.0), ctl(-1.0, 1.0);
+  std::normal_distribution<double> N(0.0, 1.0);
+  const int nb = dyn.belief_size(), nz = nb + dyn.control_size();
+  for (int trial = 0; trial < 6; ++trial) {
+    const double sx = var(rng), sy = var(rng);
+    Eigen::Matrix2d S;
+    S << sx, 0.3 * std::sqrt(sx * sy) * ctl(rng), 0.0, sy;
+    S(1, 0) = S(0, 1);
+    Eigen::VectorXd z(nz), w(nb);
+    z << MakeBeliefVector(Eigen::Vector2d(pos(rng), pos(rng)), S), ctl(rng), ctl(rng);
+    for (int i = 0; i < nb; ++i) w(i) = N(rng);
+    auto value = [&](const Eigen::VectorXd& zz) {
+      dyn.Calc(zz.head(nb), zz.tail(nz - nb), &wf);
+      return w.dot(wf.next);
+    };
+    dyn.CalcWeightedHessian(z.head(nb), z.tail(nz - nb), w, &ws);
+    const double h = 1e-4;
+    Eigen::MatrixXd Hfd(nz, nz);
+    for (int i = 0; i < nz; ++i) {
+      for (int j = 0; j < nz; ++j) {
+        const Eigen::VectorXd ei = h * Eigen::VectorXd::Unit(nz, i);
+        const Eigen::VectorXd ej = h * Eigen::VectorXd::Unit(nz, j);
+        Hfd(i, j) =
+            (value(z + ei + ej) - value(z + ei - ej) - value(z - ei + ej) + value(z - ei - ej)) /
+            (4 * h * h);
+      }
+    }
+    EXPECT_LT((ws.hessian - Hfd).cwiseAbs().maxCoeff(), 1e-4 * Hfd.cwiseAbs().maxCoeff())
+        << "trial " << trial << "\n"
+        << ws.hessian << "\n\n"
+        << Hfd;
+  }
+}
+
 // CalcModeWeights gives the region masses of N(mu, Sigma), here for a diagonal
 // covariance as products of normal CDFs computed independently.
 TEST(HybridBeliefDynamics, ModeWeightsOfABeliefAreItsRegionMasses) {

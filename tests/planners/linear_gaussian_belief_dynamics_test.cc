@@ -153,6 +153,53 @@ TEST(LinearGaussianBeliefDynamics, JacobiansMatchCentralDifferences) {
   }
 }
 
+// The closed-form second derivatives against central differences of the exact gradient
+// [Fb' w; Fu' w]: largest entry error below 1e-6 relative to the largest entry (the differences'
+// truncation error at h = 1e-5 is about 1e-9 here).
+TEST(LinearGaussianBeliefDynamics, WeightedHessianMatchesCentralDifferencesOfTheGradient) {
+  std::mt19937_64 rng(12);
+  const Problem p = MakeProblem(&rng);
+  LinearGaussianBeliefDynamics dyn(p.A, p.B, p.c, p.C, p.W, p.V);
+  EXPECT_TRUE(dyn.has_exact_hessian());
+  auto ws = dyn.MakeWorkspace();
+  auto ws_fd = dyn.MakeWorkspace();
+  std::normal_distribution<double> N(0.0, 1.0);
+  const int nb = dyn.belief_size(), m = dyn.control_size();
+  auto gradient = [&](const Eigen::VectorXd& b, const Eigen::VectorXd& u,
+                      const Eigen::VectorXd& w) {
+    dyn.CalcDiff(b, u, &ws_fd);
+    Eigen::VectorXd g(nb + m);
+    g << ws_fd.Fb.transpose() * w, ws_fd.Fu.transpose() * w;
+    return g;
+  };
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd mu(3), u(2), w(nb);
+    for (int i = 0; i < 3; ++i) mu(i) = N(rng);
+    for (int i = 0; i < nb; ++i) w(i) = N(rng);
+    u << N(rng), N(rng);
+    const Eigen::VectorXd b = MakeBeliefVector(mu, RandomSpd(3, &rng, 0.5));
+    dyn.CalcWeightedHessian(b, u, w, &ws);
+    const Eigen::MatrixXd H = ws.hessian;
+    EXPECT_LT((H - H.transpose()).norm(), 1e-12 * (1 + H.norm()));
+    Eigen::MatrixXd Hfd(nb + m, nb + m);
+    const double h = 1e-5;
+    for (int k = 0; k < nb + m; ++k) {
+      Eigen::VectorXd bp = b, bm = b, up = u, um = u;
+      if (k < nb) {
+        bp(k) += h;
+        bm(k) -= h;
+      } else {
+        up(k - nb) += h;
+        um(k - nb) -= h;
+      }
+      Hfd.col(k) = (gradient(bp, up, w) - gradient(bm, um, w)) / (2 * h);
+    }
+    EXPECT_GT(Hfd.cwiseAbs().maxCoeff(), 1e-3) << "trial " << trial << ": curvature expected";
+    EXPECT_LT((H - Hfd).cwiseAbs().maxCoeff(), 1e-6 * Hfd.cwiseAbs().maxCoeff())
+        << "trial " << trial;
+  }
+}
+
 TEST(LinearGaussianBeliefDynamics, BadSizesAreRejectedWithNames) {
   const Eigen::MatrixXd I2 = Eigen::MatrixXd::Identity(2, 2);
   try {

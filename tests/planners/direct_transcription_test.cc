@@ -1,0 +1,150 @@
+#include "hpomdp/planners/direct_transcription.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "hpomdp/planners/belief_vector.h"
+#include "hpomdp/planners/hybrid_belief_dynamics.h"
+#include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
+#include "tests/planners/walled_model.h"
+
+namespace hpomdp {
+namespace {
+
+// A 2-D linear-Gaussian system (as in direct_planner_test.cc).
+std::shared_ptr<const BeliefDynamics> MakeLinear2d() {
+  Eigen::MatrixXd A(2, 2), B(2, 2), C = Eigen::MatrixXd::Identity(2, 2);
+  A << 1.0, 0.1, -0.05, 0.95;
+  B << 1.0, 0.2, 0.0, 0.8;
+  Eigen::MatrixXd W(2, 2), V(2, 2);
+  W << 2.0, 0.3, 0.3, 1.0;
+  V << 0.01, 0.0, 0.0, 0.02;
+  return std::make_shared<LinearGaussianBeliefDynamics>(A, B, Eigen::Vector2d(0.05, -0.02), C, W,
+                                                        V);
+}
+
+DirectPlannerOptions Options(int horizon, int segments, double lambda) {
+  DirectPlannerOptions o;
+  o.horizon = horizon;
+  o.num_segments = segments;
+  o.Q = Eigen::Vector2d(0.5, 0.3).asDiagonal();
+  o.R = Eigen::Vector2d(1.0, 2.0).asDiagonal();
+  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 50.0);
+  o.Lambda = Eigen::MatrixXd::Constant(1, 1, lambda);
+  o.hessian = DirectPlannerHessian::kSecondOrder;
+  return o;
+}
+
+// The sparse lower triangle, assembled into a dense symmetric matrix (fails on a duplicate).
+Eigen::MatrixXd DenseHessian(const DirectTranscription& problem, const Eigen::VectorXd& x,
+                             double obj_factor, const Eigen::VectorXd& lambda,
+                             DirectTranscription::Workspace* ws) {
+  const int nnz = problem.lagrangian_hessian_nonzeros(), N = problem.num_variables();
+  std::vector<int> rows(nnz), cols(nnz);
+  std::vector<double> values(nnz);
+  problem.LagrangianHessianStructure(rows.data(), cols.data());
+  problem.FillLagrangianHessian(x.data(), obj_factor, lambda.data(), ws, values.data());
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(N, N);
+  Eigen::MatrixXi seen = Eigen::MatrixXi::Zero(N, N);
+  for (int k = 0; k < nnz; ++k) {
+    EXPECT_GE(rows[k], cols[k]) << "entry " << k << " is above the diagonal";
+    EXPECT_EQ(seen(rows[k], cols[k])++, 0) << "duplicate " << rows[k] << "," << cols[k];
+    H(rows[k], cols[k]) = H(cols[k], rows[k]) = values[k];
+  }
+  return H;
+}
+
+// Exact gradient of the Lagrangian obj_factor f + lambda' g: obj_factor grad f + J' lambda.
+Eigen::VectorXd LagrangianGradient(const DirectTranscription& problem, const Eigen::VectorXd& x,
+                                   double obj_factor, const Eigen::VectorXd& lambda,
+                                   DirectTranscription::Workspace* ws) {
+  const int N = problem.num_variables(), nnz = problem.jacobian_nonzeros();
+  Eigen::VectorXd grad(N);
+  problem.CalcObjectiveGradient(x.data(), ws, grad.data());
+  grad *= obj_factor;
+  std::vector<int> rows(nnz), cols(nnz);
+  std::vector<double> values(nnz);
+  problem.JacobianStructure(rows.data(), cols.data());
+  problem.CalcSegments(x.data(), /*derivatives=*/true, ws);
+  problem.FillJacobian(*ws, values.data());
+  for (int k = 0; k < nnz; ++k) grad(cols[k]) += values[k] * lambda(rows[k]);
+  return grad;
+}
+
+// Random knots around a mean box, covariances L L' with L's diagonal in [d0, d0 + 0.5].
+Eigen::VectorXd RandomPoint(const DirectTranscription& problem, double lo, double hi, double d0,
+                            std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> pos(lo, hi), ctl(-1.0, 1.0), diag(d0, d0 + 0.5);
+  Eigen::VectorXd x(problem.num_variables());
+  for (int i = 0; i < problem.num_segments(); ++i) {
+    x.segment(problem.control_index(i), 2) << ctl(*rng), ctl(*rng);
+    Eigen::Matrix2d L;
+    L << diag(*rng), 0.0, 0.3 * ctl(*rng), diag(*rng);
+    x.segment(problem.knot_index(i + 1), 5) =
+        MakeBeliefVector(Eigen::Vector2d(pos(*rng), pos(*rng)), Eigen::Matrix2d(L * L.transpose()));
+  }
+  return x;
+}
+
+// Central differences (step h) of the exact Lagrangian gradient against FillLagrangianHessian at
+// random points and multipliers; returns the largest entry error relative to the largest entry.
+double WorstRelativeError(const DirectTranscription& problem, const Eigen::VectorXd& b0,
+                          double lo, double hi, double d0, double h, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> N(0.0, 1.0);
+  auto ws = problem.MakeWorkspace(b0, Eigen::Vector2d(0.5, -0.5));
+  double worst = 0.0;
+  for (int trial = 0; trial < 4; ++trial) {
+    const Eigen::VectorXd x = RandomPoint(problem, lo, hi, d0, &rng);
+    Eigen::VectorXd lambda(problem.num_constraints());
+    for (int k = 0; k < lambda.size(); ++k) lambda(k) = 10.0 * N(rng);
+    const double obj_factor = 0.7;
+    const Eigen::MatrixXd H = DenseHessian(problem, x, obj_factor, lambda, &ws);
+    Eigen::MatrixXd Hfd(x.size(), x.size());
+    for (int k = 0; k < x.size(); ++k) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp(k) += h;
+      xm(k) -= h;
+      Hfd.col(k) = (LagrangianGradient(problem, xp, obj_factor, lambda, &ws) -
+                    LagrangianGradient(problem, xm, obj_factor, lambda, &ws)) /
+                   (2 * h);
+    }
+    // Entries outside the structure are zero in H, so they are checked against zero.
+    worst = std::max(worst, (H - Hfd).cwiseAbs().maxCoeff() / Hfd.cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+TEST(DirectTranscription, LagrangianHessianStructureCountsTheBlocks) {
+  DirectTranscription problem(MakeLinear2d(), Options(12, 3, 3.0));
+  // u_0: 3, two [b_i; u_i] blocks of 7: 28 each, b_3: 15.
+  EXPECT_EQ(problem.lagrangian_hessian_nonzeros(), 3 + 2 * 28 + 15);
+}
+
+// Linear-Gaussian (closed-form step Hessian): worst entry error below 1e-8 of the largest entry
+// (measured 7.9e-12).
+TEST(DirectTranscription, LinearGaussianLagrangianHessianMatchesCentralDifferences) {
+  DirectTranscription problem(MakeLinear2d(), Options(12, 3, 3.0));
+  const Eigen::VectorXd b0 = MakeBeliefVector(
+      Eigen::Vector2d(2.0, 1.0), Eigen::Matrix2d(Eigen::Vector2d(3.0, 2.0).asDiagonal()));
+  EXPECT_LT(WorstRelativeError(problem, b0, -1.0, 1.0, 0.8, 1e-5, 3), 1e-8);
+}
+
+// The walled model (the paper's wall dynamics), knots in and near the walls: the step Hessian is
+// itself central differences of the AutoDiff Jacobians, so the bound is looser: below 1e-6 of the
+// largest entry (measured 4.8e-10).
+TEST(DirectTranscription, WalledLagrangianHessianMatchesCentralDifferences) {
+  DirectTranscription problem(std::make_shared<HybridBeliefDynamics>(MakeWalledModel()),
+                              Options(8, 2, 3.0));
+  const Eigen::VectorXd b0 = MakeBeliefVector(
+      Eigen::Vector2d(-1.0, 0.5), Eigen::Matrix2d(Eigen::Vector2d(1.0, 0.8).asDiagonal()));
+  EXPECT_LT(WorstRelativeError(problem, b0, -2.5, 2.0, 0.5, 1e-5, 4), 1e-6);
+}
+
+}  // namespace
+}  // namespace hpomdp
