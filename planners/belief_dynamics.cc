@@ -35,7 +35,8 @@ BeliefDynamicsWorkspace::BeliefDynamicsWorkspace(int belief_size, int control_si
       buffers_(std::move(buffers)),
       fd_b_(Eigen::VectorXd::Zero(belief_size)),
       fd_u_(Eigen::VectorXd::Zero(control_size)),
-      fd_grad_(Eigen::VectorXd::Zero(belief_size + control_size)) {}
+      fd_grad_(Eigen::VectorXd::Zero(belief_size + control_size)),
+      fd_center_(Eigen::VectorXd::Zero(belief_size + control_size)) {}
 
 BeliefDynamicsWorkspace BeliefDynamics::MakeWorkspace() const {
   return BeliefDynamicsWorkspace(nb_, m_, num_modes_, DoMakeBuffers());
@@ -103,33 +104,25 @@ void BeliefDynamics::DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorX
                                            const Eigen::Ref<const Eigen::VectorXd>& u,
                                            const Eigen::Ref<const Eigen::VectorXd>& w,
                                            BeliefDynamicsWorkspace* ws) const {
-  constexpr double kRelativeStep = 1e-5;
+  constexpr double kRelativeStep = 1e-7;
   const int nz = nb_ + m_;
+  DoCalcDiff(b, u, ws);  // the gradient at (b, u)
+  ws->fd_center_.head(nb_).noalias() = ws->Fb.transpose() * w;
+  ws->fd_center_.tail(m_).noalias() = ws->Fu.transpose() * w;
   for (int k = 0; k < nz; ++k) {
     const double z = k < nb_ ? b(k) : u(k - nb_);
-    double h = kRelativeStep * (1.0 + std::abs(z));
-    bool variance = false;
-    for (int j = 0; j < n_ && !variance; ++j) variance = k == n_ + CovarianceEntryIndex(n_, j, j);
-    if (variance && z > 0.0) h = std::min(h, 0.5 * z);
-    for (int side = 0; side < 2; ++side) {
-      const double step = side == 0 ? h : -h;
-      ws->fd_b_ = b;
-      ws->fd_u_ = u;
-      if (k < nb_) {
-        ws->fd_b_(k) += step;
-      } else {
-        ws->fd_u_(k - nb_) += step;
-      }
-      DoCalcDiff(ws->fd_b_, ws->fd_u_, ws);
-      if (side == 0) {
-        ws->fd_grad_.head(nb_).noalias() = ws->Fb.transpose() * w;
-        ws->fd_grad_.tail(m_).noalias() = ws->Fu.transpose() * w;
-      } else {
-        ws->fd_grad_.head(nb_).noalias() -= ws->Fb.transpose() * w;
-        ws->fd_grad_.tail(m_).noalias() -= ws->Fu.transpose() * w;
-      }
+    const double h = kRelativeStep * (1.0 + std::abs(z));  // > 0: a variance only grows
+    ws->fd_b_ = b;
+    ws->fd_u_ = u;
+    if (k < nb_) {
+      ws->fd_b_(k) += h;
+    } else {
+      ws->fd_u_(k - nb_) += h;
     }
-    ws->hessian.col(k) = ws->fd_grad_ / (2.0 * h);
+    DoCalcDiff(ws->fd_b_, ws->fd_u_, ws);
+    ws->fd_grad_.head(nb_).noalias() = ws->Fb.transpose() * w;
+    ws->fd_grad_.tail(m_).noalias() = ws->Fu.transpose() * w;
+    ws->hessian.col(k) = (ws->fd_grad_ - ws->fd_center_) / h;
   }
   for (int j = 0; j < nz; ++j) {
     for (int i = j + 1; i < nz; ++i) {

@@ -39,8 +39,8 @@ class BeliefDynamicsWorkspace {
   BeliefDynamicsWorkspace(int belief_size, int control_size, int num_modes, std::any buffers);
 
   std::any buffers_;  // the making model's buffers (its own type), sized by DoMakeBuffers
-  // Scratch of the default DoCalcWeightedHessian (central differences).
-  Eigen::VectorXd fd_b_, fd_u_, fd_grad_;
+  // Scratch of the default DoCalcWeightedHessian (forward differences).
+  Eigen::VectorXd fd_b_, fd_u_, fd_grad_, fd_center_;
 };
 
 /// One step of belief dynamics b_{t+1} = f(b_t, u_t) under the maximum-likely
@@ -91,7 +91,7 @@ class BeliefDynamics {
                            BeliefDynamicsWorkspace* ws) const;
 
   /// True when CalcWeightedHessian is exact to round-off (a closed form); false when it is the
-  /// default, central differences of the exact Jacobians (see DoCalcWeightedHessian).
+  /// default, forward differences of the exact Jacobians (see DoCalcWeightedHessian).
   virtual bool has_exact_hessian() const { return false; }
 
  protected:
@@ -122,10 +122,10 @@ class BeliefDynamics {
                           BeliefDynamicsWorkspace* ws) const = 0;
   virtual void DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,
                                  Eigen::VectorXd* w) const = 0;
-  /// Default: central differences of the exact gradient [Fb' w; Fu' w] from CalcDiff, one pair per
-  /// variable, step 1e-5 (1 + |z_k|) (a variance's step at most half its value so the perturbed
-  /// covariance stays positive semi-definite), symmetrized. Truncation error O(h^2): a relative
-  /// error about 1e-8 on smooth dynamics. A model with a closed form overrides it.
+  /// Default: forward differences of the exact gradient [Fb' w; Fu' w] from CalcDiff, one extra
+  /// CalcDiff per variable (nb + m + 1 in all), step h = 1e-7 (1 + |z_k|) upward (so a perturbed
+  /// variance only grows), symmetrized. Error O(h) + O(eps / h): about 1e-7 relative on smooth
+  /// dynamics. A model with a closed form overrides it.
   virtual void DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
                                      const Eigen::Ref<const Eigen::VectorXd>& u,
                                      const Eigen::Ref<const Eigen::VectorXd>& w,

@@ -28,6 +28,38 @@ std::mutex& IpoptMutex() {
   return mutex;
 }
 
+// The process-wide Ipopt lock of one solve: held while Ipopt's own code runs (MUMPS included),
+// released inside the NLP callbacks (belief dynamics, derivatives, Hessian: only this solve's
+// workspace), so that the callbacks of one solve run in parallel with another solve's Ipopt
+// code. Sums the time spent waiting for it.
+class IpoptLock {
+ public:
+  IpoptLock() : lock_(IpoptMutex(), std::defer_lock) { Acquire(); }
+  void Acquire() {
+    const Clock::time_point before = Clock::now();
+    lock_.lock();
+    wait_s_ += Seconds(Clock::now() - before);
+  }
+  void Release() { lock_.unlock(); }
+  double wait_s() const { return wait_s_; }
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+  double wait_s_ = 0.0;
+};
+
+// Releases the lock for the scope of a callback, re-acquires it on exit (exceptions included).
+class Unlocked {
+ public:
+  explicit Unlocked(IpoptLock* lock) : lock_(lock) { lock_->Release(); }
+  ~Unlocked() { lock_->Acquire(); }
+  Unlocked(const Unlocked&) = delete;
+  Unlocked& operator=(const Unlocked&) = delete;
+
+ private:
+  IpoptLock* lock_;
+};
+
 const char* StatusName(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
     case Ipopt::Solve_Succeeded:
@@ -79,8 +111,8 @@ const char* StatusName(Ipopt::ApplicationReturnStatus status) {
 class IpoptAdapter final : public Ipopt::TNLP {
  public:
   IpoptAdapter(const DirectTranscription& problem, DirectTranscription::Workspace* ws,
-               Eigen::VectorXd x_init)
-      : problem_(problem), ws_(*ws), x_init_(std::move(x_init)), x_(x_init_) {}
+               Eigen::VectorXd x_init, IpoptLock* lock)
+      : problem_(problem), ws_(*ws), x_init_(std::move(x_init)), x_(x_init_), lock_(lock) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
@@ -114,17 +146,20 @@ class IpoptAdapter final : public Ipopt::TNLP {
   }
 
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
+    const Unlocked unlocked(lock_);
     obj_value = problem_.CalcObjective(x, &ws_);
     return std::isfinite(obj_value);
   }
 
   bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
+    const Unlocked unlocked(lock_);
     problem_.CalcObjectiveGradient(x, &ws_, grad_f);
     return true;
   }
 
   bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
               Ipopt::Number* g) override {
+    const Unlocked unlocked(lock_);
     if (new_x) values_valid_ = derivatives_valid_ = false;
     if (!values_valid_ && !Evaluate(x, /*derivatives=*/false)) return false;
     problem_.FillConstraints(x, ws_, g);
@@ -137,6 +172,7 @@ class IpoptAdapter final : public Ipopt::TNLP {
       problem_.JacobianStructure(iRow, jCol);
       return true;
     }
+    const Unlocked unlocked(lock_);
     if (new_x) values_valid_ = derivatives_valid_ = false;
     if (!derivatives_valid_ && !Evaluate(x, /*derivatives=*/true)) return false;
     problem_.FillJacobian(ws_, values);
@@ -162,6 +198,7 @@ class IpoptAdapter final : public Ipopt::TNLP {
       problem_.LagrangianHessianStructure(iRow, jCol);
       return true;
     }
+    const Unlocked unlocked(lock_);
     try {
       problem_.FillLagrangianHessian(x, obj_factor, lambda, &ws_, values);
     } catch (const std::exception& e) {
@@ -216,6 +253,7 @@ class IpoptAdapter final : public Ipopt::TNLP {
   bool derivatives_valid_ = false;
   double cost_ = 0.0;
   std::string first_error_;
+  IpoptLock* lock_;
 };
 
 void Clamp(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, Eigen::Ref<Eigen::VectorXd> v) {
@@ -322,14 +360,13 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     Clamp(o.x_lower, o.x_upper, x0.segment(problem_.knot_index(i + 1), n));
   }
 
-  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(problem_, &ws, x0);
   Ipopt::ApplicationReturnStatus status;
   BeliefPlanStats stats;
   double lock_wait_s = 0.0;
+  Ipopt::SmartPtr<IpoptAdapter> nlp;
   {
-    const Clock::time_point before_lock = Clock::now();
-    std::lock_guard<std::mutex> lock(IpoptMutex());
-    lock_wait_s = Seconds(Clock::now() - before_lock);
+    IpoptLock lock;
+    nlp = new IpoptAdapter(problem_, &ws, x0, &lock);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->RethrowNonIpoptException(false);
     Ipopt::OptionsList& opts = *app->Options();
@@ -357,6 +394,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
                              stats.gradient_evaluations, stats.jacobian_evaluations,
                              stats.hessian_evaluations);
     }
+    lock_wait_s = lock.wait_s();
   }
   stats.status = StatusName(status);
   if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {

@@ -16,8 +16,8 @@ namespace hpomdp {
 
 /// Direct transcription of the belief-space planning problem over M segments,
 /// solved with Ipopt (C++ TNLP interface, exact first derivatives, sparse
-/// Jacobian, limited-memory quasi-Newton Hessian). Decision variables: the
-/// control u_i of each segment and the knot beliefs b_1..b_M; constraints
+/// Jacobian, Hessian as DirectPlannerOptions::hessian says). Decision variables:
+/// the control u_i of each segment and the knot beliefs b_1..b_M; constraints
 /// b_{i+1} = Phi(b_i, u_i), Phi = steps_per_segment steps of the belief
 /// dynamics.
 /// Cost: sum_{i=1..M} e_i' Q e_i + sum_{i=0..M-1} u_i' R u_i + e_M' Q_T e_M
@@ -29,7 +29,8 @@ namespace hpomdp {
 ///
 /// The planner holds no mutable state: one object may plan on several threads
 /// at once. (Ipopt 3.11's only linear solver here, MUMPS, is not thread-safe, so
-/// the Ipopt solves themselves are serialized by a process-wide lock.)
+/// Ipopt's own code runs under a process-wide lock, released inside the NLP callbacks:
+/// one solve's belief dynamics and derivatives run in parallel with another's Ipopt.)
 class DirectPlanner final : public BeliefPlanner {
  public:
   /// Throws std::invalid_argument naming the option when a size or value is bad.

@@ -20,9 +20,8 @@ enum class DirectPlannerHessian {
   /// second derivatives (BeliefDynamics::CalcWeightedHessian) chained through the segment's steps
   /// by a second-order adjoint (DirectTranscription::CalcSegmentHessian). Exact to round-off when
   /// the dynamics have a closed form (LinearGaussianBeliefDynamics::has_exact_hessian());
-  /// HybridBeliefDynamics gives central differences of its exact AutoDiff Jacobians
-  /// (docs/planners.md
-  /// says why and how accurate).
+  /// HybridBeliefDynamics gives forward differences of its exact AutoDiff Jacobians (about 2e-7
+  /// relative; docs/planners.md says why).
   kSecondOrder,
 };
 

@@ -74,6 +74,35 @@ BENCHMARK(BM_DirectPlanWalled)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
+// Throughput of first plans on walled-constrained (M = 5) from 1 or 2 threads planning at once on
+// one planner; Arg: Hessian as above. With real time, items_per_second is plans per second of all
+// threads together.
+void BM_DirectPlanWalledThroughput(benchmark::State& state) {
+  static const auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledOptions(5);
+  o.hessian = static_cast<DirectPlannerHessian>(state.range(0));
+  const DirectPlanner planner(dyn, o);
+  const Eigen::Vector2d mean(5, 5), goal(0, 0);
+  const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
+  double wait_s = 0;
+  for (auto _ : state) {
+    const BeliefPlan plan = planner.Plan(mean, cov, goal);
+    wait_s += plan.stats.lock_wait_s;
+    benchmark::DoNotOptimize(plan.cost);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["lock_wait_ms"] = 1e3 * wait_s / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_DirectPlanWalledThroughput)
+    ->ArgName("hessian")
+    ->Arg(0)
+    ->Arg(2)
+    ->Threads(1)
+    ->Threads(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(6);
+
 // One MLO step of the walled model: values (double) and Jacobians (AutoDiff).
 void BM_WalledStep(benchmark::State& state) {
   HybridBeliefDynamics dyn(MakeWalledModel());

@@ -93,8 +93,8 @@ Eigen::VectorXd RandomPoint(const DirectTranscription& problem, double lo, doubl
 
 // Central differences (step h) of the exact Lagrangian gradient against FillLagrangianHessian at
 // random points and multipliers; returns the largest entry error relative to the largest entry.
-double WorstRelativeError(const DirectTranscription& problem, const Eigen::VectorXd& b0,
-                          double lo, double hi, double d0, double h, std::uint64_t seed) {
+double WorstRelativeError(const DirectTranscription& problem, const Eigen::VectorXd& b0, double lo,
+                          double hi, double d0, double h, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> N(0.0, 1.0);
   auto ws = problem.MakeWorkspace(b0, Eigen::Vector2d(0.5, -0.5));
@@ -137,7 +137,7 @@ TEST(DirectTranscription, LinearGaussianLagrangianHessianMatchesCentralDifferenc
 
 // The walled model (the paper's wall dynamics), knots in and near the walls: the step Hessian is
 // itself central differences of the AutoDiff Jacobians, so the bound is looser: below 1e-6 of the
-// largest entry (measured 4.8e-10).
+// largest entry (measured 2.2e-7 with the forward differences).
 TEST(DirectTranscription, WalledLagrangianHessianMatchesCentralDifferences) {
   DirectTranscription problem(std::make_shared<HybridBeliefDynamics>(MakeWalledModel()),
                               Options(8, 2, 3.0));

@@ -92,7 +92,7 @@ TEST(HybridBeliefDynamics, WalledJacobiansMatchCentralDifferences) {
   }
 }
 
-// The walled step's weighted Hessian (central differences of the AutoDiff gradient) against
+// The walled step's weighted Hessian (forward differences of the AutoDiff gradient) against
 // second differences of the double values w' f (independent of the AutoDiff path), at random
 // beliefs in and near the walls: largest entry error below 1e-4 of the largest entry (the second
 // differences' own error at h = 1e-4 is about 1e-6 relative).
