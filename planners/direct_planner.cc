@@ -288,7 +288,7 @@ BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& b0, const Eigen::VectorXd&
     problem_.CalcSegment(b, u, /*derivatives=*/false, &ws);
     b = ws.segment;
   }
-  return Solve(b0, goal, std::move(controls));
+  return Solve(b0, goal, std::move(controls), /*warm=*/false);
 }
 
 BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
@@ -323,7 +323,7 @@ BeliefPlan DirectPlanner::PlanFromControls(const Eigen::VectorXd& b0, const Eige
       controls[i] += guess[t] / steps_per_segment;
     }
   }
-  return Solve(b0, goal, std::move(controls));
+  return Solve(b0, goal, std::move(controls), /*warm=*/true);
 }
 
 BeliefPlan DirectPlanner::WarmStart(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
@@ -339,7 +339,7 @@ BeliefPlan DirectPlanner::WarmStart(const Eigen::VectorXd& b0, const Eigen::Vect
 }
 
 BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
-                                std::vector<Eigen::VectorXd> controls) const {
+                                std::vector<Eigen::VectorXd> controls, bool warm) const {
   const Clock::time_point start = Clock::now();
   const DirectPlannerOptions& o = problem_.options();
   const BeliefDynamics& dyn = problem_.dynamics();
@@ -380,6 +380,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     opts.SetIntegerValue("max_iter", o.max_iterations);
     opts.SetNumericValue("acceptable_tol", o.acceptable_tolerance);
     opts.SetIntegerValue("acceptable_iter", o.acceptable_iterations);
+    if (warm) opts.SetNumericValue("mu_init", o.warm_start_mu_init);
     if (o.derivative_test) {
       opts.SetStringValue("derivative_test", "first-order");
       opts.SetNumericValue("derivative_test_tol", 1e-5);

@@ -72,8 +72,10 @@ class DirectPlanner final : public BeliefPlanner {
                        const BeliefPlan& previous, int steps_elapsed) const;
 
  private:
+  // warm: the controls come from a previous solution (Ipopt's mu_init is
+  // options().warm_start_mu_init).
   BeliefPlan Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
-                   std::vector<Eigen::VectorXd> segment_controls) const;
+                   std::vector<Eigen::VectorXd> segment_controls, bool warm) const;
 
   DirectTranscription problem_;
 };

@@ -57,6 +57,11 @@ struct DirectPlannerOptions {
   int acceptable_iterations = 5;
   /// Hessian model (see DirectPlannerHessian).
   DirectPlannerHessian hessian = DirectPlannerHessian::kLimitedMemory;
+  /// Ipopt's mu_init (initial barrier parameter) for the solves that start from a previous
+  /// solution (WarmStart, PlanFromControls); the first plan (Plan) keeps Ipopt's default 0.1. A
+  /// warm start is near an optimum, where a small barrier saves the iterations that shrink it:
+  /// 1e-3 halves kSecondOrder replans on walled-constrained (bench/README.md). Must be > 0.
+  double warm_start_mu_init = 0.1;
   /// Ipopt's max_iter.
   int max_iterations = 500;
   /// Ipopt's print_level (0: silent).

@@ -5,7 +5,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <memory>
+#include <vector>
 
+#include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/blqr.h"
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
@@ -102,6 +104,81 @@ BENCHMARK(BM_DirectPlanWalledThroughput)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(6);
+
+// A replan after k executed steps (Arg 0), warm-started from the first plan (walled-constrained,
+// M = 5, Hessian Arg 1): from the first plan's nominal belief at step k, its remaining controls as
+// the initial guess. Reports the warm and a cold replan's iterations and costs.
+void BM_DirectWarmReplanWalled(benchmark::State& state) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledOptions(5);
+  o.hessian = static_cast<DirectPlannerHessian>(state.range(1));
+  const DirectPlanner planner(dyn, o);
+  const int k = static_cast<int>(state.range(0));
+  const Eigen::Vector2d goal(0, 0);
+  const BeliefPlan first =
+      planner.Plan(Eigen::Vector2d(5, 5), Eigen::Vector2d(11.5, 11.5).asDiagonal(), goal);
+  const Eigen::VectorXd bk = MakeBeliefVector(first.means[k], first.covariances[k]);
+  BeliefPlan warm;
+  for (auto _ : state) {
+    try {
+      warm = planner.WarmStart(bk, goal, first, k);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
+  }
+  state.counters["ipopt_iter"] = warm.stats.iterations;
+  state.counters["cost"] = warm.cost;
+  state.counters["mu_x"] = warm.means.back()(0);
+  state.counters["mu_y"] = warm.means.back()(1);
+  state.counters["max_var"] =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(warm.covariances.back()).eigenvalues()(1);
+  try {  // the straight-line start from b_k, for comparison (-1: it failed)
+    const BeliefPlan cold = planner.Plan(bk, goal);
+    state.counters["cold_iter"] = cold.stats.iterations;
+    state.counters["cold_cost"] = cold.cost;
+    state.counters["cold_ms"] = 1e3 * cold.stats.wall_time_s;
+  } catch (const std::runtime_error&) {
+    state.counters["cold_iter"] = -1;
+  }
+}
+BENCHMARK(BM_DirectWarmReplanWalled)
+    ->ArgNames({"k", "hessian"})
+    ->ArgsProduct({{1, 3, 4}, {0, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
+// One evaluation of the Hessian of the Lagrangian (all segments) on walled-constrained at the
+// first plan's solution with unit multipliers; Arg: M.
+void BM_LagrangianHessianWalled(benchmark::State& state) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledOptions(static_cast<int>(state.range(0)));
+  o.hessian = DirectPlannerHessian::kSecondOrder;
+  const DirectPlanner planner(dyn, o);
+  const Eigen::Vector2d goal(0, 0);
+  const Eigen::VectorXd b0 =
+      MakeBeliefVector(Eigen::Vector2d(5, 5), Eigen::Vector2d(11.5, 11.5).asDiagonal());
+  const BeliefPlan plan = planner.Plan(b0, goal);
+  const DirectTranscription& problem = planner.transcription();
+  Eigen::VectorXd x(problem.num_variables());
+  for (int i = 0; i < problem.num_segments(); ++i) {
+    x.segment(problem.control_index(i), 2) = plan.segment_controls[i];
+    x.segment(problem.knot_index(i + 1), 5) = plan.knot_beliefs[i + 1];
+  }
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.num_constraints());
+  std::vector<double> values(problem.lagrangian_hessian_nonzeros());
+  auto ws = problem.MakeWorkspace(b0, goal);
+  for (auto _ : state) {
+    problem.FillLagrangianHessian(x.data(), 1.0, lambda.data(), &ws, values.data());
+    benchmark::DoNotOptimize(values.data());
+  }
+}
+BENCHMARK(BM_LagrangianHessianWalled)
+    ->ArgName("M")
+    ->Arg(5)
+    ->Arg(10)
+    ->Arg(20)
+    ->Unit(benchmark::kMillisecond);
 
 // One MLO step of the walled model: values (double) and Jacobians (AutoDiff).
 void BM_WalledStep(benchmark::State& state) {

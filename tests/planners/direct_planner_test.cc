@@ -7,7 +7,9 @@
 
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/direct_transcription.h"
+#include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
+#include "tests/planners/walled_model.h"
 
 namespace hpomdp {
 namespace {
@@ -245,6 +247,9 @@ TEST(DirectPlanner, BadOptionsAreRejectedWithTheirNames) {
   o.x_lower = Eigen::Vector2d(0, 0);
   o.x_upper = Eigen::Vector2d(1, -1);
   expect_message(o, "x_lower(1) = 0.000000 exceeds x_upper(1)");
+  o = Options2d(20, 5);
+  o.warm_start_mu_init = 0.0;
+  expect_message(o, "option warm_start_mu_init must be > 0");
   DirectPlanner planner(dyn, Options2d(20, 5));
   EXPECT_THROW(planner.Plan(Eigen::VectorXd::Zero(4), Eigen::Vector2d(0, 0)),
                std::invalid_argument);
@@ -349,6 +354,60 @@ TEST(DirectPlanner, WarmStartFromThePreviousPlanReconvergesFaster) {
     EXPECT_LT((warm.segment_controls[i] - cold.segment_controls[i]).norm(), 1e-5);
   }
   EXPECT_LT(warm.stats.iterations, cold.stats.iterations);
+}
+
+// A replan after k executed steps, warm-started from the first plan (its remaining controls, a
+// small barrier), reaches the optimum of a cold (straight-line) plan from the same belief: the
+// nominal belief of the first plan at step k. Linear-Gaussian (one optimum), second-order Hessian.
+TEST(DirectPlanner, WarmStartedReplanReachesTheColdStartOptimum) {
+  auto dyn = MakeLinear2d();
+  DirectPlannerOptions o = Options2d(20, 5);
+  o.hessian = DirectPlannerHessian::kSecondOrder;
+  o.warm_start_mu_init = 1e-3;
+  DirectPlanner planner(dyn, o);
+  const Eigen::Vector2d goal(0.0, -1.0);
+  const BeliefPlan first = planner.Plan(
+      Eigen::Vector2d(5.0, 4.0), Eigen::Matrix2d(Eigen::Vector2d(11.5, 6.0).asDiagonal()), goal);
+  for (int k : {1, 3, 4}) {
+    const Eigen::VectorXd bk = MakeBeliefVector(first.means[k], first.covariances[k]);
+    const BeliefPlan warm = planner.WarmStart(bk, goal, first, k);
+    const BeliefPlan cold = planner.Plan(bk, goal);
+    EXPECT_EQ(warm.stats.status, "Solve_Succeeded") << "k " << k;
+    EXPECT_NEAR(warm.cost, cold.cost, 1e-9 * cold.cost) << "k " << k;
+    for (int i = 0; i < 5; ++i) {
+      EXPECT_LT((warm.segment_controls[i] - cold.segment_controls[i]).norm(), 1e-6)
+          << "k " << k << " segment " << i;
+    }
+  }
+}
+
+// Same on walled-constrained (the paper's wall dynamics, M = 5) after one and most of one
+// segment: the warm replan ends at the cold plan's local optimum (cost within 1e-6, final mean
+// within 1e-4). (After a single step the two starts reach different local optima; that case is
+// in bench/README.md.)
+TEST(DirectPlanner, WalledWarmStartedReplanReachesTheColdStartOptimum) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o;
+  o.Q = Eigen::Vector2d(0.5, 0.5).asDiagonal();
+  o.R = Eigen::Vector2d(10, 10).asDiagonal();
+  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 1e4);
+  o.Lambda = Eigen::MatrixXd::Constant(1, 1, 1e7);
+  o.x_lower = Eigen::Vector2d(-2, -2);
+  o.x_upper = Eigen::Vector2d(15, 15);
+  o.hessian = DirectPlannerHessian::kSecondOrder;
+  o.warm_start_mu_init = 1e-3;
+  DirectPlanner planner(dyn, o);
+  const Eigen::Vector2d goal(0.0, 0.0);
+  const BeliefPlan first = planner.Plan(
+      Eigen::Vector2d(5.0, 5.0), Eigen::Matrix2d(Eigen::Vector2d(11.5, 11.5).asDiagonal()), goal);
+  for (int k : {3, 4}) {
+    const Eigen::VectorXd bk = MakeBeliefVector(first.means[k], first.covariances[k]);
+    const BeliefPlan warm = planner.WarmStart(bk, goal, first, k);
+    const BeliefPlan cold = planner.Plan(bk, goal);
+    EXPECT_EQ(warm.stats.status, "Solve_Succeeded") << "k " << k;
+    EXPECT_NEAR(warm.cost, cold.cost, 1e-6 * cold.cost) << "k " << k;
+    EXPECT_LT((warm.means.back() - cold.means.back()).norm(), 1e-4) << "k " << k;
+  }
 }
 
 // Two components 2 apart along x with equal weights: by hand the mixture mean is
