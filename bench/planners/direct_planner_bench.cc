@@ -106,12 +106,14 @@ BENCHMARK(BM_DirectPlanWalledThroughput)
     ->Iterations(6);
 
 // A replan after k executed steps (Arg 0), warm-started from the first plan (walled-constrained,
-// M = 5, Hessian Arg 1): from the first plan's nominal belief at step k, its remaining controls as
-// the initial guess. Reports the warm and a cold replan's iterations and costs.
+// M = 5, Hessian Arg 1, warm_start_mu_init Arg 2: 0 for 0.1 (default), 1 for 1e-3): from the first
+// plan's nominal belief at step k, its remaining controls as the initial guess. Reports the warm
+// and a cold replan's iterations and costs.
 void BM_DirectWarmReplanWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledOptions(5);
   o.hessian = static_cast<DirectPlannerHessian>(state.range(1));
+  o.warm_start_mu_init = state.range(2) == 0 ? 0.1 : 1e-3;
   const DirectPlanner planner(dyn, o);
   const int k = static_cast<int>(state.range(0));
   const Eigen::Vector2d goal(0, 0);
@@ -143,8 +145,8 @@ void BM_DirectWarmReplanWalled(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DirectWarmReplanWalled)
-    ->ArgNames({"k", "hessian"})
-    ->ArgsProduct({{1, 3, 4}, {0, 2}})
+    ->ArgNames({"k", "hessian", "small_mu"})
+    ->ArgsProduct({{1, 3, 4}, {0, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
