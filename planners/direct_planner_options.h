@@ -7,9 +7,9 @@ namespace hpomdp {
 
 /// How Ipopt gets the Hessian of the Lagrangian.
 enum class DirectPlannerHessian {
-  /// Ipopt's limited-memory BFGS (hessian_approximation limited-memory): the
-  /// default; robust on the hybrid problems, whose constraint curvature (times
-  /// large multipliers from Lambda) matters.
+  /// Ipopt's limited-memory BFGS (hessian_approximation limited-memory): robust
+  /// on the hybrid problems for few segments, but about 120 iterations on walled
+  /// for M = 5 and no convergence for M = 10, 20.
   kLimitedMemory,
   /// The objective's exact (constant, block-diagonal) Hessian with the
   /// constraints' curvature left out: a Gauss-Newton model. Converges in one
@@ -21,7 +21,8 @@ enum class DirectPlannerHessian {
   /// by a second-order adjoint (DirectTranscription::CalcSegmentHessian). Exact to round-off when
   /// the dynamics have a closed form (LinearGaussianBeliefDynamics::has_exact_hessian());
   /// HybridBeliefDynamics gives forward differences of its exact AutoDiff Jacobians (about 2e-7
-  /// relative; docs/planners.md says why).
+  /// relative; docs/planners.md says why). The default: on the walled closed loop it plans
+  /// faster and better than kLimitedMemory (bench/README.md).
   kSecondOrder,
 };
 
@@ -56,12 +57,12 @@ struct DirectPlannerOptions {
   double acceptable_tolerance = 1e-4;
   int acceptable_iterations = 5;
   /// Hessian model (see DirectPlannerHessian).
-  DirectPlannerHessian hessian = DirectPlannerHessian::kLimitedMemory;
+  DirectPlannerHessian hessian = DirectPlannerHessian::kSecondOrder;
   /// Ipopt's mu_init (initial barrier parameter) for the solves that start from a previous
   /// solution (WarmStart, PlanFromControls); the first plan (Plan) keeps Ipopt's default 0.1. A
   /// warm start is near an optimum, where a small barrier saves the iterations that shrink it:
   /// 1e-3 halves kSecondOrder replans on walled-constrained (bench/README.md). Must be > 0.
-  double warm_start_mu_init = 0.1;
+  double warm_start_mu_init = 1e-3;
   /// Ipopt's max_iter.
   int max_iterations = 500;
   /// Ipopt's print_level (0: silent).

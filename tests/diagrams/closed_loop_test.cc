@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "hpomdp/diagrams/episode.h"
 #include "hpomdp/diagrams/experiment.h"
 #include "hpomdp/diagrams/scenario.h"
@@ -55,8 +57,14 @@ TEST(ClosedLoopTest, RunsAreDeterministicAcrossThreadCounts) {
       EXPECT_EQ(a.runs[i].trajectory[k].belief_mean, b.runs[i].trajectory[k].belief_mean);
     }
   }
-  // Different runs see different noise.
-  EXPECT_NE(a.runs[0].trajectory.back().true_state, a.runs[1].trajectory.back().true_state);
+  // Different runs see different noise: their true states differ at some step (both may end
+  // clamped in the walls' corner, where the final states are equal).
+  bool differ = false;
+  const std::size_t steps = std::min(a.runs[0].trajectory.size(), a.runs[1].trajectory.size());
+  for (std::size_t k = 0; k < steps; ++k) {
+    differ = differ || a.runs[0].trajectory[k].true_state != a.runs[1].trajectory[k].true_state;
+  }
+  EXPECT_TRUE(differ);
 }
 
 TEST(ClosedLoopTest, DiagramWiringIsComplete) {
