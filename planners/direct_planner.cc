@@ -381,6 +381,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     opts.SetNumericValue("acceptable_tol", o.acceptable_tolerance);
     opts.SetIntegerValue("acceptable_iter", o.acceptable_iterations);
     if (warm) opts.SetNumericValue("mu_init", o.warm_start_mu_init);
+    opts.SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
     if (o.derivative_test) {
       opts.SetStringValue("derivative_test", "first-order");
       opts.SetNumericValue("derivative_test_tol", 1e-5);

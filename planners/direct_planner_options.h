@@ -63,6 +63,11 @@ struct DirectPlannerOptions {
   /// warm start is near an optimum, where a small barrier saves the iterations that shrink it:
   /// 1e-3 halves kSecondOrder replans on walled-constrained (bench/README.md). Must be > 0.
   double warm_start_mu_init = 1e-3;
+  /// Ipopt's mumps_mem_percent: the headroom MUMPS adds to its estimated workspace, in percent.
+  /// Ipopt's default 1000 makes every factorization allocate (and free) about ten times the
+  /// workspace it needs, a fixed cost per iteration on these small problems; MUMPS enlarges a
+  /// workspace that turns out too small and retries, so a small value is safe. Must be >= 0.
+  int mumps_mem_percent = 1;
   /// Ipopt's max_iter.
   int max_iterations = 500;
   /// Ipopt's print_level (0: silent).

@@ -109,6 +109,10 @@ DirectTranscription::DirectTranscription(std::shared_ptr<const BeliefDynamics> d
         "DirectPlanner: options max_iterations and acceptable_iterations must be >= 0 and "
         "tolerance, constraint_tolerance, acceptable_tolerance > 0");
   }
+  if (o.mumps_mem_percent < 0) {
+    throw std::invalid_argument("DirectPlanner: option mumps_mem_percent must be >= 0, got " +
+                                std::to_string(o.mumps_mem_percent));
+  }
   if (!(o.warm_start_mu_init > 0)) {
     throw std::invalid_argument("DirectPlanner: option warm_start_mu_init must be > 0, got " +
                                 std::to_string(o.warm_start_mu_init));

@@ -76,6 +76,35 @@ BENCHMARK(BM_DirectPlanWalled)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
+// Ipopt's fixed cost per iteration: the first M = 5 plan on walled-constrained (second-order
+// Hessian) with MUMPS's workspace headroom (mumps_mem_percent) at Ipopt's default 1000 and at 1.
+void BM_DirectPlanWalledMumpsMemory(benchmark::State& state) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledOptions(5);
+  o.hessian = DirectPlannerHessian::kSecondOrder;
+  o.mumps_mem_percent = static_cast<int>(state.range(0));
+  const DirectPlanner planner(dyn, o);
+  const Eigen::Vector2d mean(5, 5), goal(0, 0);
+  const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
+  BeliefPlan plan;
+  double rest_s = 0;
+  for (auto _ : state) {
+    plan = planner.Plan(mean, cov, goal);
+    rest_s += plan.stats.solver_time_s;
+  }
+  state.counters["ipopt_iter"] = plan.stats.iterations;
+  state.counters["cost"] = plan.cost;
+  state.counters["solver_ms"] = 1e3 * rest_s / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_DirectPlanWalledMumpsMemory)
+    ->ArgName("mumps_mem_percent")
+    ->Arg(1000)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(6)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+
 // Throughput of first plans on walled-constrained (M = 5) from 1 or 2 threads planning at once on
 // one planner; Arg: Hessian as above. With real time, items_per_second is plans per second of all
 // threads together.

@@ -250,6 +250,9 @@ TEST(DirectPlanner, BadOptionsAreRejectedWithTheirNames) {
   o = Options2d(20, 5);
   o.warm_start_mu_init = 0.0;
   expect_message(o, "option warm_start_mu_init must be > 0");
+  o = Options2d(20, 5);
+  o.mumps_mem_percent = -1;
+  expect_message(o, "option mumps_mem_percent must be >= 0");
   DirectPlanner planner(dyn, Options2d(20, 5));
   EXPECT_THROW(planner.Plan(Eigen::VectorXd::Zero(4), Eigen::Vector2d(0, 0)),
                std::invalid_argument);
