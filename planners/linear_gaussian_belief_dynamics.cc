@@ -159,7 +159,8 @@ void LinearGaussianBeliefDynamics::DoCalcWeightedHessian(const Eigen::Ref<const 
       buf.Wsym(i, j) = buf.Wsym(j, i) = i == j ? wij : 0.5 * wij;
     }
   }
-  buf.Y.noalias() = buf.IKC.transpose() * buf.Wsym * buf.IKC;
+  buf.PH.noalias() = buf.Wsym * buf.IKC;  // scratch
+  buf.Y.noalias() = buf.IKC.transpose() * buf.PH;
   for (int j = 0; j < n; ++j) {
     for (int i = j; i < n; ++i) {  // P = A D A', D = E_ij + E_ji (or E_ii)
       Eigen::MatrixXd& P = buf.P[CovarianceEntryIndex(n, i, j)];

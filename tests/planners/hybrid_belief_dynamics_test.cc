@@ -240,14 +240,17 @@ TEST(HybridBeliefDynamics, StepsAllocateNothing) {
   S << 0.3, 0.01, 0.01, 0.2;
   const Eigen::VectorXd b = MakeBeliefVector(Eigen::Vector2d(-1.7, -1.5), S);
   const Eigen::Vector2d u(-0.3, -0.2);
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(dyn.belief_size(), -1.0, 1.0);
   dyn.Calc(b, u, &ws);
   dyn.CalcDiff(b, u, &ws);
+  dyn.CalcWeightedHessian(b, u, w, &ws);
   int64_t allocations = 0;
   {
     benchmarking::AllocationCounter counter;
     for (int i = 0; i < 100; ++i) {
       dyn.Calc(b, u, &ws);
       dyn.CalcDiff(b, u, &ws);
+      dyn.CalcWeightedHessian(b, u, w, &ws);
     }
     allocations = counter.count();
   }
