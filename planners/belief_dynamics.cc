@@ -1,5 +1,7 @@
 #include "hpomdp/planners/belief_dynamics.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -29,7 +31,12 @@ BeliefDynamicsWorkspace::BeliefDynamicsWorkspace(int belief_size, int control_si
       Fb(Eigen::MatrixXd::Zero(belief_size, belief_size)),
       Fu(Eigen::MatrixXd::Zero(belief_size, control_size)),
       mode_weights(Eigen::VectorXd::Zero(num_modes)),
-      buffers_(std::move(buffers)) {}
+      hessian(Eigen::MatrixXd::Zero(belief_size + control_size, belief_size + control_size)),
+      buffers_(std::move(buffers)),
+      fd_b_(Eigen::VectorXd::Zero(belief_size)),
+      fd_u_(Eigen::VectorXd::Zero(control_size)),
+      fd_grad_(Eigen::VectorXd::Zero(belief_size + control_size)),
+      fd_center_(Eigen::VectorXd::Zero(belief_size + control_size)) {}
 
 BeliefDynamicsWorkspace BeliefDynamics::MakeWorkspace() const {
   return BeliefDynamicsWorkspace(nb_, m_, num_modes_, DoMakeBuffers());
@@ -78,6 +85,50 @@ void BeliefDynamics::CalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,
   }
   w->resize(num_modes_);
   DoCalcModeWeights(b, w);
+}
+
+void BeliefDynamics::CalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                         const Eigen::Ref<const Eigen::VectorXd>& u,
+                                         const Eigen::Ref<const Eigen::VectorXd>& w,
+                                         BeliefDynamicsWorkspace* ws) const {
+  CheckSizes("CalcWeightedHessian", b, u, ws);
+  if (w.size() != nb_) {
+    throw std::invalid_argument("BeliefDynamics::CalcWeightedHessian: weight has size " +
+                                std::to_string(w.size()) + " (expected " + std::to_string(nb_) +
+                                ")");
+  }
+  DoCalcWeightedHessian(b, u, w, ws);
+}
+
+void BeliefDynamics::DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                           const Eigen::Ref<const Eigen::VectorXd>& u,
+                                           const Eigen::Ref<const Eigen::VectorXd>& w,
+                                           BeliefDynamicsWorkspace* ws) const {
+  constexpr double kRelativeStep = 1e-7;
+  const int nz = nb_ + m_;
+  DoCalcDiff(b, u, ws);  // the gradient at (b, u)
+  ws->fd_center_.head(nb_).noalias() = ws->Fb.transpose() * w;
+  ws->fd_center_.tail(m_).noalias() = ws->Fu.transpose() * w;
+  for (int k = 0; k < nz; ++k) {
+    const double z = k < nb_ ? b(k) : u(k - nb_);
+    const double h = kRelativeStep * (1.0 + std::abs(z));  // > 0: a variance only grows
+    ws->fd_b_ = b;
+    ws->fd_u_ = u;
+    if (k < nb_) {
+      ws->fd_b_(k) += h;
+    } else {
+      ws->fd_u_(k - nb_) += h;
+    }
+    DoCalcDiff(ws->fd_b_, ws->fd_u_, ws);
+    ws->fd_grad_.head(nb_).noalias() = ws->Fb.transpose() * w;
+    ws->fd_grad_.tail(m_).noalias() = ws->Fu.transpose() * w;
+    ws->hessian.col(k) = (ws->fd_grad_ - ws->fd_center_) / h;
+  }
+  for (int j = 0; j < nz; ++j) {
+    for (int i = j + 1; i < nz; ++i) {
+      ws->hessian(i, j) = ws->hessian(j, i) = 0.5 * (ws->hessian(i, j) + ws->hessian(j, i));
+    }
+  }
 }
 
 }  // namespace hpomdp

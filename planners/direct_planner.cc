@@ -28,6 +28,38 @@ std::mutex& IpoptMutex() {
   return mutex;
 }
 
+// The process-wide Ipopt lock of one solve: held while Ipopt's own code runs (MUMPS included),
+// released inside the NLP callbacks (belief dynamics, derivatives, Hessian: only this solve's
+// workspace), so that the callbacks of one solve run in parallel with another solve's Ipopt
+// code. Sums the time spent waiting for it.
+class IpoptLock {
+ public:
+  IpoptLock() : lock_(IpoptMutex(), std::defer_lock) { Acquire(); }
+  void Acquire() {
+    const Clock::time_point before = Clock::now();
+    lock_.lock();
+    wait_s_ += Seconds(Clock::now() - before);
+  }
+  void Release() { lock_.unlock(); }
+  double wait_s() const { return wait_s_; }
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+  double wait_s_ = 0.0;
+};
+
+// Releases the lock for the scope of a callback, re-acquires it on exit (exceptions included).
+class Unlocked {
+ public:
+  explicit Unlocked(IpoptLock* lock) : lock_(lock) { lock_->Release(); }
+  ~Unlocked() { lock_->Acquire(); }
+  Unlocked(const Unlocked&) = delete;
+  Unlocked& operator=(const Unlocked&) = delete;
+
+ private:
+  IpoptLock* lock_;
+};
+
 const char* StatusName(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
     case Ipopt::Solve_Succeeded:
@@ -79,15 +111,17 @@ const char* StatusName(Ipopt::ApplicationReturnStatus status) {
 class IpoptAdapter final : public Ipopt::TNLP {
  public:
   IpoptAdapter(const DirectTranscription& problem, DirectTranscription::Workspace* ws,
-               Eigen::VectorXd x_init)
-      : problem_(problem), ws_(*ws), x_init_(std::move(x_init)), x_(x_init_) {}
+               Eigen::VectorXd x_init, IpoptLock* lock)
+      : problem_(problem), ws_(*ws), x_init_(std::move(x_init)), x_(x_init_), lock_(lock) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = problem_.num_variables();
     m = problem_.num_constraints();
     nnz_jac_g = problem_.jacobian_nonzeros();
-    nnz_h_lag = gauss_newton() ? problem_.hessian_nonzeros() : 0;
+    nnz_h_lag = gauss_newton()   ? problem_.hessian_nonzeros()
+                : second_order() ? problem_.lagrangian_hessian_nonzeros()
+                                 : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -112,17 +146,20 @@ class IpoptAdapter final : public Ipopt::TNLP {
   }
 
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
+    const Unlocked unlocked(lock_);
     obj_value = problem_.CalcObjective(x, &ws_);
     return std::isfinite(obj_value);
   }
 
   bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
+    const Unlocked unlocked(lock_);
     problem_.CalcObjectiveGradient(x, &ws_, grad_f);
     return true;
   }
 
   bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
               Ipopt::Number* g) override {
+    const Unlocked unlocked(lock_);
     if (new_x) values_valid_ = derivatives_valid_ = false;
     if (!values_valid_ && !Evaluate(x, /*derivatives=*/false)) return false;
     problem_.FillConstraints(x, ws_, g);
@@ -135,6 +172,7 @@ class IpoptAdapter final : public Ipopt::TNLP {
       problem_.JacobianStructure(iRow, jCol);
       return true;
     }
+    const Unlocked unlocked(lock_);
     if (new_x) values_valid_ = derivatives_valid_ = false;
     if (!derivatives_valid_ && !Evaluate(x, /*derivatives=*/true)) return false;
     problem_.FillJacobian(ws_, values);
@@ -142,17 +180,33 @@ class IpoptAdapter final : public Ipopt::TNLP {
   }
 
   // Gauss-Newton: the objective's exact Hessian; the multipliers (constraint
-  // curvature) are left out. Not called with the limited-memory option.
-  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number obj_factor, Ipopt::Index,
-              const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
-              Ipopt::Number* values) override {
-    if (!gauss_newton()) return false;
-    if (values == nullptr) {
-      problem_.HessianStructure(iRow, jCol);
-    } else {
-      problem_.FillObjectiveHessian(obj_factor, values);
+  // curvature) are left out. Second order: the Hessian of the Lagrangian. Not
+  // called with the limited-memory option.
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* iRow,
+              Ipopt::Index* jCol, Ipopt::Number* values) override {
+    if (gauss_newton()) {
+      if (values == nullptr) {
+        problem_.HessianStructure(iRow, jCol);
+      } else {
+        problem_.FillObjectiveHessian(obj_factor, values);
+      }
+      return true;
     }
-    return true;
+    if (!second_order()) return false;
+    if (values == nullptr) {
+      problem_.LagrangianHessianStructure(iRow, jCol);
+      return true;
+    }
+    const Unlocked unlocked(lock_);
+    try {
+      problem_.FillLagrangianHessian(x, obj_factor, lambda, &ws_, values);
+    } catch (const std::exception& e) {
+      if (first_error_.empty()) first_error_ = e.what();
+      return false;
+    }
+    const int nnz = problem_.lagrangian_hessian_nonzeros();
+    return Eigen::Map<const Eigen::VectorXd>(values, nnz).allFinite();
   }
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
@@ -165,6 +219,9 @@ class IpoptAdapter final : public Ipopt::TNLP {
 
   bool gauss_newton() const {
     return problem_.options().hessian == DirectPlannerHessian::kGaussNewton;
+  }
+  bool second_order() const {
+    return problem_.options().hessian == DirectPlannerHessian::kSecondOrder;
   }
   const Eigen::VectorXd& solution() const { return x_; }
   double cost() const { return cost_; }
@@ -196,6 +253,7 @@ class IpoptAdapter final : public Ipopt::TNLP {
   bool derivatives_valid_ = false;
   double cost_ = 0.0;
   std::string first_error_;
+  IpoptLock* lock_;
 };
 
 void Clamp(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, Eigen::Ref<Eigen::VectorXd> v) {
@@ -230,7 +288,7 @@ BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& b0, const Eigen::VectorXd&
     problem_.CalcSegment(b, u, /*derivatives=*/false, &ws);
     b = ws.segment;
   }
-  return Solve(b0, goal, std::move(controls));
+  return Solve(b0, goal, std::move(controls), /*warm=*/false);
 }
 
 BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
@@ -265,7 +323,7 @@ BeliefPlan DirectPlanner::PlanFromControls(const Eigen::VectorXd& b0, const Eige
       controls[i] += guess[t] / steps_per_segment;
     }
   }
-  return Solve(b0, goal, std::move(controls));
+  return Solve(b0, goal, std::move(controls), /*warm=*/true);
 }
 
 BeliefPlan DirectPlanner::WarmStart(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
@@ -281,7 +339,7 @@ BeliefPlan DirectPlanner::WarmStart(const Eigen::VectorXd& b0, const Eigen::Vect
 }
 
 BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
-                                std::vector<Eigen::VectorXd> controls) const {
+                                std::vector<Eigen::VectorXd> controls, bool warm) const {
   const Clock::time_point start = Clock::now();
   const DirectPlannerOptions& o = problem_.options();
   const BeliefDynamics& dyn = problem_.dynamics();
@@ -302,11 +360,13 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     Clamp(o.x_lower, o.x_upper, x0.segment(problem_.knot_index(i + 1), n));
   }
 
-  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(problem_, &ws, x0);
   Ipopt::ApplicationReturnStatus status;
   BeliefPlanStats stats;
+  double lock_wait_s = 0.0;
+  Ipopt::SmartPtr<IpoptAdapter> nlp;
   {
-    std::lock_guard<std::mutex> lock(IpoptMutex());
+    IpoptLock lock;
+    nlp = new IpoptAdapter(problem_, &ws, x0, &lock);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->RethrowNonIpoptException(false);
     Ipopt::OptionsList& opts = *app->Options();
@@ -320,6 +380,8 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     opts.SetIntegerValue("max_iter", o.max_iterations);
     opts.SetNumericValue("acceptable_tol", o.acceptable_tolerance);
     opts.SetIntegerValue("acceptable_iter", o.acceptable_iterations);
+    if (warm) opts.SetNumericValue("mu_init", o.warm_start_mu_init);
+    opts.SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
     if (o.derivative_test) {
       opts.SetStringValue("derivative_test", "first-order");
       opts.SetNumericValue("derivative_test_tol", 1e-5);
@@ -330,11 +392,11 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     Ipopt::SmartPtr<Ipopt::SolveStatistics> s = app->Statistics();
     if (Ipopt::IsValid(s)) {
       stats.iterations = s->IterationCount();
-      int hessian_evaluations = 0;
       s->NumberOfEvaluations(stats.objective_evaluations, stats.constraint_evaluations,
                              stats.gradient_evaluations, stats.jacobian_evaluations,
-                             hessian_evaluations);
+                             stats.hessian_evaluations);
     }
+    lock_wait_s = lock.wait_s();
   }
   stats.status = StatusName(status);
   if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {
@@ -346,6 +408,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
   const Eigen::VectorXd x = nlp->solution();
   stats.dynamics_time_s = ws.dynamics_time_s;
   stats.derivatives_time_s = ws.derivatives_time_s;
+  stats.hessian_time_s = ws.hessian_time_s;
 
   BeliefPlan plan;
   plan.goal = goal;
@@ -380,8 +443,10 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     b = rollout.next;
     weights = rollout.mode_weights;
   }
-  stats.wall_time_s = Seconds(Clock::now() - start);
-  stats.solver_time_s = stats.wall_time_s - stats.dynamics_time_s - stats.derivatives_time_s;
+  stats.lock_wait_s = lock_wait_s;
+  stats.wall_time_s = Seconds(Clock::now() - start) - lock_wait_s;
+  stats.solver_time_s =
+      stats.wall_time_s - stats.dynamics_time_s - stats.derivatives_time_s - stats.hessian_time_s;
   plan.stats = stats;
   return plan;
 }

@@ -7,14 +7,23 @@ namespace hpomdp {
 
 /// How Ipopt gets the Hessian of the Lagrangian.
 enum class DirectPlannerHessian {
-  /// Ipopt's limited-memory BFGS (hessian_approximation limited-memory): the
-  /// default; robust on the hybrid problems, whose constraint curvature (times
-  /// large multipliers from Lambda) matters.
+  /// Ipopt's limited-memory BFGS (hessian_approximation limited-memory): robust
+  /// on the hybrid problems for few segments, but about 120 iterations on walled
+  /// for M = 5 and no convergence for M = 10, 20.
   kLimitedMemory,
   /// The objective's exact (constant, block-diagonal) Hessian with the
   /// constraints' curvature left out: a Gauss-Newton model. Converges in one
   /// or two iterations on linear-Gaussian problems; stalls on the walled domain.
   kGaussNewton,
+  /// The full Hessian of the Lagrangian (Ipopt's exact-Hessian mode): the objective's block plus
+  /// sum_i lambda_i' d^2 g_i, one dense (nb + m)^2 block per segment, from the belief dynamics'
+  /// second derivatives (BeliefDynamics::CalcWeightedHessian) chained through the segment's steps
+  /// by a second-order adjoint (DirectTranscription::CalcSegmentHessian). Exact to round-off when
+  /// the dynamics have a closed form (LinearGaussianBeliefDynamics::has_exact_hessian());
+  /// HybridBeliefDynamics gives forward differences of its exact AutoDiff Jacobians (about 2e-7
+  /// relative; docs/planners.md says why). The default: on the walled closed loop it plans
+  /// faster and better than kLimitedMemory (bench/README.md).
+  kSecondOrder,
 };
 
 /// Options of the direct belief-space planner (paper appendix A).
@@ -48,7 +57,17 @@ struct DirectPlannerOptions {
   double acceptable_tolerance = 1e-4;
   int acceptable_iterations = 5;
   /// Hessian model (see DirectPlannerHessian).
-  DirectPlannerHessian hessian = DirectPlannerHessian::kLimitedMemory;
+  DirectPlannerHessian hessian = DirectPlannerHessian::kSecondOrder;
+  /// Ipopt's mu_init (initial barrier parameter) for the solves that start from a previous
+  /// solution (WarmStart, PlanFromControls); the first plan (Plan) keeps Ipopt's default 0.1. A
+  /// warm start is near an optimum, where a small barrier saves the iterations that shrink it:
+  /// 1e-3 halves kSecondOrder replans on walled-constrained (bench/README.md). Must be > 0.
+  double warm_start_mu_init = 1e-3;
+  /// Ipopt's mumps_mem_percent: the headroom MUMPS adds to its estimated workspace, in percent.
+  /// Ipopt's default 1000 makes every factorization allocate (and free) about ten times the
+  /// workspace it needs, a fixed cost per iteration on these small problems; MUMPS enlarges a
+  /// workspace that turns out too small and retries, so a small value is safe. Must be >= 0.
+  int mumps_mem_percent = 1;
   /// Ipopt's max_iter.
   int max_iterations = 500;
   /// Ipopt's print_level (0: silent).

@@ -5,7 +5,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <memory>
+#include <vector>
 
+#include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/blqr.h"
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
@@ -27,14 +29,16 @@ DirectPlannerOptions WalledOptions(int segments) {
   return o;
 }
 
-// Arg: number of segments M.
+// Args: number of segments M, Hessian (0 limited-memory, 1 Gauss-Newton, 2 second order).
 void BM_DirectPlanWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
-  const DirectPlanner planner(dyn, WalledOptions(static_cast<int>(state.range(0))));
+  DirectPlannerOptions o = WalledOptions(static_cast<int>(state.range(0)));
+  o.hessian = static_cast<DirectPlannerHessian>(state.range(1));
+  const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d mean(5, 5), goal(0, 0);
   const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
   BeliefPlan plan;
-  double dyn_s = 0, diff_s = 0, solver_s = 0;
+  double dyn_s = 0, diff_s = 0, hess_s = 0, solver_s = 0;
   for (auto _ : state) {
     try {
       plan = planner.Plan(mean, cov, goal);
@@ -44,6 +48,7 @@ void BM_DirectPlanWalled(benchmark::State& state) {
     }
     dyn_s += plan.stats.dynamics_time_s;
     diff_s += plan.stats.derivatives_time_s;
+    hess_s += plan.stats.hessian_time_s;
     solver_s += plan.stats.solver_time_s;
   }
   const double k = static_cast<double>(state.iterations());
@@ -53,6 +58,8 @@ void BM_DirectPlanWalled(benchmark::State& state) {
   state.counters["jac_evals"] = plan.stats.jacobian_evaluations;
   state.counters["dyn_ms"] = 1e3 * dyn_s / k;
   state.counters["diff_ms"] = 1e3 * diff_s / k;
+  state.counters["hess_ms"] = 1e3 * hess_s / k;
+  state.counters["hess_evals"] = plan.stats.hessian_evaluations;
   state.counters["solver_ms"] = 1e3 * solver_s / k;
   state.counters["cost"] = plan.cost;
   state.counters["mu_x"] = plan.means.back()(0);
@@ -64,12 +71,145 @@ void BM_DirectPlanWalled(benchmark::State& state) {
   state.counters["acceptable"] = plan.stats.status == "Solved_To_Acceptable_Level" ? 1 : 0;
 }
 BENCHMARK(BM_DirectPlanWalled)
-    ->Arg(4)
+    ->ArgNames({"M", "hessian"})
+    ->ArgsProduct({{4, 5, 10, 20}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
+// Ipopt's fixed cost per iteration: the first M = 5 plan on walled-constrained (second-order
+// Hessian) with MUMPS's workspace headroom (mumps_mem_percent) at Ipopt's default 1000 and at 1.
+void BM_DirectPlanWalledMumpsMemory(benchmark::State& state) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledOptions(5);
+  o.hessian = DirectPlannerHessian::kSecondOrder;
+  o.mumps_mem_percent = static_cast<int>(state.range(0));
+  const DirectPlanner planner(dyn, o);
+  const Eigen::Vector2d mean(5, 5), goal(0, 0);
+  const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
+  BeliefPlan plan;
+  double rest_s = 0;
+  for (auto _ : state) {
+    plan = planner.Plan(mean, cov, goal);
+    rest_s += plan.stats.solver_time_s;
+  }
+  state.counters["ipopt_iter"] = plan.stats.iterations;
+  state.counters["cost"] = plan.cost;
+  state.counters["solver_ms"] = 1e3 * rest_s / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_DirectPlanWalledMumpsMemory)
+    ->ArgName("mumps_mem_percent")
+    ->Arg(1000)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(6)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+
+// Throughput of first plans on walled-constrained (M = 5) from 1 or 2 threads planning at once on
+// one planner; Arg: Hessian as above. With real time, items_per_second is plans per second of all
+// threads together.
+void BM_DirectPlanWalledThroughput(benchmark::State& state) {
+  static const auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledOptions(5);
+  o.hessian = static_cast<DirectPlannerHessian>(state.range(0));
+  const DirectPlanner planner(dyn, o);
+  const Eigen::Vector2d mean(5, 5), goal(0, 0);
+  const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
+  double wait_s = 0;
+  for (auto _ : state) {
+    const BeliefPlan plan = planner.Plan(mean, cov, goal);
+    wait_s += plan.stats.lock_wait_s;
+    benchmark::DoNotOptimize(plan.cost);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["lock_wait_ms"] = 1e3 * wait_s / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_DirectPlanWalledThroughput)
+    ->ArgName("hessian")
+    ->Arg(0)
+    ->Arg(2)
+    ->Threads(1)
+    ->Threads(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(6);
+
+// A replan after k executed steps (Arg 0), warm-started from the first plan (walled-constrained,
+// M = 5, Hessian Arg 1, warm_start_mu_init Arg 2: 0 for 0.1 (default), 1 for 1e-3): from the first
+// plan's nominal belief at step k, its remaining controls as the initial guess. Reports the warm
+// and a cold replan's iterations and costs.
+void BM_DirectWarmReplanWalled(benchmark::State& state) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledOptions(5);
+  o.hessian = static_cast<DirectPlannerHessian>(state.range(1));
+  o.warm_start_mu_init = state.range(2) == 0 ? 0.1 : 1e-3;
+  const DirectPlanner planner(dyn, o);
+  const int k = static_cast<int>(state.range(0));
+  const Eigen::Vector2d goal(0, 0);
+  const BeliefPlan first =
+      planner.Plan(Eigen::Vector2d(5, 5), Eigen::Vector2d(11.5, 11.5).asDiagonal(), goal);
+  const Eigen::VectorXd bk = MakeBeliefVector(first.means[k], first.covariances[k]);
+  BeliefPlan warm;
+  for (auto _ : state) {
+    try {
+      warm = planner.WarmStart(bk, goal, first, k);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
+  }
+  state.counters["ipopt_iter"] = warm.stats.iterations;
+  state.counters["cost"] = warm.cost;
+  state.counters["mu_x"] = warm.means.back()(0);
+  state.counters["mu_y"] = warm.means.back()(1);
+  state.counters["max_var"] =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(warm.covariances.back()).eigenvalues()(1);
+  try {  // the straight-line start from b_k, for comparison (-1: it failed)
+    const BeliefPlan cold = planner.Plan(bk, goal);
+    state.counters["cold_iter"] = cold.stats.iterations;
+    state.counters["cold_cost"] = cold.cost;
+    state.counters["cold_ms"] = 1e3 * cold.stats.wall_time_s;
+  } catch (const std::runtime_error&) {
+    state.counters["cold_iter"] = -1;
+  }
+}
+BENCHMARK(BM_DirectWarmReplanWalled)
+    ->ArgNames({"k", "hessian", "small_mu"})
+    ->ArgsProduct({{1, 3, 4}, {0, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
+// One evaluation of the Hessian of the Lagrangian (all segments) on walled-constrained at the
+// first plan's solution with unit multipliers; Arg: M.
+void BM_LagrangianHessianWalled(benchmark::State& state) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledOptions(static_cast<int>(state.range(0)));
+  o.hessian = DirectPlannerHessian::kSecondOrder;
+  const DirectPlanner planner(dyn, o);
+  const Eigen::Vector2d goal(0, 0);
+  const Eigen::VectorXd b0 =
+      MakeBeliefVector(Eigen::Vector2d(5, 5), Eigen::Vector2d(11.5, 11.5).asDiagonal());
+  const BeliefPlan plan = planner.Plan(b0, goal);
+  const DirectTranscription& problem = planner.transcription();
+  Eigen::VectorXd x(problem.num_variables());
+  for (int i = 0; i < problem.num_segments(); ++i) {
+    x.segment(problem.control_index(i), 2) = plan.segment_controls[i];
+    x.segment(problem.knot_index(i + 1), 5) = plan.knot_beliefs[i + 1];
+  }
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.num_constraints());
+  std::vector<double> values(problem.lagrangian_hessian_nonzeros());
+  auto ws = problem.MakeWorkspace(b0, goal);
+  for (auto _ : state) {
+    problem.FillLagrangianHessian(x.data(), 1.0, lambda.data(), &ws, values.data());
+    benchmark::DoNotOptimize(values.data());
+  }
+}
+BENCHMARK(BM_LagrangianHessianWalled)
+    ->ArgName("M")
     ->Arg(5)
     ->Arg(10)
     ->Arg(20)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
+    ->Unit(benchmark::kMillisecond);
 
 // One MLO step of the walled model: values (double) and Jacobians (AutoDiff).
 void BM_WalledStep(benchmark::State& state) {

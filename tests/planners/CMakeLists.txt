@@ -11,3 +11,5 @@ hpomdp_add_test(blqr_controller_test SOURCES blqr_controller_test.cc LIBS hpomdp
 hpomdp_add_test(mode_sequences_test SOURCES mode_sequences_test.cc LIBS hpomdp::planners)
 hpomdp_add_test(rbf_interpolant_test SOURCES rbf_interpolant_test.cc LIBS hpomdp::planners)
 hpomdp_add_test(mode_goals_test SOURCES mode_goals_test.cc LIBS hpomdp::planners)
+hpomdp_add_test(direct_transcription_test
+  SOURCES direct_transcription_test.cc LIBS hpomdp::planners)
