@@ -1,72 +1,197 @@
 #include "hpomdp/estimators/gaussian_truncation.h"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
 namespace hpomdp {
-
 namespace {
 
-constexpr int kMaxStates = 32;
-using StackVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates, 1>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A marginal with less than this mass outside its interval is left alone.
+constexpr double kOutsideTolerance = 1e-12;
 
-double Pdf(double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi); }
-double Cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+// exp(y^2) erfc(y) for y >= 0. Below 10 directly (erfc has full relative accuracy there and
+// exp(y^2) loses at most y^2 ulps); above, the continued fraction
+// erfc(y) = exp(-y^2) / sqrt(pi) / (y + (1/2) / (y + 1 / (y + (3/2) / (y + ...)))).
+double ScaledErfc(double y) {
+  if (y < 10.0) return std::exp(y * y) * std::erfc(y);
+  double t = y;
+  for (int k = 60; k >= 1; --k) t = y + 0.5 * k / t;
+  return 1.0 / (std::sqrt(std::numbers::pi) * t);
+}
+
+// Mills ratio Q(x) / phi(x) of the standard normal, x >= 0.
+double MillsRatio(double x) {
+  return std::sqrt(0.5 * std::numbers::pi) * ScaledErfc(x / std::numbers::sqrt2);
+}
+
+double LogPdf(double x) { return -0.5 * x * x - 0.5 * std::log(2.0 * std::numbers::pi); }
+
+// Moments for 0 <= a < b <= inf, in the scaled form: with r = phi(b) / phi(a) and D = (Q(a) -
+// Q(b)) / phi(a) = R(a) - r R(b), the mean is (1 - r) / D and the variance
+// 1 + (a - b r) / D - mean^2 = 1 - mean (mean - a) - (b - a) r / D, none of which underflows.
+TruncatedNormalMoments UpperTailMoments(double a, double b) {
+  const bool bounded = std::isfinite(b);
+  const double r = bounded ? std::exp(-0.5 * (b - a) * (b + a)) : 0.0;
+  const double D = MillsRatio(a) - (bounded ? r * MillsRatio(b) : 0.0);
+  TruncatedNormalMoments m;
+  m.mean = (1.0 - r) / D;
+  m.variance = 1.0 - m.mean * (m.mean - a) - (bounded ? (b - a) * r / D : 0.0);
+  m.log_mass = LogPdf(a) + std::log(D);
+  return m;
+}
+
+// Moments for a < 0 < b: the mass inside is at least Phi(b) - Phi(a) > 0 without cancellation.
+TruncatedNormalMoments StraddlingMoments(double a, double b) {
+  const double Z =
+      1.0 - 0.5 * std::erfc(b / std::numbers::sqrt2) - 0.5 * std::erfc(-a / std::numbers::sqrt2);
+  const double pa = std::isfinite(a) ? std::exp(LogPdf(a)) : 0.0;
+  const double pb = std::isfinite(b) ? std::exp(LogPdf(b)) : 0.0;
+  const double apa = std::isfinite(a) ? a * pa : 0.0;
+  const double bpb = std::isfinite(b) ? b * pb : 0.0;
+  TruncatedNormalMoments m;
+  m.mean = (pa - pb) / Z;
+  m.variance = 1.0 + (apa - bpb) / Z - m.mean * m.mean;
+  m.log_mass = std::log(Z);
+  return m;
+}
+
+// Marginal mass of coordinate i outside its interval, and the log of the mass inside.
+struct Violation {
+  double outside = 0.0;
+  double log_inside = 0.0;
+};
+
+Violation MarginalViolation(double lower, double upper, double mean, double var) {
+  const double sd = std::sqrt(var);
+  const double a = (lower - mean) / sd, b = (upper - mean) / sd;
+  Violation v;
+  v.outside = 0.5 * std::erfc(b / std::numbers::sqrt2) + 0.5 * std::erfc(-a / std::numbers::sqrt2);
+  v.log_inside =
+      v.outside < 0.5 ? std::log1p(-v.outside) : StandardTruncatedNormalMoments(a, b).log_mass;
+  return v;
+}
+
+// Replaces coordinate i's marginal by its truncation to [lower, upper]; the others follow as for a
+// measurement of x_i. In place: the entries away from row and column i use column i before it
+// changes, then row and column i scale by the variance ratio.
+void TruncateCoordinate(int i, double lower, double upper, Eigen::VectorXd* mean,
+                        Eigen::MatrixXd* cov) {
+  const int n = static_cast<int>(mean->size());
+  const double var = (*cov)(i, i), sd = std::sqrt(var);
+  const TruncatedNormalMoments t =
+      StandardTruncatedNormalMoments((lower - (*mean)(i)) / sd, (upper - (*mean)(i)) / sd);
+  const double delta = sd * t.mean;
+  const double ratio = t.variance;  // new variance / old variance
+  for (int j = 0; j < n; ++j) (*mean)(j) += (*cov)(j, i) / var * delta;
+  const double f = (1.0 - ratio) / var;
+  for (int k = 0; k < n; ++k) {
+    if (k == i) continue;
+    for (int j = 0; j < n; ++j) {
+      if (j != i) (*cov)(j, k) -= f * (*cov)(j, i) * (*cov)(k, i);
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    if (j == i) continue;
+    (*cov)(j, i) *= ratio;
+    (*cov)(i, j) = (*cov)(j, i);
+  }
+  (*cov)(i, i) = var * ratio;
+  // The truncated mean lies inside [lower, upper]; round-off may put it an ulp outside.
+  (*mean)(i) = std::fmin(std::fmax((*mean)(i), lower), upper);
+}
+
+// The most violated coordinate among those selected by `candidate` (bit i), or -1.
+template <class Select>
+int MostViolated(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                 const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, Select candidate) {
+  int best = -1;
+  double best_log_inside = kInf;
+  for (int i = 0; i < mean.size(); ++i) {
+    if (!(cov(i, i) > 0.0) || !candidate(i)) continue;
+    const Violation v = MarginalViolation(lower(i), upper(i), mean(i), cov(i, i));
+    if (v.outside > kOutsideTolerance && v.log_inside < best_log_inside) {
+      best = i;
+      best_log_inside = v.log_inside;
+    }
+  }
+  return best;
+}
+
+void CheckArguments(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                    const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov) {
+  const Eigen::Index n = mean.size();
+  if (lower.size() != n || upper.size() != n || cov.rows() != n || cov.cols() != n) {
+    throw std::invalid_argument(
+        "TruncateGaussianToBox: sizes disagree (mean " + std::to_string(n) + ", lower " +
+        std::to_string(lower.size()) + ", upper " + std::to_string(upper.size()) + ", covariance " +
+        std::to_string(cov.rows()) + "x" + std::to_string(cov.cols()) + ")");
+  }
+  if (n > 64) throw std::invalid_argument("TruncateGaussianToBox: at most 64 coordinates");
+  if ((lower.array() > upper.array()).any() || lower.hasNaN() || upper.hasNaN()) {
+    throw std::invalid_argument("TruncateGaussianToBox: lower exceeds upper");
+  }
+  if (!mean.allFinite() || !cov.allFinite()) {
+    throw std::runtime_error("TruncateGaussianToBox: the Gaussian has a non-finite entry");
+  }
+}
 
 }  // namespace
 
+TruncatedNormalMoments StandardTruncatedNormalMoments(double a, double b) {
+  if (!(a < b)) {
+    if (a == b) return {a, 0.0, -kInf};
+    throw std::invalid_argument("StandardTruncatedNormalMoments: need a < b");
+  }
+  TruncatedNormalMoments m;
+  if (b <= 0.0) {  // mirror into the upper tail
+    m = UpperTailMoments(-b, -a);
+    m.mean = -m.mean;
+  } else if (a >= 0.0) {
+    m = UpperTailMoments(a, b);
+  } else {
+    m = StraddlingMoments(a, b);
+  }
+  // Round-off guard only: the exact variance is in (0, 1) for any a < b.
+  m.variance = std::fmin(std::fmax(m.variance, std::numeric_limits<double>::min()), 1.0);
+  return m;
+}
+
 int TruncateGaussianToBox(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                           Eigen::VectorXd* mean, Eigen::MatrixXd* cov) {
+  CheckArguments(lower, upper, *mean, *cov);
   const int n = static_cast<int>(mean->size());
-  if (lower.size() != n || upper.size() != n || cov->rows() != n || cov->cols() != n) {
-    throw std::invalid_argument("TruncateGaussianToBox: sizes disagree");
+  int applied = 0;
+  // One sweep, most violated coordinate first, each coordinate at most once.
+  uint64_t done = 0;
+  for (int i; (i = MostViolated(lower, upper, *mean, *cov,
+                                [&](int j) { return !(done >> j & 1u); })) >= 0;) {
+    TruncateCoordinate(i, lower(i), upper(i), mean, cov);
+    done |= uint64_t{1} << i;
+    ++applied;
   }
-  if (n > kMaxStates) {
-    throw std::invalid_argument("TruncateGaussianToBox: at most 32 states, got " +
-                                std::to_string(n));
+  // A later coordinate's correction can push an earlier mean back out through the correlations:
+  // truncate such a coordinate again (only those whose mean is outside, so that a truncated
+  // coordinate's remaining Gaussian tail is not counted as information twice).
+  auto outside = [&](int j) { return (*mean)(j) < lower(j) || (*mean)(j) > upper(j); };
+  for (int pass = 0; pass < n; ++pass) {
+    const int i = MostViolated(lower, upper, *mean, *cov, outside);
+    if (i < 0) break;
+    TruncateCoordinate(i, lower(i), upper(i), mean, cov);
+    ++applied;
   }
-  if ((lower.array() > upper.array()).any()) {
-    throw std::invalid_argument("TruncateGaussianToBox: lower exceeds upper");
-  }
-  int changed = 0;
-  for (int i = 0; i < n; ++i) {
-    const double var = (*cov)(i, i);
-    if (!(var > 0.0)) continue;
-    const double sd = std::sqrt(var);
-    const double a = (lower(i) - (*mean)(i)) / sd;
-    const double b = (upper(i) - (*mean)(i)) / sd;
-    const double Fa = std::isfinite(a) ? Cdf(a) : (a < 0 ? 0.0 : 1.0);
-    const double Fb = std::isfinite(b) ? Cdf(b) : (b < 0 ? 0.0 : 1.0);
-    const double inside = Fb - Fa;
-    if (1.0 - inside < 1e-12) continue;
-    double m, v;  // standardized truncated mean and variance
-    if (inside > 1e-300) {
-      const double pa = std::isfinite(a) ? Pdf(a) : 0.0;
-      const double pb = std::isfinite(b) ? Pdf(b) : 0.0;
-      const double aa = std::isfinite(a) ? a * pa : 0.0;
-      const double bb = std::isfinite(b) ? b * pb : 0.0;
-      m = (pa - pb) / inside;
-      v = std::max(0.0, 1.0 + (aa - bb) / inside - m * m);
-    } else {
-      // All the mass is outside: the belief sits on the nearer bound.
-      m = (a > 0) ? a : b;
-      v = 0.0;
+  for (int j = 0; j < n; ++j) {
+    if (outside(j) && (*cov)(j, j) > 0.0) {
+      throw std::runtime_error("TruncateGaussianToBox: coordinate " + std::to_string(j) +
+                               " is still outside the box after " + std::to_string(n) +
+                               " corrective passes");
     }
-    const double new_mean = (*mean)(i) + sd * m;
-    const double new_var = var * v;
-    // The truncation as a measurement of x_i: the other coordinates move
-    // through their covariance with x_i.
-    // Both vectors live on the stack (at most kMaxStates entries): no heap in a step.
-    const StackVector gain = cov->col(i) / var;
-    *mean += gain * (new_mean - (*mean)(i));
-    const StackVector column = cov->col(i);
-    *cov -= (1.0 - new_var / var) * (column * column.transpose()) / var;
-    *cov = 0.5 * (*cov + cov->transpose());  // round-off only
-    ++changed;
   }
-  return changed;
+  return applied;
 }
 
 }  // namespace hpomdp

@@ -1,20 +1,37 @@
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 namespace hpomdp {
 
-/// Conditions a Gaussian N(mean, cov) on the state lying in the box
-/// [lower, upper] (hard limits such as walls), one coordinate at a time:
-/// the marginal of coordinate i is replaced by its truncated-normal mean and
-/// variance, and the rest of the Gaussian follows through the correlations,
-/// as if the truncation were a measurement of x_i (the interval-constraint
-/// method of Simon & Simon, "Constrained Kalman filtering via density
-/// function truncation", 2010). Exact for a diagonal covariance; for a
-/// correlated one each step is exact for its coordinate's marginal.
-/// Coordinates whose marginal mass outside the box is below 1e-12, or whose
-/// variance is zero, are left alone. Returns the number of coordinates changed.
-/// Throws std::invalid_argument if sizes disagree or lower > upper.
+/// Mean and variance of the standard normal truncated to [a, b] (a < b, either may be infinite),
+/// accurate in the far tails: an interval 40 standard deviations out gives the asymptotic moments
+/// (mean a + 1/a, variance 1/a^2 to leading order) to about 1e-9 relative, where the textbook
+/// formula cancels to nonsense. The variance returned is > 0 and < 1 whenever b - a > 0.
+struct TruncatedNormalMoments {
+  double mean = 0.0;
+  double variance = 1.0;
+  /// log P(a <= X <= b) of the untruncated standard normal (-inf only for an empty interval).
+  double log_mass = 0.0;
+};
+TruncatedNormalMoments StandardTruncatedNormalMoments(double a, double b);
+
+/// Conditions a Gaussian N(mean, cov) on the state lying in the box [lower, upper] (hard limits
+/// such as walls) in place, without allocating.
+///
+/// Each coordinate whose marginal puts more than 1e-12 of its mass outside its interval is replaced
+/// by its truncated-normal mean and variance, and the rest of the Gaussian follows through the
+/// correlations, as if the truncation were a measurement of that coordinate (the
+/// interval-constraint method of Simon & Simon, "Constrained Kalman filtering via density function
+/// truncation", 2010). With one coordinate truncated this is the exact conditional mean and
+/// covariance, in any dimension and for any correlation; with several it is exact for a diagonal
+/// covariance and an approximation otherwise. Coordinates are taken most-violated first (largest
+/// marginal mass outside), so that a far-off coordinate's correction moves the others before they
+/// are truncated; a coordinate whose mean a later correction pushed out of its interval is
+/// truncated again, up to n passes. The result has its mean inside the box and every variance
+/// positive and no larger than before. Coordinates of zero variance are left alone. Returns the
+/// number of truncations applied. Throws std::invalid_argument if sizes disagree or lower > upper,
+/// std::runtime_error if the covariance has a non-finite entry.
 int TruncateGaussianToBox(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                           Eigen::VectorXd* mean, Eigen::MatrixXd* cov);
 

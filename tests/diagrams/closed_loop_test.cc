@@ -10,14 +10,16 @@
 namespace hpomdp {
 namespace {
 
-// The closed loop on the walled domain with the direct planner, from the
-// paper's start (belief N([5, 5], 11.5 I), true start [3.5, 2]): the
-// termination test holds and the true state ends within 0.2 of the goal in
-// at least 9 of 10 seeds.
-TEST(ClosedLoopTest, WalledDirectReachesTheGoalInNineOfTenSeeds) {
+// The closed loop on the walled domain with the direct planner, from the paper's start (belief
+// N([5, 5], 11.5 I), true start [3.5, 2]): the termination test holds and the true state ends
+// within 0.2 of the goal. A success rate, so it is asserted over 50 seeded runs with a margin:
+// `hpomdp run walled --runs 50 --seed 2024` succeeds in 48 of 50 (47 before the truncation fix);
+// at least 45 are required, three runs of margin. (10 runs asserting 9 had none: 8 or 9 of 10 is
+// the same rate within one run.) About 60 s in a release build with 2 threads.
+TEST(ClosedLoopTest, WalledDirectReachesTheGoalInAtLeast45Of50Seeds) {
   const Scenario scenario = MakeWalledScenario();
   ExperimentOptions options;
-  options.runs = 10;
+  options.runs = 50;
   options.seed = 2024;
   options.threads = 2;
   const PlannerRuns result = RunPlanner(scenario, MakeDirectPlanner(scenario), options);
@@ -32,7 +34,7 @@ TEST(ClosedLoopTest, WalledDirectReachesTheGoalInNineOfTenSeeds) {
     }
     EXPECT_LE(run.steps, scenario.max_steps);
   }
-  EXPECT_GE(successes, 9);
+  EXPECT_GE(successes, 45);
 }
 
 // Same seed, same run, whatever the thread count.

@@ -11,3 +11,5 @@ hpomdp_add_test(mode_transition_test SOURCES mode_transition_test.cc LIBS hpomdp
 hpomdp_add_test(hybrid_belief_estimator_test SOURCES hybrid_belief_estimator_test.cc
   LIBS hpomdp::estimators)
 hpomdp_add_test(guard_monitor_test SOURCES guard_monitor_test.cc LIBS hpomdp::estimators)
+hpomdp_add_test(gaussian_truncation_test SOURCES gaussian_truncation_test.cc
+  LIBS hpomdp::estimators)
