@@ -6,10 +6,21 @@
 #include "hpomdp/estimators/gaussian_truncation.h"
 
 namespace hpomdp {
+namespace {
+
+// The estimator's domain is also the update's: the mode masses are taken inside it.
+BeliefUpdateOptions UpdateOptions(const HybridBeliefEstimatorOptions& options) {
+  BeliefUpdateOptions update = options.update;
+  update.domain_lower = options.domain_lower;
+  update.domain_upper = options.domain_upper;
+  return update;
+}
+
+}  // namespace
 
 HybridBeliefEstimator::HybridBeliefEstimator(HybridModel model, HybridBelief initial_belief,
                                              HybridBeliefEstimatorOptions options)
-    : update_(std::move(model), options.update), options_(options) {
+    : update_(std::move(model), UpdateOptions(options)), options_(options) {
   if (!(options_.period > 0) || !(options_.offset >= 0)) {
     throw std::invalid_argument("HybridBeliefEstimator: period must be > 0 and offset >= 0");
   }
@@ -64,9 +75,16 @@ EventStatus HybridBeliefEstimator::Update(const Context& context, State* state) 
   update_.Update(belief, control_input().Eval(context), measurement_input().Eval(context),
                  &workspace, &next, rng);
   if (options_.domain_lower.size() > 0) {
+    // Only a component whose mean left the domain is truncated. Truncating every step re-cut the
+    // moment-matched Gaussian's tail beyond a wall at every update and counted the same wall as
+    // new information each time (docs/estimators.md).
     for (int l = 0; l < next.num_components(); ++l) {
-      TruncateGaussianToBox(options_.domain_lower, options_.domain_upper, &next.mutable_mean(l),
-                            &next.mutable_covariance(l));
+      Eigen::VectorXd& mu = next.mutable_mean(l);
+      if ((mu.array() < options_.domain_lower.array()).any() ||
+          (mu.array() > options_.domain_upper.array()).any()) {
+        TruncateGaussianToBox(options_.domain_lower, options_.domain_upper, &mu,
+                              &next.mutable_covariance(l));
+      }
     }
   }
   return EventStatus::Succeeded();

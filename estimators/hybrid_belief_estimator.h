@@ -19,9 +19,12 @@ struct HybridBeliefEstimatorOptions {
   BeliefUpdateOptions update;
   /// Seed for the Monte-Carlo transition estimator (unused otherwise).
   uint64_t seed = 0;
-  /// Hard limits of the state (walls), or empty. After each update every
-  /// mixture component is conditioned on the state lying inside
-  /// (TruncateGaussianToBox): a wall the robot cannot pass is information.
+  /// Hard limits of the state (walls), or empty. The update takes its mode
+  /// masses inside them (BeliefUpdateOptions::domain_lower), and after each
+  /// update a mixture component whose mean lies outside is conditioned on
+  /// the state lying inside (TruncateGaussianToBox). A component whose mean
+  /// is inside is left as it is: truncating it again every step would count
+  /// the same wall as new information each time.
   Eigen::VectorXd domain_lower, domain_upper;
 };
 

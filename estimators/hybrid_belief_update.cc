@@ -1,5 +1,7 @@
 #include "hpomdp/estimators/hybrid_belief_update.h"
 
+#include "hpomdp/estimators/gaussian_truncation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,6 +20,17 @@ double SafeLog(double p) { return p > 0.0 ? std::log(p) : kNegInf; }
 
 HybridBeliefUpdate::HybridBeliefUpdate(HybridModel model, BeliefUpdateOptions options)
     : model_(std::move(model)), options_(options), transition_(model_, options.transition) {
+  const int n = model_.num_states();
+  const Eigen::Index lo = options_.domain_lower.size(), hi = options_.domain_upper.size();
+  if ((lo != 0 || hi != 0) && (lo != n || hi != n)) {
+    throw std::invalid_argument("HybridBeliefUpdate: options domain_lower and domain_upper have " +
+                                std::to_string(lo) + " and " + std::to_string(hi) +
+                                " entries; both must have " + std::to_string(n) +
+                                " (the number of states) or both be empty");
+  }
+  if (lo != 0 && (options_.domain_lower.array() > options_.domain_upper.array()).any()) {
+    throw std::invalid_argument("HybridBeliefUpdate: options domain_lower exceeds domain_upper");
+  }
   for (int q = 0; q < model_.num_modes(); ++q) {
     const ModeSpec& spec = model_.mode(q);
     ModeData data;
@@ -137,11 +150,21 @@ void HybridBeliefUpdate::CalcTransitionMatrix(const HybridBelief& prior, BeliefU
   }
   ws->mode_masses.setZero();
   for (int l = 0; l < prior.num_components(); ++l) {
+    const Eigen::VectorXd* mu = &prior.mean(l);
+    const Eigen::MatrixXd* Sigma = &prior.covariance(l);
+    if (options_.domain_lower.size() != 0) {
+      // The part of the Gaussian beyond a wall is not contact with the wall: the masses are those
+      // of the prior conditioned on the domain (a copy; the prior itself is not truncated).
+      ws->mean_ = *mu;
+      ws->cov_ = *Sigma;
+      TruncateGaussianToBox(options_.domain_lower, options_.domain_upper, &ws->mean_, &ws->cov_);
+      mu = &ws->mean_;
+      Sigma = &ws->cov_;
+    }
     if (monte_carlo) {
-      transition_.CalcModeMassesMonteCarlo(prior.mean(l), prior.covariance(l), rng, &ws->mass_ws_,
-                                           &ws->masses_l_);
+      transition_.CalcModeMassesMonteCarlo(*mu, *Sigma, rng, &ws->mass_ws_, &ws->masses_l_);
     } else {
-      transition_.CalcModeMasses(prior.mean(l), prior.covariance(l), &ws->mass_ws_, &ws->masses_l_);
+      transition_.CalcModeMasses(*mu, *Sigma, &ws->mass_ws_, &ws->masses_l_);
     }
     ws->mode_masses += prior.weight(l) * ws->masses_l_;
   }

@@ -31,6 +31,12 @@ struct BeliefUpdateOptions {
     kPriorModeWeights,
   };
   Combine combine = Combine::kPosteriorModeWeights;
+  /// Hard limits of the state (walls the plant cannot pass), or both empty. With them the mode
+  /// masses of eq. (4) are those of each prior component conditioned on the box
+  /// (TruncateGaussianToBox on a copy): a Gaussian's mass beyond a wall is an artifact of the
+  /// Gaussian form, not contact with the wall, and counting it as contact gives the wall mode's
+  /// precise reading weight while the robot is not at the wall (docs/estimators.md).
+  Eigen::VectorXd domain_lower, domain_upper;
 };
 
 class HybridBeliefUpdate;
@@ -73,7 +79,8 @@ class BeliefUpdateWorkspace {
 ///   covariance F_x Sigma_l F_x' + V_q); the Q results are combined with the weights b_q and
 ///   moment-matched into one Gaussian per component, so L stays L.
 /// - Transition matrix, eq. (4): mode masses of the prior mixture (sum_l alpha_l m_q(l)), see
-///   ModeTransition. Mode prior b_q_hat = Pi' b_q.
+///   ModeTransition; with a domain (BeliefUpdateOptions::domain_lower), of the prior conditioned
+///   on it. Mode prior b_q_hat = Pi' b_q.
 /// - Posterior, eq. (6): per component and mode an EKF update with gain K = P C' S^{-1},
 ///   S = C P C' + W (Joseph form covariance, symmetric by construction); the per-mode posteriors
 ///   are combined with weights w_q and moment-matched (covariance = sum_q w_q (P_q + (mu_q -

@@ -1,6 +1,11 @@
 #include "hpomdp/diagrams/closed_loop.h"
 
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "hpomdp/diagrams/episode.h"
 #include "hpomdp/diagrams/experiment.h"
@@ -10,20 +15,44 @@
 namespace hpomdp {
 namespace {
 
+// Normalized estimation error squared (x - mu)' Sigma^-1 (x - mu) of one logged step; +inf when
+// the covariance is singular (a belief that claims certainty it cannot have: V = 0 and W > 0).
+double Nees(const EpisodeStep& s) {
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(s.belief_covariance);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const Eigen::VectorXd e = s.true_state - s.belief_mean;
+  return e.dot(ldlt.solve(e));
+}
+
 // The closed loop on the walled domain with the direct planner, from the paper's start (belief
 // N([5, 5], 11.5 I), true start [3.5, 2]): the termination test holds and the true state ends
 // within 0.2 of the goal. A success rate, so it is asserted over 50 seeded runs with a margin:
-// `hpomdp run walled --runs 50 --seed 2024` succeeds in 48 of 50 (47 before the truncation fix);
-// at least 45 are required, three runs of margin. (10 runs asserting 9 had none: 8 or 9 of 10 is
-// the same rate within one run.) About 60 s in a release build with 2 threads.
-TEST(ClosedLoopTest, WalledDirectReachesTheGoalInAtLeast45Of50Seeds) {
+// `hpomdp run walled --runs 50 --seed 2024` succeeds in 47 of 50 (47 before the estimator fixes,
+// 48 with only the truncation fixed); at least 45 are required, two runs of margin. (10 runs
+// asserting 9 had none: 8 or 9 of 10 is the same rate within one run.)
+//
+// The same runs check the belief against the true state (docs/estimators.md, "Consistency"). For a
+// consistent 2-D filter the NEES of one step is chi-square with 2 degrees of freedom:
+// - at every step k = 1..20 (all 50 runs still going) the mean over the 50 independent runs is at
+//   most 129.56 / 50 = 2.591, the upper end of the chi-square(100) 95 % band: no step is
+//   overconfident on average. (Measured 1.27-2.14; the lower end, 1.484, is missed at steps 4-6
+//   and 9, where the filter is conservative; that side is not asserted.)
+// - at most 5 % + 1.645 binomial standard deviations of all steps exceed chi2_2(0.95) = 5.991;
+// - no step is 5 sigma off (NEES > 28.74, Gaussian two-sided tail 5.7e-7: expected 0.0007 such
+//   steps in about 1300): the true state lies within k = 5 sigma of the belief at every step.
+// Before the fix the per-step means rose to 9.5 and 14 steps were more than 5 sigma off.
+// About 65 s in a release build with 2 threads.
+TEST(ClosedLoopTest, WalledDirectReachesTheGoalInAtLeast45Of50SeedsWithAConsistentBelief) {
   const Scenario scenario = MakeWalledScenario();
   ExperimentOptions options;
   options.runs = 50;
   options.seed = 2024;
   options.threads = 2;
   const PlannerRuns result = RunPlanner(scenario, MakeDirectPlanner(scenario), options);
-  int successes = 0;
+  int successes = 0, steps = 0, above_95 = 0;
+  Eigen::VectorXd nees_sum = Eigen::VectorXd::Zero(21);
   for (const auto& run : result.runs) {
     successes += run.success ? 1 : 0;
     if (run.success) {
@@ -33,8 +62,27 @@ TEST(ClosedLoopTest, WalledDirectReachesTheGoalInAtLeast45Of50Seeds) {
       EXPECT_LE((run.trajectory.back().belief_mean - scenario.goal).norm(), scenario.goal_radius);
     }
     EXPECT_LE(run.steps, scenario.max_steps);
+    ASSERT_GT(run.trajectory.size(), 20u) << "run " << run.seed << " ended before step 20";
+    for (const EpisodeStep& s : run.trajectory) {
+      if (s.step == 0) continue;  // the initial belief, not an estimate
+      const double nees = Nees(s);
+      EXPECT_LE(nees, 28.74) << "run " << run.seed << " step " << s.step << ": more than 5 sigma";
+      ++steps;
+      above_95 += nees > 5.991 ? 1 : 0;
+      if (s.step <= 20) nees_sum(s.step) += nees;
+    }
   }
   EXPECT_GE(successes, 45);
+  // The figures of docs/estimators.md ("Consistency").
+  std::printf("successes %d/%d; %d steps, %d above chi2_2(0.95); mean NEES at steps 1..20:",
+              successes, options.runs, steps, above_95);
+  for (int k = 1; k <= 20; ++k) std::printf(" %.2f", nees_sum(k) / options.runs);
+  std::printf("\n");
+  for (int k = 1; k <= 20; ++k) {
+    EXPECT_LE(nees_sum(k) / options.runs, 129.56 / options.runs) << "mean NEES at step " << k;
+  }
+  const double expected = 0.05 * steps;
+  EXPECT_LE(above_95, expected + 1.645 * std::sqrt(expected * 0.95)) << "of " << steps << " steps";
 }
 
 // Same seed, same run, whatever the thread count.

@@ -317,3 +317,63 @@ TEST(HybridBeliefUpdate, InPlaceUpdateEqualsOutOfPlace) {
 
 }  // namespace
 }  // namespace hpomdp
+
+namespace hpomdp {
+namespace {
+
+// Mean and variance of N(m, v) restricted to [lo, hi], by Simpson's rule on the density (20000
+// intervals over 17 units with sigma 0.62: quadrature error far below 1e-10).
+std::pair<double, double> SimpsonTruncatedMoments(double m, double v, double lo, double hi) {
+  const int intervals = 20000;
+  const double h = (hi - lo) / intervals;
+  double mass = 0, first = 0, second = 0;
+  for (int i = 0; i <= intervals; ++i) {
+    const double x = lo + i * h;
+    const double w = (i == 0 || i == intervals) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+    const double p = w * std::exp(-0.5 * (x - m) * (x - m) / v);
+    mass += p;
+    first += p * x;
+    second += p * x * x;
+  }
+  const double mean = first / mass;
+  return {mean, second / mass - mean * mean};
+}
+
+// With a domain the mode masses of eq. (4) are those of the prior conditioned on it: the mass of
+// N(-1.74, 0.39) beyond the wall at x = -2 is not contact with the wall. The prior is diagonal, so
+// the conditioned Gaussian is N(truncated mean, truncated variance) in x (moments by quadrature)
+// and wall_left's mass is Phi((-1.9 - mean) / sd) of it; without the domain it would be 0.399.
+TEST(HybridBeliefUpdate, DomainMassesAreTakenInsideTheDomain) {
+  const HybridModel model = testing::MakeWalledModel();
+  BeliefUpdateOptions options;
+  options.domain_lower = Eigen::Vector2d(-2, -2);
+  options.domain_upper = Eigen::Vector2d(15, 15);
+  const HybridBeliefUpdate with_domain(model, options);
+  const HybridBeliefUpdate without(model);
+  const HybridBelief prior = HybridBelief::Gaussian(
+      Eigen::Vector2d(-1.74, 5.0), Eigen::Vector2d(0.39, 1.0).asDiagonal().toDenseMatrix(),
+      Eigen::Vector4d(0.7, 0.1, 0.1, 0.1));
+  BeliefUpdateWorkspace ws = with_domain.MakeWorkspace();
+  with_domain.CalcTransitionMatrix(prior, &ws);
+  const auto [mean, variance] = SimpsonTruncatedMoments(-1.74, 0.39, -2.0, 15.0);
+  const double want = 0.5 * std::erfc((mean + 1.9) / std::sqrt(2.0 * variance));
+  EXPECT_NEAR(ws.mode_masses(1), want, 1e-9);
+  BeliefUpdateWorkspace ws_free = without.MakeWorkspace();
+  without.CalcTransitionMatrix(prior, &ws_free);
+  EXPECT_NEAR(ws_free.mode_masses(1), 0.5 * std::erfc(0.16 / std::sqrt(2.0 * 0.39)), 1e-12);
+  EXPECT_GT(ws_free.mode_masses(1) - ws.mode_masses(1), 0.1);
+  // The prior itself is not changed by the masses' conditioning.
+  EXPECT_EQ(prior.mean(0), Eigen::VectorXd(Eigen::Vector2d(-1.74, 5.0)));
+
+  BeliefUpdateOptions bad = options;
+  bad.domain_upper = Eigen::Vector3d(1, 2, 3);
+  try {
+    HybridBeliefUpdate update(model, bad);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("domain_upper"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hpomdp
