@@ -1,6 +1,7 @@
 #include "hpomdp/estimators/mlo_belief_step.h"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -70,6 +71,64 @@ TEST(MloBeliefStep, EqualsTheFilterUnderTheExpectedObservation) {
   // The walls matter here: mass in every region but the goal.
   EXPECT_GT(ws.mode_weights(1), 0.1);
   EXPECT_GT(ws.mode_weights(2), 0.05);
+}
+
+double Phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+// Integral over x in [x0, x1] of N(x; mean(0), cov(0, 0)) times the conditional probability that
+// y lies in [y0, y1] given x, by Simpson's rule (20000 intervals: error far below 1e-10).
+double SimpsonBoxMass(const Eigen::Vector2d& mean, const Eigen::Matrix2d& cov, double x0, double x1,
+                      double y0, double y1) {
+  const double sx = std::sqrt(cov(0, 0)), r = cov(0, 1) / cov(0, 0);
+  const double sy = std::sqrt(cov(1, 1) - cov(0, 1) * r);
+  const int N = 20000;
+  const double h = (x1 - x0) / N;
+  double sum = 0;
+  for (int i = 0; i <= N; ++i) {
+    const double x = x0 + i * h, w = (i == 0 || i == N) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    const double density =
+        std::exp(-0.5 * std::pow((x - mean(0)) / sx, 2)) / (sx * std::sqrt(2 * std::numbers::pi));
+    const double my = mean(1) + r * (x - mean(0));
+    sum += w * density * (Phi((y1 - my) / sy) - Phi((y0 - my) / sy));
+  }
+  return sum * h / 3;
+}
+
+// The MLO step's transition matrix against one computed by hand: the prior of eq. (5) (A = I and
+// V = 0 in every mode, so mean mu + sum_q b_q B_q u and covariance P plus the spread of the mode
+// means), its region masses by quadrature, and eq. (4) with the walled graph's edges (free is
+// adjacent to all; wall_left - wall_bottom touch at x = -1.9; neither wall touches the goal).
+TEST(MloBeliefStep, TransitionMatrixEqualsOneComputedByHand) {
+  const HybridModel model = testing::MakeWalledModel();
+  const MloBeliefStep step(model);
+  auto ws = step.MakeWorkspace<double>();
+  Eigen::Matrix2d P;
+  P << 0.3, 0.05, 0.05, 0.4;
+  const Eigen::Vector2d mu(-1.6, -1.2), u(-0.3, -0.4);
+  step.Calc<double>(mu, Eigen::MatrixXd(P), u, &ws);
+  const Eigen::Vector4d b = ws.mode_weights;
+  const Eigen::Vector2d means[4] = {mu + u, mu + Eigen::Vector2d(0, u(1)),
+                                    mu + Eigen::Vector2d(u(0), 0), mu + u};
+  Eigen::Vector2d m = Eigen::Vector2d::Zero();
+  for (int q = 0; q < 4; ++q) m += b(q) * means[q];
+  Eigen::Matrix2d S = P;
+  for (int q = 0; q < 4; ++q) S += b(q) * (means[q] - m) * (means[q] - m).transpose();
+  EXPECT_LT((ws.prior_mean - m).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((ws.prior_covariance - S).cwiseAbs().maxCoeff(), 1e-14);
+  const double inf_x = m(0) + 14 * std::sqrt(S(0, 0));
+  const double left = Phi((-1.9 - m(0)) / std::sqrt(S(0, 0)));
+  const double bottom = SimpsonBoxMass(m, S, -1.9, inf_x, -1e3, -1.9);
+  const double goal = SimpsonBoxMass(m, S, -0.2, 0.2, -0.2, 0.2);
+  const double free = 1 - left - bottom - goal, eps = 1e-6;
+  Eigen::Matrix4d want;
+  want << free, left, bottom, goal,  //
+      free, left, bottom, eps,       //
+      free, left, bottom, eps,       //
+      free, eps, eps, goal;
+  for (int i = 0; i < 4; ++i) want.row(i) /= want.row(i).sum();
+  EXPECT_LT((ws.transition_matrix - want).cwiseAbs().maxCoeff(), 1e-9) << ws.transition_matrix;
+  EXPECT_GT(bottom, 0.05);  // every entry is exercised
+  EXPECT_GT(goal, 1e-5);    // 6.3e-5, far above the 1e-9 tolerance
 }
 
 // Derivatives of all outputs with respect to mean (2), covariance (3 independent entries) and
