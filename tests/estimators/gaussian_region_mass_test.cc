@@ -139,7 +139,10 @@ TEST(GaussianRegionMass, SemidefiniteCovariancesGiveNoNaN) {
     const Eigen::MatrixXd line = Eigen::Matrix2d::Ones();
     const double pl = mass.Mass(goal, Eigen::VectorXd(Eigen::Vector2d::Zero()), line, &ws);
     EXPECT_TRUE(std::isfinite(pl));
-    EXPECT_NEAR(pl, NormalCdf(0.2) - NormalCdf(-0.2), est == MassEstimator::kExact ? 1e-12 : 0.05);
+    // Exact for (b) too, whatever its samples: separation of variables integrates t's probability
+    // analytically and y = t is then deterministic and inside, so no sampling error remains
+    // (measured 4e-16).
+    EXPECT_NEAR(pl, NormalCdf(0.2) - NormalCdf(-0.2), 1e-12);
     // All-zero covariance: an indicator.
     const Eigen::MatrixXd zero = Eigen::Matrix2d::Zero();
     EXPECT_EQ(mass.Mass(goal, Eigen::VectorXd(Eigen::Vector2d(0.1, 0.1)), zero, &ws), 1.0);

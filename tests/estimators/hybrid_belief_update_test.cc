@@ -144,17 +144,23 @@ TEST(HybridBeliefUpdate, WalledDomainLocalizesAtTheLeftWall) {
   }
   std::cout << "walled: mode right in " << correct << "/" << steps << ", x-var at 20 " << var_at_20
             << " (free KF " << kf_at_20 << "), at " << steps << " " << belief.covariance(0)(0, 0)
-            << " (free KF " << kf_var << ")\n";
+            << " (free KF " << kf_var << "); y error " << belief.mean(0)(1) - x_true(1)
+            << ", y-var " << belief.covariance(0)(1, 1) << " (relative to free KF "
+            << belief.covariance(0)(1, 1) / kf_var - 1 << ")\n";
   EXPECT_EQ(model.ActiveMode(x_true), wall_left);
   EXPECT_GE(correct, 950) << "most likely mode right in " << correct << " of " << steps;
   EXPECT_GT(wall_left_prob_sum / (steps - 100), 0.95);
   EXPECT_LT(var_at_20, 0.1 * kf_at_20) << var_at_20 << " vs " << kf_at_20;
   EXPECT_LT(belief.covariance(0)(0, 0), 0.1 * kf_var)
       << belief.covariance(0)(0, 0) << " vs " << kf_var;
-  EXPECT_NEAR(belief.mean(0)(0), x_true(0), 0.2);
-  EXPECT_NEAR(belief.mean(0)(1), x_true(1), 1.0);
-  // The y-variance (along the wall) is only reduced by the W = 15 readings: like the free filter.
-  EXPECT_NEAR(belief.covariance(0)(1, 1), kf_var, 0.5 * kf_var);
+  // The x error against the belief's own standard deviation (4 sigma; 0.016 here).
+  EXPECT_NEAR(belief.mean(0)(0), x_true(0), 4.0 * std::sqrt(belief.covariance(0)(0, 0)));
+  // Along the wall every mode reads y with W = 15 and moves it by u_y, so the y-part is the free
+  // Kalman filter: its variance is kf_var up to the small x-y cross-covariance (measured relative
+  // difference below 1e-6; 1e-4 asserted), and its error is N(0, kf_var) for a consistent filter,
+  // so 4 standard deviations (0.49; exceeded with probability 6e-5) bound it.
+  EXPECT_NEAR(belief.covariance(0)(1, 1), kf_var, 1e-4 * kf_var);
+  EXPECT_NEAR(belief.mean(0)(1), x_true(1), 4.0 * std::sqrt(kf_var));
 }
 
 TEST(HybridBeliefUpdate, UnreachableModeGetsEpsilon) {

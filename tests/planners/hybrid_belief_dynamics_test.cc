@@ -150,11 +150,25 @@ TEST(HybridBeliefDynamics, WalledDirectPlanUsesTheWallsToShrinkTheCovariance) {
     wall = wall || name == "wall_left" || name == "wall_bottom";
   }
   EXPECT_TRUE(wall);
-  // The reported cost is the transcription's objective at the knots.
-  EXPECT_GT(plan.cost, 0.0);
-  for (int t = 0; t < 20; ++t) {
-    EXPECT_TRUE((plan.controls[t].array().abs() < 20.0).all());
+  // The reported cost is the transcription's objective at the solver's knots (docs/planners.md),
+  // recomputed here: sum_{i=1..M} e_i' Q e_i + sum_{i<M} u_i' R u_i + e_M' Q_T e_M +
+  // Lambda |vec(Sigma_M)|^2, e_i = mu_i - goal (goal 0). Round-off only: 1e-9 relative. (The
+  // plan's means and covariances are the rollout, which differs from the knots by the constraint
+  // violation; with Lambda = 1e7 that moves the cost by about 2e-9 relative.)
+  ASSERT_EQ(plan.segment_controls.size(), 5u);
+  ASSERT_EQ(plan.knot_beliefs.size(), 6u);
+  double cost = 0.0;
+  Eigen::VectorXd mu;
+  Eigen::MatrixXd Sigma;
+  for (int i = 0; i < 5; ++i) {
+    const Eigen::VectorXd& u = plan.segment_controls[i];
+    UnpackBelief<double>(plan.knot_beliefs[i + 1], 2, &mu, &Sigma);
+    cost += u.dot(o.R * u) + mu.dot(o.Q * mu);
   }
+  cost += 1e4 * mu.squaredNorm() + 1e7 * Sigma.squaredNorm();
+  EXPECT_NEAR(plan.cost, cost, 1e-9 * cost);
+  // The per-step controls are the segments' held controls (zero-order hold, 4 steps each).
+  for (int t = 0; t < 20; ++t) EXPECT_EQ(plan.controls[t], plan.segment_controls[t / 4]) << t;
 }
 
 // The workspace is a value: a copy computes the same step independently of the original; a

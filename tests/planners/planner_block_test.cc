@@ -264,9 +264,9 @@ TEST(PlannerBlockTest, TerminatesWhenThePapersTestHolds) {
       Gaussian(Eigen::Vector2d(10.1, 9.9), Eigen::Matrix2d{{0.6, 0.3}, {0.3, 0.6}}));
   const SimulatorStatus status = h.simulator->AdvanceTo(10.0);
   EXPECT_TRUE(status.reached_termination());
-  // The first update (t = 0.5) terminated, before any plan. (The Simulator reports status.time
-  // 1.5: it finishes the step it was taking, to the next periodic event, after an update asks to
-  // terminate; that is the framework's behavior, not the block's.)
+  // The first update (t = 0.5) terminated, before any plan, and the Simulator stops at that
+  // update's time.
+  EXPECT_EQ(status.time, 0.5);
   EXPECT_NE(status.system.find("planner_under_test"), std::string::npos);
   EXPECT_TRUE(h.status().terminated);
   EXPECT_EQ(h.planner->calls, 0);
