@@ -13,6 +13,13 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // A marginal with less than this mass outside its interval is left alone.
 constexpr double kOutsideTolerance = 1e-12;
+// Variance (relative to max(1, mean^2)) below which a coordinate is treated as a point.
+constexpr double kPointVariance = 1e-24;
+
+bool IsPoint(double mean, double var) {
+  const double scale = std::fmax(1.0, std::abs(mean));
+  return !(var > kPointVariance * scale * scale);
+}
 
 // exp(y^2) erfc(y) for y >= 0. Below 10 directly (erfc has full relative accuracy there and
 // exp(y^2) loses at most y^2 ulps); above, the continued fraction
@@ -88,11 +95,11 @@ void TruncateCoordinate(int i, double lower, double upper, Eigen::VectorXd* mean
   const double delta = sd * t.mean;
   const double ratio = t.variance;  // new variance / old variance
   for (int j = 0; j < n; ++j) (*mean)(j) += (*cov)(j, i) / var * delta;
-  const double f = (1.0 - ratio) / var;
   for (int k = 0; k < n; ++k) {
     if (k == i) continue;
+    const double gain_k = (*cov)(k, i) / var * (1.0 - ratio);
     for (int j = 0; j < n; ++j) {
-      if (j != i) (*cov)(j, k) -= f * (*cov)(j, i) * (*cov)(k, i);
+      if (j != i) (*cov)(j, k) -= gain_k * (*cov)(j, i);
     }
   }
   for (int j = 0; j < n; ++j) {
@@ -112,7 +119,7 @@ int MostViolated(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
   int best = -1;
   double best_log_inside = kInf;
   for (int i = 0; i < mean.size(); ++i) {
-    if (!(cov(i, i) > 0.0) || !candidate(i)) continue;
+    if (IsPoint(mean(i), cov(i, i)) || !candidate(i)) continue;
     const Violation v = MarginalViolation(lower(i), upper(i), mean(i), cov(i, i));
     if (v.outside > kOutsideTolerance && v.log_inside < best_log_inside) {
       best = i;
@@ -184,8 +191,20 @@ int TruncateGaussianToBox(const Eigen::VectorXd& lower, const Eigen::VectorXd& u
     TruncateCoordinate(i, lower(i), upper(i), mean, cov);
     ++applied;
   }
+  // A coordinate known to within double precision (standard deviation below 1e-12 of its size) is
+  // a point: outside the box it is projected onto it (the limit of the truncated moments as the
+  // variance goes to 0), without dividing by its variance.
+  for (int i = 0; i < n; ++i) {
+    if (!IsPoint((*mean)(i), (*cov)(i, i))) continue;
+    if ((*mean)(i) < lower(i) || (*mean)(i) > upper(i)) {
+      (*mean)(i) = std::fmin(std::fmax((*mean)(i), lower(i)), upper(i));
+      cov->row(i).setZero();
+      cov->col(i).setZero();
+      ++applied;
+    }
+  }
   for (int j = 0; j < n; ++j) {
-    if (outside(j) && (*cov)(j, j) > 0.0) {
+    if (outside(j)) {
       throw std::runtime_error("TruncateGaussianToBox: coordinate " + std::to_string(j) +
                                " is still outside the box after " + std::to_string(n) +
                                " corrective passes");

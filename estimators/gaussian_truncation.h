@@ -29,9 +29,11 @@ TruncatedNormalMoments StandardTruncatedNormalMoments(double a, double b);
 /// marginal mass outside), so that a far-off coordinate's correction moves the others before they
 /// are truncated; a coordinate whose mean a later correction pushed out of its interval is
 /// truncated again, up to n passes. The result has its mean inside the box and every variance
-/// positive and no larger than before. Coordinates of zero variance are left alone. Returns the
-/// number of truncations applied. Throws std::invalid_argument if sizes disagree or lower > upper,
-/// std::runtime_error if the covariance has a non-finite entry.
+/// positive and no larger than before. A coordinate known to double precision (standard deviation
+/// at most 1e-12 max(1, |mean|), zero included) is a point: left alone inside the box, projected
+/// onto it outside (its row and column of the covariance set to 0), never divided by its variance.
+/// Returns the number of truncations and projections applied. Throws std::invalid_argument if sizes
+/// disagree or lower > upper, std::runtime_error if the covariance has a non-finite entry.
 int TruncateGaussianToBox(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                           Eigen::VectorXd* mean, Eigen::MatrixXd* cov);
 

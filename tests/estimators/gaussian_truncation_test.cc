@@ -263,5 +263,25 @@ TEST(TruncateGaussianToBoxTest, BadArgumentsAreNamed) {
   EXPECT_THROW(StandardTruncatedNormalMoments(1.0, 0.0), std::invalid_argument);
 }
 
+// A coordinate pinned at a wall (V = 0 and a precise reading every step) reaches a variance of
+// 5e-324 while the push into the wall puts its mean 0.1 outside: dividing by that variance made the
+// other coordinate's variance NaN. Such a coordinate is a point and is projected onto the box.
+TEST(TruncateGaussianToBoxTest, APointOutsideIsProjectedWithoutNaN) {
+  const Eigen::VectorXd lower = Eigen::Vector2d(-2, -2), upper = Eigen::Vector2d(15, 15);
+  for (double tiny : {4.94066e-324, 1e-300, 1e-30, 0.0}) {
+    Eigen::VectorXd mean = Eigen::Vector2d(3.0, -2.1);  // x 8 sigma inside: left alone
+    Eigen::MatrixXd cov = Eigen::Vector2d(0.3715, tiny).asDiagonal();
+    EXPECT_EQ(TruncateGaussianToBox(lower, upper, &mean, &cov), 1) << tiny;
+    EXPECT_EQ(mean, Eigen::VectorXd(Eigen::Vector2d(3.0, -2.0))) << tiny;
+    EXPECT_EQ(cov, Eigen::MatrixXd(Eigen::Vector2d(0.3715, 0.0).asDiagonal())) << tiny;
+  }
+  // Inside, a point is left alone.
+  Eigen::VectorXd mean = Eigen::Vector2d(3.0, -2.0);
+  Eigen::MatrixXd cov = Eigen::Vector2d(0.3715, 1e-300).asDiagonal();
+  const Eigen::MatrixXd before = cov;
+  EXPECT_EQ(TruncateGaussianToBox(lower, upper, &mean, &cov), 0);
+  EXPECT_EQ(cov, before);
+}
+
 }  // namespace
 }  // namespace hpomdp
