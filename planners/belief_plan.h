@@ -62,6 +62,10 @@ struct BeliefPlan {
   /// Optimal objective value (the transcription's cost at the solution).
   double cost = 0.0;
   BeliefPlanStats stats;
+  /// The solver's multipliers at the solution, for a dual warm start (DirectPlanner fills them;
+  /// empty otherwise): of the constraints (M nb, segment by segment) and of the variables' lower
+  /// and upper bounds (M (m + nb), in the transcription's variable order).
+  Eigen::VectorXd constraint_multipliers, lower_bound_multipliers, upper_bound_multipliers;
 
   /// Horizon T in steps.
   int horizon() const { return static_cast<int>(controls.size()); }

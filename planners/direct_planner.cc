@@ -104,6 +104,8 @@ const char* StatusName(Ipopt::ApplicationReturnStatus status) {
   return "Unknown_Ipopt_Status";
 }
 
+using Duals = DirectPlanner::Duals;
+
 // Ipopt's view of the DirectTranscription: caches the segment values and
 // Jacobians per point (Ipopt's new_x), turns exceptions of the belief dynamics
 // (e.g. a trial point with an indefinite covariance) into evaluation errors,
@@ -138,10 +140,15 @@ class IpoptAdapter final : public Ipopt::TNLP {
   }
 
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
-                          Ipopt::Number*) override {
-    if (!init_x || init_z || init_lambda) return false;
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override {
+    if (!init_x || ((init_z || init_lambda) && duals_ == nullptr)) return false;
     Eigen::Map<Eigen::VectorXd>(x, n) = x_init_;
+    if (init_z) {
+      Eigen::Map<Eigen::VectorXd>(z_L, n) = duals_->lower;
+      Eigen::Map<Eigen::VectorXd>(z_U, n) = duals_->upper;
+    }
+    if (init_lambda) Eigen::Map<Eigen::VectorXd>(lambda, m) = duals_->constraints;
     return true;
   }
 
@@ -210,10 +217,13 @@ class IpoptAdapter final : public Ipopt::TNLP {
   }
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number obj_value,
+                         const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                         const Ipopt::Number*, const Ipopt::Number* lambda, Ipopt::Number obj_value,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    solution_duals_.lower = Eigen::Map<const Eigen::VectorXd>(z_L, n);
+    solution_duals_.upper = Eigen::Map<const Eigen::VectorXd>(z_U, n);
+    solution_duals_.constraints = Eigen::Map<const Eigen::VectorXd>(lambda, m);
     cost_ = obj_value;
   }
 
@@ -224,6 +234,8 @@ class IpoptAdapter final : public Ipopt::TNLP {
     return problem_.options().hessian == DirectPlannerHessian::kSecondOrder;
   }
   const Eigen::VectorXd& solution() const { return x_; }
+  const Duals& solution_duals() const { return solution_duals_; }
+  void set_duals(const Duals* duals) { duals_ = duals; }
   double cost() const { return cost_; }
   const std::string& first_error() const { return first_error_; }
 
@@ -254,6 +266,8 @@ class IpoptAdapter final : public Ipopt::TNLP {
   double cost_ = 0.0;
   std::string first_error_;
   IpoptLock* lock_;
+  const Duals* duals_ = nullptr;
+  Duals solution_duals_;
 };
 
 void Clamp(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, Eigen::Ref<Eigen::VectorXd> v) {
@@ -308,6 +322,11 @@ BeliefPlan DirectPlanner::Plan(const HybridBelief& belief, const Eigen::VectorXd
 
 BeliefPlan DirectPlanner::PlanFromControls(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
                                            const std::vector<Eigen::VectorXd>& guess) const {
+  return Solve(b0, goal, SegmentControls(guess), /*warm=*/true);
+}
+
+std::vector<Eigen::VectorXd> DirectPlanner::SegmentControls(
+    const std::vector<Eigen::VectorXd>& guess) const {
   const int m = problem_.dynamics().control_size();
   const int M = problem_.num_segments(), steps_per_segment = problem_.steps_per_segment();
   std::vector<Eigen::VectorXd> controls(M, Eigen::VectorXd::Zero(m));
@@ -323,7 +342,7 @@ BeliefPlan DirectPlanner::PlanFromControls(const Eigen::VectorXd& b0, const Eige
       controls[i] += guess[t] / steps_per_segment;
     }
   }
-  return Solve(b0, goal, std::move(controls), /*warm=*/true);
+  return controls;
 }
 
 BeliefPlan DirectPlanner::WarmStart(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
@@ -335,11 +354,38 @@ BeliefPlan DirectPlanner::WarmStart(const Eigen::VectorXd& b0, const Eigen::Vect
   for (std::size_t t = static_cast<std::size_t>(steps_elapsed); t < previous.controls.size(); ++t) {
     guess.push_back(previous.controls[t]);
   }
+  const int d = problem_.steps_per_segment();
+  Duals duals;
+  if (options().warm_start_duals && steps_elapsed % d == 0 &&
+      ShiftDuals(previous, steps_elapsed / d, &duals)) {
+    return Solve(b0, goal, SegmentControls(guess), /*warm=*/true, &duals);
+  }
   return PlanFromControls(b0, goal, guess);
 }
 
+bool DirectPlanner::ShiftDuals(const BeliefPlan& previous, int segments, Duals* duals) const {
+  const int M = problem_.num_segments(), nb = problem_.dynamics().belief_size();
+  const int nv = problem_.dynamics().control_size() + nb;  // variables per segment
+  if (previous.constraint_multipliers.size() != M * nb ||
+      previous.lower_bound_multipliers.size() != M * nv ||
+      previous.upper_bound_multipliers.size() != M * nv) {
+    return false;
+  }
+  duals->constraints.resize(M * nb);
+  duals->lower.resize(M * nv);
+  duals->upper.resize(M * nv);
+  for (int i = 0; i < M; ++i) {
+    const int from = std::min(i + segments, M - 1);
+    duals->constraints.segment(i * nb, nb) = previous.constraint_multipliers.segment(from * nb, nb);
+    duals->lower.segment(i * nv, nv) = previous.lower_bound_multipliers.segment(from * nv, nv);
+    duals->upper.segment(i * nv, nv) = previous.upper_bound_multipliers.segment(from * nv, nv);
+  }
+  return true;
+}
+
 BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
-                                std::vector<Eigen::VectorXd> controls, bool warm) const {
+                                std::vector<Eigen::VectorXd> controls, bool warm,
+                                const Duals* duals) const {
   const Clock::time_point start = Clock::now();
   const DirectPlannerOptions& o = problem_.options();
   const BeliefDynamics& dyn = problem_.dynamics();
@@ -367,6 +413,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
   {
     IpoptLock lock;
     nlp = new IpoptAdapter(problem_, &ws, x0, &lock);
+    nlp->set_duals(duals);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->RethrowNonIpoptException(false);
     Ipopt::OptionsList& opts = *app->Options();
@@ -381,6 +428,11 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     opts.SetNumericValue("acceptable_tol", o.acceptable_tolerance);
     opts.SetIntegerValue("acceptable_iter", o.acceptable_iterations);
     if (warm) opts.SetNumericValue("mu_init", o.warm_start_mu_init);
+    if (duals != nullptr) {
+      opts.SetStringValue("warm_start_init_point", "yes");
+      opts.SetNumericValue("warm_start_bound_push", 1e-6);
+      opts.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+    }
     opts.SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
     if (o.derivative_test) {
       opts.SetStringValue("derivative_test", "first-order");
@@ -413,6 +465,9 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
   BeliefPlan plan;
   plan.goal = goal;
   plan.cost = nlp->cost();
+  plan.constraint_multipliers = nlp->solution_duals().constraints;
+  plan.lower_bound_multipliers = nlp->solution_duals().lower;
+  plan.upper_bound_multipliers = nlp->solution_duals().upper;
   for (int q = 0; q < dyn.num_modes(); ++q) plan.mode_names.push_back(dyn.mode_name(q));
   plan.knot_beliefs.push_back(b0);
   for (int i = 0; i < M; ++i) {

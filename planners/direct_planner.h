@@ -49,6 +49,12 @@ class DirectPlanner final : public BeliefPlanner {
   /// "direct".
   std::string name() const override { return "direct"; }
 
+  /// Multipliers of a solve: of the constraints, of the lower and of the upper variable bounds
+  /// (sizes as BeliefPlan's multiplier fields).
+  struct Duals {
+    Eigen::VectorXd constraints, lower, upper;
+  };
+
   /// Plans from belief vector b0 to the goal mean, starting from the straight
   /// line to the goal: knot means on the line, each segment's control one
   /// Gauss-Newton step of the segment map toward the next knot mean (exact for
@@ -72,10 +78,19 @@ class DirectPlanner final : public BeliefPlanner {
                        const BeliefPlan& previous, int steps_elapsed) const;
 
  private:
+  // A segment's initial control: the mean of the per-step guess over its steps, zero past the
+  // guess's end (throws std::invalid_argument naming the step of a wrongly sized control).
+  std::vector<Eigen::VectorXd> SegmentControls(const std::vector<Eigen::VectorXd>& guess) const;
+
+  // Shifts previous's multipliers by `segments` executed segments into *duals; false when
+  // previous has none of this problem's sizes.
+  bool ShiftDuals(const BeliefPlan& previous, int segments, Duals* duals) const;
+
   // warm: the controls come from a previous solution (Ipopt's mu_init is
-  // options().warm_start_mu_init).
+  // options().warm_start_mu_init); duals: multipliers to start from, or null.
   BeliefPlan Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
-                   std::vector<Eigen::VectorXd> segment_controls, bool warm) const;
+                   std::vector<Eigen::VectorXd> segment_controls, bool warm,
+                   const Duals* duals = nullptr) const;
 
   DirectTranscription problem_;
 };

@@ -63,6 +63,10 @@ struct DirectPlannerOptions {
   /// warm start is near an optimum, where a small barrier saves the iterations that shrink it:
   /// 1e-3 halves kSecondOrder replans on walled-constrained (bench/README.md). Must be > 0.
   double warm_start_mu_init = 1e-3;
+  /// Dual warm start: WarmStart after a whole number of segments (steps_elapsed a multiple of
+  /// steps_per_segment) also starts Ipopt from the previous plan's multipliers, shifted by the
+  /// executed segments (the last segment's repeated at the end), with warm_start_init_point.
+  bool warm_start_duals = false;
   /// Ipopt's mumps_mem_percent: the headroom MUMPS adds to its estimated workspace, in percent.
   /// Ipopt's default 1000 makes every factorization allocate (and free) about ten times the
   /// workspace it needs, a fixed cost per iteration on these small problems; MUMPS enlarges a

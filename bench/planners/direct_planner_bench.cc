@@ -179,6 +179,31 @@ BENCHMARK(BM_DirectWarmReplanWalled)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
+// Dual warm start: a replan after k = 4 or 8 steps (whole segments) with the second-order Hessian
+// and warm_start_mu_init 1e-3, from the previous multipliers (Arg 1 = 1) or primal only (0).
+void BM_DirectWarmReplanWalledDuals(benchmark::State& state) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledOptions(5);
+  o.hessian = DirectPlannerHessian::kSecondOrder;
+  o.warm_start_mu_init = 1e-3;
+  o.warm_start_duals = state.range(1) != 0;
+  const DirectPlanner planner(dyn, o);
+  const int k = static_cast<int>(state.range(0));
+  const Eigen::Vector2d goal(0, 0);
+  const BeliefPlan first =
+      planner.Plan(Eigen::Vector2d(5, 5), Eigen::Vector2d(11.5, 11.5).asDiagonal(), goal);
+  const Eigen::VectorXd bk = MakeBeliefVector(first.means[k], first.covariances[k]);
+  BeliefPlan warm;
+  for (auto _ : state) warm = planner.WarmStart(bk, goal, first, k);
+  state.counters["ipopt_iter"] = warm.stats.iterations;
+  state.counters["cost"] = warm.cost;
+}
+BENCHMARK(BM_DirectWarmReplanWalledDuals)
+    ->ArgNames({"k", "duals"})
+    ->ArgsProduct({{4, 8}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
 // One evaluation of the Hessian of the Lagrangian (all segments) on walled-constrained at the
 // first plan's solution with unit multipliers; Arg: M.
 void BM_LagrangianHessianWalled(benchmark::State& state) {

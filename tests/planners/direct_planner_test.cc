@@ -367,19 +367,24 @@ TEST(DirectPlanner, WarmStartedReplanReachesTheColdStartOptimum) {
   DirectPlannerOptions o = Options2d(20, 5);
   o.hessian = DirectPlannerHessian::kSecondOrder;
   o.warm_start_mu_init = 1e-3;
-  DirectPlanner planner(dyn, o);
   const Eigen::Vector2d goal(0.0, -1.0);
-  const BeliefPlan first = planner.Plan(
-      Eigen::Vector2d(5.0, 4.0), Eigen::Matrix2d(Eigen::Vector2d(11.5, 6.0).asDiagonal()), goal);
-  for (int k : {1, 3, 4}) {
-    const Eigen::VectorXd bk = MakeBeliefVector(first.means[k], first.covariances[k]);
-    const BeliefPlan warm = planner.WarmStart(bk, goal, first, k);
-    const BeliefPlan cold = planner.Plan(bk, goal);
-    EXPECT_EQ(warm.stats.status, "Solve_Succeeded") << "k " << k;
-    EXPECT_NEAR(warm.cost, cold.cost, 1e-9 * cold.cost) << "k " << k;
-    for (int i = 0; i < 5; ++i) {
-      EXPECT_LT((warm.segment_controls[i] - cold.segment_controls[i]).norm(), 1e-6)
-          << "k " << k << " segment " << i;
+  for (bool duals : {false, true}) {  // with duals: multipliers shifted after k = 4, 8
+    o.warm_start_duals = duals;
+    DirectPlanner planner(dyn, o);
+    const BeliefPlan first = planner.Plan(
+        Eigen::Vector2d(5.0, 4.0), Eigen::Matrix2d(Eigen::Vector2d(11.5, 6.0).asDiagonal()), goal);
+    EXPECT_EQ(first.constraint_multipliers.size(), 5 * 5);
+    EXPECT_EQ(first.lower_bound_multipliers.size(), 5 * 7);
+    for (int k : {1, 3, 4, 8}) {
+      const Eigen::VectorXd bk = MakeBeliefVector(first.means[k], first.covariances[k]);
+      const BeliefPlan warm = planner.WarmStart(bk, goal, first, k);
+      const BeliefPlan cold = planner.Plan(bk, goal);
+      EXPECT_EQ(warm.stats.status, "Solve_Succeeded") << "k " << k << " duals " << duals;
+      EXPECT_NEAR(warm.cost, cold.cost, 1e-9 * cold.cost) << "k " << k << " duals " << duals;
+      for (int i = 0; i < 5; ++i) {
+        EXPECT_LT((warm.segment_controls[i] - cold.segment_controls[i]).norm(), 1e-6)
+            << "k " << k << " duals " << duals << " segment " << i;
+      }
     }
   }
 }
@@ -399,17 +404,21 @@ TEST(DirectPlanner, WalledWarmStartedReplanReachesTheColdStartOptimum) {
   o.x_upper = Eigen::Vector2d(15, 15);
   o.hessian = DirectPlannerHessian::kSecondOrder;
   o.warm_start_mu_init = 1e-3;
-  DirectPlanner planner(dyn, o);
   const Eigen::Vector2d goal(0.0, 0.0);
-  const BeliefPlan first = planner.Plan(
-      Eigen::Vector2d(5.0, 5.0), Eigen::Matrix2d(Eigen::Vector2d(11.5, 11.5).asDiagonal()), goal);
-  for (int k : {3, 4}) {
-    const Eigen::VectorXd bk = MakeBeliefVector(first.means[k], first.covariances[k]);
-    const BeliefPlan warm = planner.WarmStart(bk, goal, first, k);
-    const BeliefPlan cold = planner.Plan(bk, goal);
-    EXPECT_EQ(warm.stats.status, "Solve_Succeeded") << "k " << k;
-    EXPECT_NEAR(warm.cost, cold.cost, 1e-6 * cold.cost) << "k " << k;
-    EXPECT_LT((warm.means.back() - cold.means.back()).norm(), 1e-4) << "k " << k;
+  for (bool duals : {false, true}) {  // with duals: multipliers shifted after k = 4 (a segment)
+    o.warm_start_duals = duals;
+    DirectPlanner planner(dyn, o);
+    const BeliefPlan first = planner.Plan(
+        Eigen::Vector2d(5.0, 5.0), Eigen::Matrix2d(Eigen::Vector2d(11.5, 11.5).asDiagonal()), goal);
+    for (int k : {3, 4}) {
+      const Eigen::VectorXd bk = MakeBeliefVector(first.means[k], first.covariances[k]);
+      const BeliefPlan warm = planner.WarmStart(bk, goal, first, k);
+      const BeliefPlan cold = planner.Plan(bk, goal);
+      EXPECT_EQ(warm.stats.status, "Solve_Succeeded") << "k " << k << " duals " << duals;
+      EXPECT_NEAR(warm.cost, cold.cost, 1e-6 * cold.cost) << "k " << k << " duals " << duals;
+      EXPECT_LT((warm.means.back() - cold.means.back()).norm(), 1e-4)
+          << "k " << k << " duals " << duals;
+    }
   }
 }
 
