@@ -203,6 +203,8 @@ void AddLegStats(const LegTree& tree, BeliefPlanStats* stats) {
     stats->jacobian_evaluations += s.jacobian_evaluations;
     stats->dynamics_time_s += s.dynamics_time_s;
     stats->derivatives_time_s += s.derivatives_time_s;
+    stats->hessian_time_s += s.hessian_time_s;
+    stats->lock_wait_s += s.lock_wait_s;
   }
 }
 
@@ -299,8 +301,8 @@ BeliefPlan HierarchicalPlanner::Plan(const Eigen::VectorXd& mean, const Eigen::M
   AddLegStats(tree, &plan.stats);
   info.ranking_time_s = Seconds(Clock::now() - ranking_start);
   plan.stats.wall_time_s = info.legs_time_s + info.ranking_time_s;
-  plan.stats.solver_time_s =
-      plan.stats.wall_time_s - plan.stats.dynamics_time_s - plan.stats.derivatives_time_s;
+  plan.stats.solver_time_s = plan.stats.wall_time_s - plan.stats.dynamics_time_s -
+                             plan.stats.derivatives_time_s - plan.stats.hessian_time_s;
   plan.hierarchical = std::move(info);
   return plan;
 }
