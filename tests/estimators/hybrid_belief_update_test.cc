@@ -10,6 +10,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "hpomdp/systems/random_source.h"
 #include "tests/estimators/walled_domain.h"
 
 namespace hpomdp {
@@ -378,6 +379,65 @@ TEST(HybridBeliefUpdate, DomainMassesAreTakenInsideTheDomain) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("domain_upper"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hpomdp
+
+namespace hpomdp {
+namespace {
+
+// Consistency of the filter on a linear-Gaussian model (one mode, 3 states, 2 outputs, random
+// A, C, V, W): the true start is drawn from the initial belief and process and observation noise
+// from V and W (DrawStandardNormals, seeded), so the NEES (x - mu)' Sigma^-1 (x - mu) at a fixed
+// step is chi-square(3) for each of 2000 independent runs. Its mean over the runs is then
+// chi-square(6000) / 2000: 3 +- 3.29 sqrt(6000) / 2000 = [2.873, 3.127] holds with probability
+// 99.9 %. Checked at steps 1, 5 and 20 (a wrong gain or covariance update shifts all of them).
+TEST(HybridBeliefUpdate, LinearGaussianNeesIsChiSquare) {
+  std::mt19937_64 model_rng(7);
+  const int n = 3, m = 1, k = 2;
+  const Eigen::MatrixXd A =
+      0.9 * Eigen::MatrixXd::Identity(n, n) + RandomMatrix(n, n, &model_rng, 0.1);
+  const Eigen::MatrixXd B = RandomMatrix(n, m, &model_rng, 1.0);
+  const Eigen::MatrixXd C = RandomMatrix(k, n, &model_rng, 1.0);
+  const Eigen::MatrixXd V = RandomSpd(n, &model_rng, 0.05);
+  const Eigen::MatrixXd W = RandomSpd(k, &model_rng, 0.5);
+  const HybridModel model(n, m, k,
+                          {ModeSpec::Affine("only", A, B, Eigen::VectorXd::Zero(n), C,
+                                            Eigen::VectorXd::Zero(k), V, W, std::nullopt)});
+  const HybridBeliefUpdate update(model);
+  auto ws = update.MakeWorkspace(1);
+  const Eigen::MatrixXd LV = V.llt().matrixL(), LW = W.llt().matrixL();
+  const Eigen::MatrixXd P0 = Eigen::MatrixXd::Identity(n, n);
+  const int runs = 2000;
+  double sum1 = 0, sum5 = 0, sum20 = 0;
+  std::mt19937_64 rng(2026);
+  Eigen::VectorXd xi_n(n), xi_k(k);
+  for (int r = 0; r < runs; ++r) {
+    HybridBelief belief =
+        HybridBelief::Gaussian(Eigen::VectorXd::Zero(n), P0, Eigen::VectorXd::Ones(1));
+    DrawStandardNormals(&rng, xi_n);
+    Eigen::VectorXd x = xi_n;  // P0 = I
+    for (int t = 1; t <= 20; ++t) {
+      const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, std::sin(t));
+      DrawStandardNormals(&rng, xi_n);
+      x = A * x + B * u + LV * xi_n;
+      DrawStandardNormals(&rng, xi_k);
+      const Eigen::VectorXd z = C * x + LW * xi_k;
+      update.Update(belief, u, z, &ws, &belief);
+      const Eigen::VectorXd e = x - belief.mean(0);
+      const double nees = e.dot(belief.covariance(0).llt().solve(e));
+      if (t == 1) sum1 += nees;
+      if (t == 5) sum5 += nees;
+      if (t == 20) sum20 += nees;
+    }
+  }
+  std::cout << "linear-Gaussian mean NEES over " << runs << " runs: step 1 " << sum1 / runs
+            << ", step 5 " << sum5 / runs << ", step 20 " << sum20 / runs << "\n";
+  for (const double mean : {sum1 / runs, sum5 / runs, sum20 / runs}) {
+    EXPECT_GT(mean, 2.873);
+    EXPECT_LT(mean, 3.127);
   }
 }
 
