@@ -28,6 +28,18 @@ double Nees(const EpisodeStep& s) {
   return e.dot(ldlt.solve(e));
 }
 
+// A run that succeeded ended by the termination test, with the true state within the goal
+// tolerance and the belief within the goal radius and covariance bound, before the step limit.
+void ExpectSuccessIsComplete(const Scenario& scenario, const EpisodeResult& run) {
+  if (run.success) {
+    EXPECT_TRUE(run.terminated);
+    EXPECT_LE(run.final_error.norm(), scenario.goal_tolerance);
+    EXPECT_LT(run.final_max_cov_eig, scenario.max_covariance);
+    EXPECT_LE((run.trajectory.back().belief_mean - scenario.goal).norm(), scenario.goal_radius);
+  }
+  EXPECT_LE(run.steps, scenario.max_steps);
+}
+
 // The closed loop on the walled domain with the direct planner, from the paper's start (belief
 // N([5, 5], 11.5 I), true start [3.5, 2]): the termination test holds and the true state ends
 // within 0.2 of the goal. A success rate, so it is asserted over 50 seeded runs with a margin:
@@ -57,13 +69,7 @@ TEST(ClosedLoopTest, WalledDirectReachesTheGoalInAtLeast45Of50SeedsWithAConsiste
   Eigen::VectorXd nees_sum = Eigen::VectorXd::Zero(21);
   for (const auto& run : result.runs) {
     successes += run.success ? 1 : 0;
-    if (run.success) {
-      EXPECT_TRUE(run.terminated);
-      EXPECT_LE(run.final_error.norm(), scenario.goal_tolerance);
-      EXPECT_LT(run.final_max_cov_eig, scenario.max_covariance);
-      EXPECT_LE((run.trajectory.back().belief_mean - scenario.goal).norm(), scenario.goal_radius);
-    }
-    EXPECT_LE(run.steps, scenario.max_steps);
+    ExpectSuccessIsComplete(scenario, run);
     ASSERT_GT(run.trajectory.size(), 20u) << "run " << run.seed << " ended before step 20";
     for (const EpisodeStep& s : run.trajectory) {
       if (s.step == 0) continue;  // the initial belief, not an estimate
@@ -88,7 +94,8 @@ TEST(ClosedLoopTest, WalledDirectReachesTheGoalInAtLeast45Of50SeedsWithAConsiste
 }
 
 // The same with the hierarchical planner (a replan reruns its candidate search from the current
-// belief): at least 9 of 10 seeds, and every run's first plan visits a wall before the goal.
+// belief): at least 9 of 10 seeds, every run's first plan visits a wall before the goal, and the
+// true state is within 5 sigma of the belief at every step (as above).
 TEST(ClosedLoopTest, WalledHierarchicalReachesTheGoalInNineOfTenSeeds) {
   const Scenario scenario = MakeWalledScenario();
   ExperimentOptions options;
@@ -100,12 +107,13 @@ TEST(ClosedLoopTest, WalledHierarchicalReachesTheGoalInNineOfTenSeeds) {
   int successes = 0;
   for (const auto& run : result.runs) {
     successes += run.success ? 1 : 0;
-    if (run.success) {
-      EXPECT_TRUE(run.terminated);
-      EXPECT_LE(run.final_error.norm(), scenario.goal_tolerance);
-      EXPECT_LT(run.final_max_cov_eig, scenario.max_covariance);
-    }
+    ExpectSuccessIsComplete(scenario, run);
     EXPECT_GE(run.first_plan.hierarchical.mode_sequence.size(), 3u) << "seed " << run.seed;
+    for (const EpisodeStep& s : run.trajectory) {
+      if (s.step > 0) {
+        EXPECT_LE(Nees(s), 28.74) << "run " << run.seed << " step " << s.step;
+      }
+    }
   }
   EXPECT_GE(successes, 9);
 }
