@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "hpomdp/framework/simulator.h"
+#include "tests/estimators/truncated_moments.h"
 
 namespace hpomdp {
 namespace {
@@ -173,23 +174,6 @@ TEST(HybridBeliefEstimatorTest, SetBeliefValidatesSizes) {
   EXPECT_THROW(estimator.SetBelief(other.CreateDefaultContext().get(), good), std::logic_error);
 }
 
-// Mean and variance of N(m, v) restricted to [lo, hi], by Simpson's rule on the density.
-std::pair<double, double> TruncatedMoments(double m, double v, double lo, double hi) {
-  const int intervals = 20000;
-  const double h = (hi - lo) / intervals;
-  double mass = 0, first = 0, second = 0;
-  for (int i = 0; i <= intervals; ++i) {
-    const double x = lo + i * h;
-    const double w = (i == 0 || i == intervals) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
-    const double p = w * std::exp(-0.5 * (x - m) * (x - m) / v);
-    mass += p;
-    first += p * x;
-    second += p * x * x;
-  }
-  const double mean = first / mass;
-  return {mean, second / mass - mean * mean};
-}
-
 TEST(HybridBeliefEstimatorTest, DomainLimitsTruncateTheBelief) {
   // 1-D: x+ = x + u + v (V = 0.5), z = x + w (W = 2); walls at [-1, 1].
   std::vector<ModeSpec> modes;
@@ -212,7 +196,7 @@ TEST(HybridBeliefEstimatorTest, DomainLimitsTruncateTheBelief) {
                                          Eigen::VectorXd::Constant(1, 1.4));
   simulator.AdvanceTo(0.5);
   // Kalman step by hand: prior 0.8, 2.0; gain 2 / 4 = 0.5; posterior 0.8 + 0.5 * 0.6 = 1.1, 1.0.
-  const auto [mean, variance] = TruncatedMoments(1.1, 1.0, -1.0, 1.0);
+  const auto [mean, variance] = testing::SimpsonTruncatedMoments(1.1, 1.0, -1.0, 1.0);
   const HybridBelief& b = estimator.GetBelief(simulator.get_context());
   EXPECT_NEAR(b.mean(0)(0), mean, 1e-10);
   EXPECT_NEAR(b.covariance(0)(0, 0), variance, 1e-10);

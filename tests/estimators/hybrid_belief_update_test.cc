@@ -11,6 +11,7 @@
 #include <Eigen/LU>
 
 #include "hpomdp/systems/random_source.h"
+#include "tests/estimators/truncated_moments.h"
 #include "tests/estimators/walled_domain.h"
 
 namespace hpomdp {
@@ -328,24 +329,6 @@ TEST(HybridBeliefUpdate, InPlaceUpdateEqualsOutOfPlace) {
 namespace hpomdp {
 namespace {
 
-// Mean and variance of N(m, v) restricted to [lo, hi], by Simpson's rule on the density (20000
-// intervals over 17 units with sigma 0.62: quadrature error far below 1e-10).
-std::pair<double, double> SimpsonTruncatedMoments(double m, double v, double lo, double hi) {
-  const int intervals = 20000;
-  const double h = (hi - lo) / intervals;
-  double mass = 0, first = 0, second = 0;
-  for (int i = 0; i <= intervals; ++i) {
-    const double x = lo + i * h;
-    const double w = (i == 0 || i == intervals) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
-    const double p = w * std::exp(-0.5 * (x - m) * (x - m) / v);
-    mass += p;
-    first += p * x;
-    second += p * x * x;
-  }
-  const double mean = first / mass;
-  return {mean, second / mass - mean * mean};
-}
-
 // With a domain the mode masses of eq. (4) are those of the prior conditioned on it: the mass of
 // N(-1.74, 0.39) beyond the wall at x = -2 is not contact with the wall. The prior is diagonal, so
 // the conditioned Gaussian is N(truncated mean, truncated variance) in x (moments by quadrature)
@@ -362,7 +345,7 @@ TEST(HybridBeliefUpdate, DomainMassesAreTakenInsideTheDomain) {
       Eigen::Vector4d(0.7, 0.1, 0.1, 0.1));
   BeliefUpdateWorkspace ws = with_domain.MakeWorkspace();
   with_domain.CalcTransitionMatrix(prior, &ws);
-  const auto [mean, variance] = SimpsonTruncatedMoments(-1.74, 0.39, -2.0, 15.0);
+  const auto [mean, variance] = testing::SimpsonTruncatedMoments(-1.74, 0.39, -2.0, 15.0);
   const double want = 0.5 * std::erfc((mean + 1.9) / std::sqrt(2.0 * variance));
   EXPECT_NEAR(ws.mode_masses(1), want, 1e-9);
   BeliefUpdateWorkspace ws_free = without.MakeWorkspace();
