@@ -16,23 +16,10 @@
 namespace hpomdp {
 namespace {
 
-DirectPlannerOptions WalledOptions(int segments) {
-  DirectPlannerOptions o;
-  o.horizon = 20;
-  o.num_segments = segments;
-  o.Q = Eigen::Vector2d(0.5, 0.5).asDiagonal();
-  o.R = Eigen::Vector2d(10, 10).asDiagonal();
-  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 1e4);
-  o.Lambda = Eigen::MatrixXd::Constant(1, 1, 1e7);
-  o.x_lower = Eigen::Vector2d(-2, -2);
-  o.x_upper = Eigen::Vector2d(15, 15);
-  return o;
-}
-
 // Args: number of segments M, Hessian (0 limited-memory, 1 Gauss-Newton, 2 second order).
 void BM_DirectPlanWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
-  DirectPlannerOptions o = WalledOptions(static_cast<int>(state.range(0)));
+  DirectPlannerOptions o = WalledPlannerOptions(static_cast<int>(state.range(0)));
   o.hessian = static_cast<DirectPlannerHessian>(state.range(1));
   const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d mean(5, 5), goal(0, 0);
@@ -80,7 +67,7 @@ BENCHMARK(BM_DirectPlanWalled)
 // Hessian) with MUMPS's workspace headroom (mumps_mem_percent) at Ipopt's default 1000 and at 1.
 void BM_DirectPlanWalledMumpsMemory(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
-  DirectPlannerOptions o = WalledOptions(5);
+  DirectPlannerOptions o = WalledPlannerOptions(5);
   o.hessian = DirectPlannerHessian::kSecondOrder;
   o.mumps_mem_percent = static_cast<int>(state.range(0));
   const DirectPlanner planner(dyn, o);
@@ -110,7 +97,7 @@ BENCHMARK(BM_DirectPlanWalledMumpsMemory)
 // threads together.
 void BM_DirectPlanWalledThroughput(benchmark::State& state) {
   static const auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
-  DirectPlannerOptions o = WalledOptions(5);
+  DirectPlannerOptions o = WalledPlannerOptions(5);
   o.hessian = static_cast<DirectPlannerHessian>(state.range(0));
   const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d mean(5, 5), goal(0, 0);
@@ -140,7 +127,7 @@ BENCHMARK(BM_DirectPlanWalledThroughput)
 // and a cold replan's iterations and costs.
 void BM_DirectWarmReplanWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
-  DirectPlannerOptions o = WalledOptions(5);
+  DirectPlannerOptions o = WalledPlannerOptions(5);
   o.hessian = static_cast<DirectPlannerHessian>(state.range(1));
   o.warm_start_mu_init = state.range(2) == 0 ? 0.1 : 1e-3;
   const DirectPlanner planner(dyn, o);
@@ -183,7 +170,7 @@ BENCHMARK(BM_DirectWarmReplanWalled)
 // and warm_start_mu_init 1e-3, from the previous multipliers (Arg 1 = 1) or primal only (0).
 void BM_DirectWarmReplanWalledDuals(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
-  DirectPlannerOptions o = WalledOptions(5);
+  DirectPlannerOptions o = WalledPlannerOptions(5);
   o.hessian = DirectPlannerHessian::kSecondOrder;
   o.warm_start_mu_init = 1e-3;
   o.warm_start_duals = state.range(1) != 0;
@@ -208,7 +195,7 @@ BENCHMARK(BM_DirectWarmReplanWalledDuals)
 // first plan's solution with unit multipliers; Arg: M.
 void BM_LagrangianHessianWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
-  DirectPlannerOptions o = WalledOptions(static_cast<int>(state.range(0)));
+  DirectPlannerOptions o = WalledPlannerOptions(static_cast<int>(state.range(0)));
   o.hessian = DirectPlannerHessian::kSecondOrder;
   const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d goal(0, 0);

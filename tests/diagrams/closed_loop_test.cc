@@ -40,6 +40,16 @@ void ExpectSuccessIsComplete(const Scenario& scenario, const EpisodeResult& run)
   EXPECT_LE(run.steps, scenario.max_steps);
 }
 
+// `runs` closed-loop runs of `planner` on `scenario` from seed 2024, on 2 threads.
+PlannerRuns RunSeeds(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
+                     int runs) {
+  ExperimentOptions options;
+  options.runs = runs;
+  options.seed = 2024;
+  options.threads = 2;
+  return RunPlanner(scenario, std::move(planner), options);
+}
+
 // The closed loop on the walled domain with the direct planner, from the paper's start (belief
 // N([5, 5], 11.5 I), true start [3.5, 2]): the termination test holds and the true state ends
 // within 0.2 of the goal. A success rate, so it is asserted over 50 seeded runs with a margin:
@@ -60,11 +70,8 @@ void ExpectSuccessIsComplete(const Scenario& scenario, const EpisodeResult& run)
 // About 65 s in a release build with 2 threads.
 TEST(ClosedLoopTest, WalledDirectReachesTheGoalInAtLeast45Of50SeedsWithAConsistentBelief) {
   const Scenario scenario = MakeWalledScenario();
-  ExperimentOptions options;
-  options.runs = 50;
-  options.seed = 2024;
-  options.threads = 2;
-  const PlannerRuns result = RunPlanner(scenario, MakeDirectPlanner(scenario), options);
+  const int runs = 50;
+  const PlannerRuns result = RunSeeds(scenario, MakeDirectPlanner(scenario), runs);
   int successes = 0, steps = 0, above_95 = 0;
   Eigen::VectorXd nees_sum = Eigen::VectorXd::Zero(21);
   for (const auto& run : result.runs) {
@@ -83,11 +90,11 @@ TEST(ClosedLoopTest, WalledDirectReachesTheGoalInAtLeast45Of50SeedsWithAConsiste
   EXPECT_GE(successes, 45);
   // The figures of docs/estimators.md ("Consistency").
   std::printf("successes %d/%d; %d steps, %d above chi2_2(0.95); mean NEES at steps 1..20:",
-              successes, options.runs, steps, above_95);
-  for (int k = 1; k <= 20; ++k) std::printf(" %.2f", nees_sum(k) / options.runs);
+              successes, runs, steps, above_95);
+  for (int k = 1; k <= 20; ++k) std::printf(" %.2f", nees_sum(k) / runs);
   std::printf("\n");
   for (int k = 1; k <= 20; ++k) {
-    EXPECT_LE(nees_sum(k) / options.runs, 129.56 / options.runs) << "mean NEES at step " << k;
+    EXPECT_LE(nees_sum(k) / runs, 129.56 / runs) << "mean NEES at step " << k;
   }
   const double expected = 0.05 * steps;
   EXPECT_LE(above_95, expected + 1.645 * std::sqrt(expected * 0.95)) << "of " << steps << " steps";
@@ -103,11 +110,7 @@ TEST(ClosedLoopTest, WalledDirectReachesTheGoalInAtLeast45Of50SeedsWithAConsiste
 // (NEES > 28.74); a second one is a regression. About 20 s in a release build with 2 threads.
 TEST(ClosedLoopTest, WalledHierarchicalReachesTheGoalInNineOfTenSeeds) {
   const Scenario scenario = MakeWalledScenario();
-  ExperimentOptions options;
-  options.runs = 10;
-  options.seed = 2024;
-  options.threads = 2;
-  const PlannerRuns result = RunPlanner(scenario, MakeHierarchicalPlanner(scenario), options);
+  const PlannerRuns result = RunSeeds(scenario, MakeHierarchicalPlanner(scenario), 10);
   EXPECT_EQ(result.planner, "hierarchical");
   int successes = 0, runs_beyond_5_sigma = 0;
   for (const auto& run : result.runs) {

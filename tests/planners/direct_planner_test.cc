@@ -9,23 +9,13 @@
 #include "hpomdp/planners/direct_transcription.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
+#include "tests/planners/linear_model.h"
 #include "tests/planners/walled_model.h"
 
 namespace hpomdp {
 namespace {
 
-// A 2-D linear-Gaussian system (slightly rotating, coupled controls).
-std::shared_ptr<LinearGaussianBeliefDynamics> MakeLinear2d() {
-  Eigen::MatrixXd A(2, 2), B(2, 2), C = Eigen::MatrixXd::Identity(2, 2);
-  A << 1.0, 0.1, -0.05, 0.95;
-  B << 1.0, 0.2, 0.0, 0.8;
-  Eigen::VectorXd c(2);
-  c << 0.05, -0.02;
-  Eigen::MatrixXd W(2, 2), V(2, 2);
-  W << 2.0, 0.3, 0.3, 1.0;
-  V << 0.01, 0.0, 0.0, 0.02;
-  return std::make_shared<LinearGaussianBeliefDynamics>(A, B, c, C, W, V);
-}
+using testing::MakeLinear2d;
 
 DirectPlannerOptions Options2d(int horizon, int segments) {
   DirectPlannerOptions o;
@@ -395,13 +385,7 @@ TEST(DirectPlanner, WarmStartedReplanReachesTheColdStartOptimum) {
 // in bench/README.md.)
 TEST(DirectPlanner, WalledWarmStartedReplanReachesTheColdStartOptimum) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
-  DirectPlannerOptions o;
-  o.Q = Eigen::Vector2d(0.5, 0.5).asDiagonal();
-  o.R = Eigen::Vector2d(10, 10).asDiagonal();
-  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 1e4);
-  o.Lambda = Eigen::MatrixXd::Constant(1, 1, 1e7);
-  o.x_lower = Eigen::Vector2d(-2, -2);
-  o.x_upper = Eigen::Vector2d(15, 15);
+  DirectPlannerOptions o = WalledPlannerOptions();
   o.hessian = DirectPlannerHessian::kSecondOrder;
   o.warm_start_mu_init = 1e-3;
   const Eigen::Vector2d goal(0.0, 0.0);

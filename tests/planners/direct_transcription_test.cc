@@ -11,22 +11,13 @@
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
+#include "tests/planners/linear_model.h"
 #include "tests/planners/walled_model.h"
 
 namespace hpomdp {
 namespace {
 
-// A 2-D linear-Gaussian system (as in direct_planner_test.cc).
-std::shared_ptr<const BeliefDynamics> MakeLinear2d() {
-  Eigen::MatrixXd A(2, 2), B(2, 2), C = Eigen::MatrixXd::Identity(2, 2);
-  A << 1.0, 0.1, -0.05, 0.95;
-  B << 1.0, 0.2, 0.0, 0.8;
-  Eigen::MatrixXd W(2, 2), V(2, 2);
-  W << 2.0, 0.3, 0.3, 1.0;
-  V << 0.01, 0.0, 0.0, 0.02;
-  return std::make_shared<LinearGaussianBeliefDynamics>(A, B, Eigen::Vector2d(0.05, -0.02), C, W,
-                                                        V);
-}
+using testing::MakeLinear2d;
 
 DirectPlannerOptions Options(int horizon, int segments, double lambda) {
   DirectPlannerOptions o;

@@ -164,15 +164,7 @@ TEST(HybridBeliefDynamics, ModeWeightsOfABeliefAreItsRegionMasses) {
 // information bound with W = 15 everywhere), so it uses wall contact.
 TEST(HybridBeliefDynamics, WalledDirectPlanUsesTheWallsToShrinkTheCovariance) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
-  DirectPlannerOptions o;
-  o.horizon = 20;
-  o.num_segments = 5;
-  o.Q = Eigen::Vector2d(0.5, 0.5).asDiagonal();
-  o.R = Eigen::Vector2d(10, 10).asDiagonal();
-  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 1e4);
-  o.Lambda = Eigen::MatrixXd::Constant(1, 1, 1e7);
-  o.x_lower = Eigen::Vector2d(-2, -2);
-  o.x_upper = Eigen::Vector2d(15, 15);
+  DirectPlannerOptions o = WalledPlannerOptions();
   const DirectPlanner planner(dyn, o);
   const BeliefPlan plan =
       planner.Plan(Eigen::Vector2d(5, 5), Eigen::Matrix2d(Eigen::Vector2d(11.5, 11.5).asDiagonal()),
