@@ -174,13 +174,13 @@ int Plan(const std::string& name, const std::string& planner_kind, int threads, 
     j["mode_sequence"] = modes;
     for (size_t t = 0; t < plan.means.size(); ++t) {
       const auto& mu = plan.means[t];
-      j["means"].push_back(std::vector<double>(mu.data(), mu.data() + mu.size()));
+      j["means"].push_back(ToVector(mu));
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(plan.covariances[t],
                                                          Eigen::EigenvaluesOnly);
       j["max_cov_eig"].push_back(eig.eigenvalues().maxCoeff());
     }
     for (const auto& u : plan.controls) {
-      j["controls"].push_back(std::vector<double>(u.data(), u.data() + u.size()));
+      j["controls"].push_back(ToVector(u));
     }
     if (hierarchical) j["hierarchical"] = HierarchicalJson(*hierarchical, plan);
     std::cout << j.dump(2) << "\n";

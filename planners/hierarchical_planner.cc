@@ -77,8 +77,6 @@ struct LegContext {
 // Solves one leg (its parent, one depth up, is done). Failures are recorded, never thrown.
 void SolveLeg(const LegContext& c, std::vector<Leg>* legs, int id) {
   Leg& leg = (*legs)[static_cast<std::size_t>(id)];
-  const std::string to =
-      leg.target < 0 ? "the task goal" : "mode '" + c.mode_names[leg.target] + "'";
   if (leg.parent >= 0 && !(*legs)[static_cast<std::size_t>(leg.parent)].ok) {
     leg.error = (*legs)[static_cast<std::size_t>(leg.parent)].error;
     return;
@@ -90,6 +88,8 @@ void SolveLeg(const LegContext& c, std::vector<Leg>* legs, int id) {
     leg.end = MakeBeliefVector(leg.plan.means.back(), leg.plan.covariances.back());
     leg.ok = true;
   } catch (const std::exception& e) {
+    const std::string to =
+        leg.target < 0 ? "the task goal" : "mode '" + c.mode_names[leg.target] + "'";
     leg.error = "leg to " + to + ": " + e.what();
   }
 }

@@ -151,10 +151,10 @@ ModeGoal ComputeModeGoal(const BeliefDynamics& dynamics, int q, const ModeGoalOp
   ModeGoal goal;
   goal.mode = q;
   goal.point = x;
-  goal.cost = exact(x);
   Eigen::VectorXd weights;
   dynamics.CalcModeWeights(MakeBeliefVector(x, cov), &weights);
   goal.confidence = weights(q);
+  goal.cost = HellingerToOneHot(weights, q);
   return goal;
 }
 
