@@ -33,8 +33,11 @@ release_done=$SECONDS
 stamp "sanitizer build (address, undefined)"
 # Warnings are enforced by the release build: under -fsanitize GCC's
 # -Wmaybe-uninitialized reports false positives, so this build does not use -Werror.
+# -O1 -g1 (line tables only) rather than RelWithDebInfo's -O2 -g: the sanitizers' reports still
+# name file and line, and the build takes less than half the time (measured on the two heaviest
+# files: 28 s -> 12 s and 15 s -> 7 s), which is most of CI's time.
 cmake -S "$root" -B "$build/asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHPOMDP_WERROR=OFF \
-  -DHPOMDP_SANITIZE=ON -DHPOMDP_BUILD_BENCH=OFF
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DHPOMDP_SANITIZE=ON -DHPOMDP_BUILD_BENCH=OFF
 cmake --build "$build/asan" -j"$jobs"
 stamp "sanitizer tests"
 ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
