@@ -5,6 +5,8 @@ hpomdp_add_library(diagrams
     episode.cc
     experiment.cc
     experiment_summary.cc
+    interrupt.cc
+    output_folder.cc
     scenario.cc
     svg_figure.cc
   PUBLIC_DEPS hpomdp::planners hpomdp::systems hpomdp::estimators hpomdp::framework

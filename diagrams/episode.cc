@@ -41,7 +41,8 @@ EpisodeStep Record(const ClosedLoop& loop, const Context& root, int step) {
 
 }  // namespace
 
-EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed) {
+EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed,
+                         const std::atomic<bool>* stop) {
   const Diagram& d = *loop.diagram;
   Simulator simulator(d);
   Context& root = simulator.get_mutable_context();
@@ -53,6 +54,10 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
   simulator.Initialize();
   result.trajectory.push_back(Record(loop, root, 0));
   for (int k = 0; k < scenario.max_steps; ++k) {
+    if (stop != nullptr && stop->load()) {
+      result.stopped = true;
+      return result;
+    }
     const SimulatorStatus status = simulator.AdvanceTo(static_cast<double>(k + 1));
     if (k == 0) {
       const Context& planner = d.GetSubsystemContext(*loop.planner, root);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -26,7 +27,12 @@ struct EpisodeStep {
 
 /// The outcome of one closed-loop run.
 struct EpisodeResult {
+  /// The run's index in its experiment (RunPlanner sets it; 0 otherwise).
+  int run = 0;
   uint64_t seed = 0;
+  /// RunEpisode was asked to stop before the run ended: the other fields are those of the steps
+  /// made so far, and the run is not a finished run.
+  bool stopped = false;
   /// The paper's termination test held before the step limit.
   bool terminated = false;
   /// Terminated and the true state within the scenario's goal tolerance.
@@ -55,7 +61,10 @@ uint64_t MixSeed(uint64_t seed, uint64_t stream);
 /// Runs `loop` from the scenario's start until the termination test holds or
 /// max_steps pass. All noise comes from `seed`; the same seed gives the same
 /// run. Throws std::runtime_error if a block fails (e.g. a planner error).
-EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed);
+/// When `stop` is given and becomes true, the run ends before its next step with
+/// EpisodeResult::stopped set (a plan under way finishes first).
+EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed,
+                         const std::atomic<bool>* stop = nullptr);
 
 /// The most likely mode names along a plan, consecutive repeats removed.
 std::vector<std::string> PlanModeSequence(const BeliefPlan& plan);

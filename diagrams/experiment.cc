@@ -19,20 +19,24 @@ PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPla
                        const ExperimentOptions& options) {
   PlannerRuns result;
   result.planner = planner->name();
-  result.runs.resize(options.runs);
+  std::vector<EpisodeResult> runs(options.runs);
+  std::vector<char> finished(options.runs, 0);
   // One diagram serves every run: all that changes lives in each run's context.
   const ClosedLoop loop = BuildClosedLoop(scenario, planner);
   std::atomic<int> next{0};
   std::mutex report;
   std::exception_ptr failure;
+  auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
   auto worker = [&]() {
-    for (int i = next++; i < options.runs; i = next++) {
+    for (int i = next++; i < options.runs && !stopped(); i = next++) {
       try {
-        result.runs[i] = RunEpisode(scenario, loop, RunSeed(options.seed, i));
-        if (options.on_run) {
-          std::lock_guard<std::mutex> lock(report);
-          options.on_run(result.planner, i, result.runs[i]);
-        }
+        EpisodeResult r = RunEpisode(scenario, loop, RunSeed(options.seed, i), options.stop);
+        if (r.stopped) break;
+        r.run = i;
+        std::lock_guard<std::mutex> lock(report);
+        runs[i] = std::move(r);
+        finished[i] = 1;
+        if (options.on_run) options.on_run(result.planner, i, runs[i]);
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);
         if (!failure) failure = std::current_exception();
@@ -46,6 +50,13 @@ PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPla
   worker();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  for (int i = 0; i < options.runs; ++i) {
+    if (finished[i]) {
+      result.runs.push_back(std::move(runs[i]));
+    } else {
+      result.missing.push_back(i);
+    }
+  }
   return result;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -14,7 +15,10 @@ namespace hpomdp {
 /// Runs of one planner on one scenario.
 struct PlannerRuns {
   std::string planner;
+  /// The finished runs, in run order (EpisodeResult::run is each one's index).
   std::vector<EpisodeResult> runs;
+  /// Indices of the runs that did not finish because the experiment was stopped, ascending.
+  std::vector<int> missing;
 };
 
 /// Options of RunExperiment.
@@ -23,8 +27,12 @@ struct ExperimentOptions {
   uint64_t seed = 1;
   /// Runs execute on this many threads; results do not depend on it.
   int threads = 1;
-  /// Called after each finished run with (planner, run index, result).
+  /// Called after each finished run with (planner, run index, result), one call at a time (the
+  /// calls of different threads are serialized, in the order the runs finish).
   std::function<void(const std::string&, int, const EpisodeResult&)> on_run;
+  /// When set and it becomes true, no further run starts and the runs under way end before
+  /// their next step; neither counts as finished (PlannerRuns::missing lists them).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// The seed of run i of an experiment seeded with `seed`.
@@ -32,7 +40,7 @@ uint64_t RunSeed(uint64_t seed, int run);
 
 /// Runs `options.runs` closed-loop episodes of `planner` on `scenario`. Run i
 /// uses RunSeed(options.seed, i), so the results are the same for any
-/// thread count.
+/// thread count. Rethrows the first exception of a run (e.g. a failed first plan).
 PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
                        const ExperimentOptions& options);
 

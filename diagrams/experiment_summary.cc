@@ -60,6 +60,7 @@ PlannerSummary SummarizePlanner(const Scenario& scenario, const PlannerRuns& p) 
       Summarize(runs, [](const R& r) { return static_cast<double>(r.failed_replans); });
   s.steps = Summarize(runs, [](const R& r) { return static_cast<double>(r.steps); });
   if (!runs.empty()) s.mode_sequence = runs.front().mode_sequence;
+  s.missing_runs = p.missing;
   return s;
 }
 
@@ -85,6 +86,7 @@ nlohmann::json PlannerJson(const PlannerSummary& s) {
   pj["steps"] = StatsJson(s.steps);
   pj["mode_sequence"] = s.mode_sequence;
   if (!s.chosen_sequences.empty()) pj["chosen_sequences"] = s.chosen_sequences;
+  pj["missing_runs"] = s.missing_runs;
   return pj;
 }
 
@@ -107,7 +109,10 @@ ExperimentSummary SummarizeExperiment(const Scenario& scenario, uint64_t seed,
   ExperimentSummary summary;
   summary.scenario = scenario.name;
   summary.seed = seed;
-  summary.runs = results.empty() ? 0 : static_cast<int>(results.front().runs.size());
+  summary.runs =
+      results.empty()
+          ? 0
+          : static_cast<int>(results.front().runs.size() + results.front().missing.size());
   for (const PlannerRuns& p : results) summary.planners.push_back(SummarizePlanner(scenario, p));
   return summary;
 }
@@ -117,6 +122,8 @@ std::string SummaryJson(const ExperimentSummary& summary) {
   j["scenario"] = summary.scenario;
   j["seed"] = summary.seed;
   j["runs"] = summary.runs;
+  j["interrupted"] = summary.interrupted;
+  if (summary.interrupted) j["signal"] = summary.signal;
   j["planners"] = nlohmann::json::object();
   for (const PlannerSummary& s : summary.planners) j["planners"][s.planner] = PlannerJson(s);
   return j.dump(2) + "\n";
@@ -196,6 +203,14 @@ std::string ResultsTable(const ExperimentSummary& summary) {
       "failed replans", [](const S& s) { return MeanSd("%.1f", s.failed_replans); }, nullptr);
   out << "(mean +- standard deviation over the runs; final max belief uncertainty is the largest\n"
          " eigenvalue of the final belief covariance)\n";
+  if (summary.interrupted) {
+    out << "interrupted by " << summary.signal << ": figures of the finished runs only (";
+    for (std::size_t i = 0; i < summary.planners.size(); ++i) {
+      const PlannerSummary& s = summary.planners[i];
+      out << (i ? ", " : "") << s.planner << " " << s.runs << " of " << summary.runs;
+    }
+    out << ")\n";
+  }
   return out.str();
 }
 

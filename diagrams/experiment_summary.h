@@ -45,6 +45,8 @@ struct PlannerSummary {
   /// The hierarchical planner's chosen mode sequence of each run's first plan (empty for other
   /// planners).
   std::vector<std::vector<std::string>> chosen_sequences;
+  /// Indices of the runs that did not finish (the experiment was interrupted).
+  std::vector<int> missing_runs;
 };
 
 /// The summary of an experiment, computed once by SummarizeExperiment; the
@@ -52,8 +54,13 @@ struct PlannerSummary {
 struct ExperimentSummary {
   std::string scenario;
   uint64_t seed = 0;
-  /// Runs per planner (those of the first planner).
+  /// Runs asked for per planner: the first planner's finished and missing runs. (Each
+  /// PlannerSummary::runs counts its finished ones.)
   int runs = 0;
+  /// The experiment was stopped by a signal before every run finished (set by the caller), and
+  /// the signal's name ("SIGINT", "SIGTERM").
+  bool interrupted = false;
+  std::string signal;
   /// In the order the planners ran.
   std::vector<PlannerSummary> planners;
 };
@@ -62,7 +69,7 @@ struct ExperimentSummary {
 ExperimentSummary SummarizeExperiment(const Scenario& scenario, uint64_t seed,
                                       const std::vector<PlannerRuns>& results);
 
-/// summary.json (its fields: docs/closed_loop.md, "Outputs").
+/// summary.json (its fields: docs/outputs.md).
 std::string SummaryJson(const ExperimentSummary& summary);
 
 /// The results table printed by `hpomdp run`.

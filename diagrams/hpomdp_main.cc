@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -12,6 +12,8 @@
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/experiment.h"
 #include "hpomdp/diagrams/experiment_summary.h"
+#include "hpomdp/diagrams/interrupt.h"
+#include "hpomdp/diagrams/output_folder.h"
 #include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/diagrams/svg_figure.h"
 #include "hpomdp/framework/simulator.h"
@@ -32,14 +34,27 @@ std::shared_ptr<const BeliefPlanner> MakePlanner(const Scenario& scenario,
   throw UsageError("--planner: unknown planner '" + kind + "' (direct, hierarchical, both)");
 }
 
-void WriteFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("could not write " + path.string());
+std::string RunOutcome(const EpisodeResult& r) {
+  return r.success ? "success" : (r.terminated ? "terminated off goal" : "step limit");
+}
+
+// Writes each run's CSV log as the run finishes, atomically (output_folder.h).
+std::function<void(const std::string&, int, const EpisodeResult&)> RunWriter(
+    const Scenario& scenario, const std::filesystem::path& out_dir, int runs, bool progress) {
+  return [&scenario, out_dir, runs, progress](const std::string& planner, int i,
+                                              const EpisodeResult& r) {
+    WriteFileAtomically(out_dir / (planner + "_run" + std::to_string(i) + ".csv"),
+                        TrajectoryCsv(scenario, r));
+    if (progress) {
+      std::fprintf(stderr, "%s run %d/%d: %s after %d steps, final error %.3f, %d replans\n",
+                   planner.c_str(), i + 1, runs, RunOutcome(r).c_str(), r.steps,
+                   r.final_error.norm(), r.replans);
+    }
+  };
 }
 
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
-        int threads, std::string out_dir, bool progress) {
+        int threads, std::string out_dir, bool progress, bool overwrite) {
   const Scenario scenario = MakeScenario(name);
   if (runs < 1) throw UsageError("--runs must be at least 1");
   if (threads < 1) throw UsageError("--threads must be at least 1");
@@ -49,40 +64,47 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   } else {
     kinds = {planner_kind};
   }
+  if (out_dir.empty()) out_dir = "hpomdp-out/" + scenario.name;
+  PrepareOutputFolder(out_dir, overwrite);
   std::vector<std::shared_ptr<const BeliefPlanner>> planners;
   for (const auto& kind : kinds) planners.push_back(MakePlanner(scenario, kind));
-  if (out_dir.empty()) out_dir = "hpomdp-out/" + scenario.name;
-  std::filesystem::create_directories(out_dir);
 
+  const InterruptCatcher interrupt;
   ExperimentOptions options;
   options.runs = runs;
   options.seed = seed;
   options.threads = threads;
-  if (progress) {
-    options.on_run = [runs](const std::string& planner, int i, const EpisodeResult& r) {
-      std::fprintf(stderr, "%s run %d/%d: %s after %d steps, final error %.3f, %d replans\n",
-                   planner.c_str(), i + 1, runs,
-                   r.success ? "success" : (r.terminated ? "terminated off goal" : "step limit"),
-                   r.steps, r.final_error.norm(), r.replans);
-    };
-  }
+  options.stop = &interrupt.requested();
+  options.on_run = RunWriter(scenario, out_dir, runs, progress);
   std::vector<PlannerRuns> results;
   for (const auto& planner : planners) {
+    if (interrupt.requested()) {
+      // Not started: every run is missing.
+      PlannerRuns none{planner->name(), {}, {}};
+      for (int i = 0; i < runs; ++i) none.missing.push_back(i);
+      results.push_back(std::move(none));
+      continue;
+    }
     results.push_back(RunPlanner(scenario, planner, options));
     const PlannerRuns& p = results.back();
-    for (size_t i = 0; i < p.runs.size(); ++i) {
-      WriteFile(std::filesystem::path(out_dir) / (p.planner + "_run" + std::to_string(i) + ".csv"),
-                TrajectoryCsv(scenario, p.runs[i]));
-    }
     if (scenario.model.num_states() == 2 && !p.runs.empty()) {
-      WriteFile(std::filesystem::path(out_dir) / (p.planner + ".svg"),
-                TrajectoryFigureSvg(scenario, p.planner, p.runs.front()));
+      WriteFileAtomically(std::filesystem::path(out_dir) / (p.planner + ".svg"),
+                          TrajectoryFigureSvg(scenario, p.planner, p.runs.front()));
     }
   }
-  const ExperimentSummary summary = SummarizeExperiment(scenario, seed, results);
-  WriteFile(std::filesystem::path(out_dir) / "summary.json", SummaryJson(summary));
+  ExperimentSummary summary = SummarizeExperiment(scenario, seed, results);
+  summary.interrupted = interrupt.requested();
+  summary.signal = interrupt.signal_name();
+  WriteFileAtomically(std::filesystem::path(out_dir) / "summary.json", SummaryJson(summary));
   std::cout << ResultsTable(summary);
   std::cout << "wrote " << out_dir << "/summary.json, per-run CSV logs and figures\n";
+  if (summary.interrupted) {
+    std::fprintf(stderr,
+                 "hpomdp: interrupted by %s: the finished runs are written, "
+                 "summary.json lists the missing ones\n",
+                 summary.signal.c_str());
+    return interrupt.exit_status();
+  }
   return 0;
 }
 
@@ -233,7 +255,7 @@ int Main(int argc, char** argv) {
   std::string scenario, run_planner = "both", plan_planner = "direct", out;
   int runs = 20, threads = 1;
   uint64_t seed = 1;
-  bool no_progress = false, json = false;
+  bool no_progress = false, json = false, overwrite = false;
 
   auto* run = app.add_subcommand("run", "run closed-loop experiments and write results");
   run->add_option("scenario", scenario, "built-in scenario name")->required();
@@ -244,6 +266,8 @@ int Main(int argc, char** argv) {
   run->add_option("--threads", threads, "runs in parallel (results do not depend on it)");
   run->add_option("--out", out, "output directory (default hpomdp-out/<scenario>)");
   run->add_flag("--no-progress", no_progress, "do not print a line per run");
+  run->add_flag("--overwrite", overwrite,
+                "replace the files of an earlier run in the output directory (removed first)");
 
   auto* plan = app.add_subcommand("plan", "make the first plan from the initial belief");
   plan->add_option("scenario", scenario, "built-in scenario name")->required();
@@ -275,7 +299,7 @@ int Main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return Run(scenario, run_planner, runs, seed, threads, out, !no_progress);
+    if (*run) return Run(scenario, run_planner, runs, seed, threads, out, !no_progress, overwrite);
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {
       const Scenario s = MakeScenario(scenario);

@@ -18,3 +18,9 @@ hpomdp_add_test(closed_loop_allocation_test SOURCES closed_loop_allocation_test.
 # The hierarchical planner on walled (a few plans, about 10 s in the release build).
 hpomdp_add_test(hierarchical_planner_test SOURCES hierarchical_planner_test.cc
   LIBS hpomdp::diagrams)
+# The tool's outputs when it is interrupted or given a used folder (child processes of hpomdp;
+# a few runs of the direct planner, about 10 s in the release build).
+hpomdp_add_test(run_outputs_test SOURCES run_outputs_test.cc LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(run_outputs_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
+  HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1")
+add_dependencies(run_outputs_test hpomdp)

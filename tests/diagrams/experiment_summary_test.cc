@@ -101,7 +101,7 @@ TEST(ExperimentSummaryTest, SummaryJsonHasTheDocumentedFields) {
   EXPECT_EQ(j["seed"], 7);
   EXPECT_EQ(j["runs"], 3);
   const auto& p = j["planners"]["direct"];
-  EXPECT_EQ(p.size(), 12u);  // the fields below, as in the golden summary.json
+  EXPECT_EQ(p.size(), 13u);  // the fields below, as in the golden summary.json
   EXPECT_EQ(p["runs"], 3);
   EXPECT_EQ(p["successes"], 2);
   EXPECT_EQ(p["terminated"], 2);
@@ -118,6 +118,31 @@ TEST(ExperimentSummaryTest, SummaryJsonHasTheDocumentedFields) {
   EXPECT_EQ(p["failed_replans"]["mean"].get<double>(), 1.0);
   EXPECT_EQ(p["steps"]["mean"].get<double>(), 11.0);
   EXPECT_EQ(p["mode_sequence"], nlohmann::json({"free", "wall_left"}));
+  EXPECT_EQ(p["missing_runs"], nlohmann::json::array());
+  EXPECT_EQ(j["interrupted"], false);
+  EXPECT_FALSE(j.contains("signal"));
+}
+
+// An interrupted experiment: the runs asked for are the finished and the missing ones, the
+// summary says so, and the table says which figures it shows.
+TEST(ExperimentSummaryTest, AnInterruptedExperimentListsItsMissingRuns) {
+  PlannerRuns direct = ThreeRuns("direct");
+  direct.missing = {3, 4};
+  PlannerRuns hierarchical{"hierarchical", {}, {0, 1, 2, 3, 4}};
+  ExperimentSummary summary = SummarizeExperiment(MakeWalledScenario(), 7, {direct, hierarchical});
+  summary.interrupted = true;
+  summary.signal = "SIGINT";
+  EXPECT_EQ(summary.runs, 5);
+  const auto j = nlohmann::json::parse(SummaryJson(summary));
+  EXPECT_EQ(j["interrupted"], true);
+  EXPECT_EQ(j["signal"], "SIGINT");
+  EXPECT_EQ(j["planners"]["direct"]["runs"], 3);
+  EXPECT_EQ(j["planners"]["direct"]["missing_runs"], nlohmann::json({3, 4}));
+  EXPECT_EQ(j["planners"]["hierarchical"]["runs"], 0);
+  EXPECT_EQ(j["planners"]["hierarchical"]["missing_runs"].size(), 5u);
+  const std::string table = ResultsTable(summary);
+  EXPECT_NE(table.find("interrupted by SIGINT"), std::string::npos) << table;
+  EXPECT_NE(table.find("(direct 3 of 5, hierarchical 0 of 5)"), std::string::npos) << table;
 }
 
 // The table and summary.json render the same struct: a value set in the summary shows in both.
