@@ -7,10 +7,14 @@ hpomdp_add_library(diagrams
     experiment_summary.cc
     interrupt.cc
     output_folder.cc
+    run_progress.cc
     scenario.cc
     svg_figure.cc
+    version.cc
   PUBLIC_DEPS hpomdp::planners hpomdp::systems hpomdp::estimators hpomdp::framework
   PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads)
+set_source_files_properties(version.cc PROPERTIES
+  COMPILE_DEFINITIONS HPOMDP_VERSION="${PROJECT_VERSION}")
 
 add_executable(hpomdp hpomdp_main.cc)
 target_link_libraries(hpomdp PRIVATE hpomdp::diagrams nlohmann_json::nlohmann_json CLI11::CLI11

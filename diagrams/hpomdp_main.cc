@@ -1,10 +1,12 @@
 // The hpomdp command-line tool; see `hpomdp --help` and the README.
 // Exit status: 0 success, 2 bad input (one line on stderr), 1 internal failure.
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -14,8 +16,10 @@
 #include "hpomdp/diagrams/experiment_summary.h"
 #include "hpomdp/diagrams/interrupt.h"
 #include "hpomdp/diagrams/output_folder.h"
+#include "hpomdp/diagrams/run_progress.h"
 #include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/diagrams/svg_figure.h"
+#include "hpomdp/diagrams/version.h"
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/systems/bouncing_ball.h"
 
@@ -34,27 +38,30 @@ std::shared_ptr<const BeliefPlanner> MakePlanner(const Scenario& scenario,
   throw UsageError("--planner: unknown planner '" + kind + "' (direct, hierarchical, both)");
 }
 
-std::string RunOutcome(const EpisodeResult& r) {
-  return r.success ? "success" : (r.terminated ? "terminated off goal" : "step limit");
+// A seed given on the command line: a decimal integer from 0 to 2^64 - 1 (no sign, no wrap).
+uint64_t ParseSeed(const std::string& text) {
+  uint64_t seed = 0;
+  const char* end = text.data() + text.size();
+  const auto [last, error] = std::from_chars(text.data(), end, seed);
+  if (text.empty() || error != std::errc() || last != end) {
+    throw UsageError("--seed: '" + text + "' is not an integer from 0 to " +
+                     std::to_string(std::numeric_limits<uint64_t>::max()));
+  }
+  return seed;
 }
 
-// Writes each run's CSV log as the run finishes, atomically (output_folder.h).
+// Writes each run's CSV log as the run finishes, atomically (output_folder.h), and reports it.
 std::function<void(const std::string&, int, const EpisodeResult&)> RunWriter(
-    const Scenario& scenario, const std::filesystem::path& out_dir, int runs, bool progress) {
-  return [&scenario, out_dir, runs, progress](const std::string& planner, int i,
-                                              const EpisodeResult& r) {
+    const Scenario& scenario, const std::filesystem::path& out_dir, RunProgress* progress) {
+  return [&scenario, out_dir, progress](const std::string& planner, int i, const EpisodeResult& r) {
     WriteFileAtomically(out_dir / (planner + "_run" + std::to_string(i) + ".csv"),
                         TrajectoryCsv(scenario, r));
-    if (progress) {
-      std::fprintf(stderr, "%s run %d/%d: %s after %d steps, final error %.3f, %d replans\n",
-                   planner.c_str(), i + 1, runs, RunOutcome(r).c_str(), r.steps,
-                   r.final_error.norm(), r.replans);
-    }
+    progress->Finished(i, r);
   };
 }
 
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
-        int threads, std::string out_dir, bool progress, bool overwrite) {
+        int threads, std::string out_dir, ProgressStyle progress_style, bool overwrite) {
   const Scenario scenario = MakeScenario(name);
   if (runs < 1) throw UsageError("--runs must be at least 1");
   if (threads < 1) throw UsageError("--threads must be at least 1");
@@ -75,7 +82,8 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   options.seed = seed;
   options.threads = threads;
   options.stop = &interrupt.requested();
-  options.on_run = RunWriter(scenario, out_dir, runs, progress);
+  RunProgress progress(stderr, progress_style);
+  options.on_run = RunWriter(scenario, out_dir, &progress);
   std::vector<PlannerRuns> results;
   for (const auto& planner : planners) {
     if (interrupt.requested()) {
@@ -85,7 +93,9 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
       results.push_back(std::move(none));
       continue;
     }
+    progress.Start(planner->name(), runs);
     results.push_back(RunPlanner(scenario, planner, options));
+    progress.Finish();
     const PlannerRuns& p = results.back();
     if (scenario.model.num_states() == 2 && !p.runs.empty()) {
       WriteFileAtomically(std::filesystem::path(out_dir) / (p.planner + ".svg"),
@@ -248,38 +258,55 @@ int DemoBouncingBall() {
   return got.size() >= expected.size() ? 0 : 1;
 }
 
+// The error for a first argument that names no subcommand ("" when it does, or is an option).
+std::string UnknownSubcommand(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return "";
+  std::string known;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_name() == argv[1]) return "";
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+  }
+  return std::string("unknown subcommand '") + argv[1] + "' (" + known + "; see hpomdp --help)";
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"hpomdp: hierarchical POMDP planning under uncertainty with hybrid dynamics"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("hpomdp ") + Version());
+  // --help shows every option's default (subcommands inherit this).
+  app.option_defaults()->always_capture_default();
 
-  std::string scenario, run_planner = "both", plan_planner = "direct", out;
+  std::string scenario, run_planner = "both", plan_planner = "direct", out, seed_text = "1";
   int runs = 20, threads = 1;
-  uint64_t seed = 1;
   bool no_progress = false, json = false, overwrite = false;
 
   auto* run = app.add_subcommand("run", "run closed-loop experiments and write results");
-  run->add_option("scenario", scenario, "built-in scenario name")->required();
-  run->add_option("--planner", run_planner, "hierarchical, direct or both (default both)")
+  run->add_option("scenario", scenario, "built-in scenario name (see hpomdp scenarios)")
+      ->required();
+  run->add_option("--planner", run_planner, "hierarchical, direct or both")
       ->check(CLI::IsMember({"hierarchical", "direct", "both"}));
   run->add_option("--runs", runs, "number of runs per planner");
-  run->add_option("--seed", seed, "seed of all randomness");
+  run->add_option("--seed", seed_text, "seed of all randomness, 0 to 2^64 - 1")
+      ->type_name("UINT64");
   run->add_option("--threads", threads, "runs in parallel (results do not depend on it)");
-  run->add_option("--out", out, "output directory (default hpomdp-out/<scenario>)");
-  run->add_flag("--no-progress", no_progress, "do not print a line per run");
+  run->add_option("--out", out, "output directory; empty: hpomdp-out/<scenario>");
+  run->add_flag("--no-progress", no_progress,
+                "no progress report (otherwise a bar on a terminal, a line per run elsewhere)");
   run->add_flag("--overwrite", overwrite,
                 "replace the files of an earlier run in the output directory (removed first)");
 
   auto* plan = app.add_subcommand("plan", "make the first plan from the initial belief");
-  plan->add_option("scenario", scenario, "built-in scenario name")->required();
-  plan->add_option("--planner", plan_planner, "hierarchical or direct (default direct)")
+  plan->add_option("scenario", scenario, "built-in scenario name (see hpomdp scenarios)")
+      ->required();
+  plan->add_option("--planner", plan_planner, "hierarchical or direct")
       ->check(CLI::IsMember({"hierarchical", "direct"}));
-  plan->add_option("--seed", seed, "seed (planning is deterministic)");
   plan->add_option("--threads", threads,
                    "hierarchical: legs of one depth in parallel (the plan does not depend on it)");
   plan->add_flag("--json", json, "print the plan as JSON");
 
   auto* diagram = app.add_subcommand("diagram", "print the closed-loop diagram as Graphviz DOT");
-  diagram->add_option("scenario", scenario, "built-in scenario name")->required();
+  diagram->add_option("scenario", scenario, "built-in scenario name (see hpomdp scenarios)")
+      ->required();
 
   auto* scenarios = app.add_subcommand("scenarios", "list the built-in scenarios");
 
@@ -289,17 +316,24 @@ int Main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"bouncing-ball"}));
 
+  if (const std::string unknown = UnknownSubcommand(app, argc, argv); !unknown.empty()) {
+    std::fprintf(stderr, "hpomdp: %s\n", unknown.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "hpomdp: %s\n", e.what());
     return 2;
   }
 
   try {
-    if (*run) return Run(scenario, run_planner, runs, seed, threads, out, !no_progress, overwrite);
+    if (*run) {
+      return Run(scenario, run_planner, runs, ParseSeed(seed_text), threads, out,
+                 ProgressStyleFor(stderr, !no_progress), overwrite);
+    }
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {
       const Scenario s = MakeScenario(scenario);

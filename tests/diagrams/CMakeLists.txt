@@ -24,3 +24,10 @@ hpomdp_add_test(run_outputs_test SOURCES run_outputs_test.cc LIBS nlohmann_json:
 target_compile_definitions(run_outputs_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
   HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1")
 add_dependencies(run_outputs_test hpomdp)
+# The command line's errors, help, version and progress lines (child processes of hpomdp; about
+# 5 s in the release build).
+hpomdp_add_test(hpomdp_cli_test SOURCES hpomdp_cli_test.cc)
+target_compile_definitions(hpomdp_cli_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
+  HPOMDP_VERSION="${PROJECT_VERSION}")
+add_dependencies(hpomdp_cli_test hpomdp)
+hpomdp_add_test(run_progress_test SOURCES run_progress_test.cc LIBS hpomdp::diagrams)
