@@ -1,5 +1,9 @@
 #include "hpomdp/diagrams/episode.h"
 
+#include <time.h>
+
+#include <chrono>
+
 #include "hpomdp/framework/simulator.h"
 
 namespace hpomdp {
@@ -35,8 +39,39 @@ EpisodeStep Record(const ClosedLoop& loop, const Context& root, int step) {
   s.belief_covariance = belief.MixtureCovariance();
   s.mode_probabilities = belief.mode_probabilities();
   s.control = loop.controller->control_output().Eval(d.GetSubsystemContext(*loop.controller, root));
-  s.replans = loop.planner->GetStatus(d.GetSubsystemContext(*loop.planner, root)).replans;
+  const Context& planner = d.GetSubsystemContext(*loop.planner, root);
+  const PlannerStatus& status = loop.planner->GetStatus(planner);
+  s.replans = status.replans;
+  if (step > 0 && status.has_plan) {
+    // The planner's update at t = step - 1 is the last one run (the one at t = step runs in the
+    // next AdvanceTo): its plan step `status.step` was due then, so step + 1 is due now.
+    s.plan_index = status.replans;
+    const BeliefPlan& plan = loop.planner->GetPlan(planner);
+    const std::size_t due = static_cast<std::size_t>(status.step) + 1;
+    if (due < plan.means.size()) {
+      s.planned_mean = plan.means[due];
+      s.planned_covariance = plan.covariances[due];
+    }
+    s.observation =
+        loop.sensor->measurement_output().Eval(d.GetSubsystemContext(*loop.sensor, root));
+  }
   return s;
+}
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Appends the plan made in the step just run, if one was: its time (the growth of the planner's
+// total) and the thread's CPU time over the step.
+void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, double cpu_s,
+                EpisodeResult* result) {
+  const bool planned = after.has_plan && (!before.has_plan || after.replans > before.replans);
+  if (!planned) return;
+  result->plan_times_s.push_back(after.total_plan_time_s - before.total_plan_time_s);
+  result->plan_cpu_times_s.push_back(cpu_s);
 }
 
 }  // namespace
@@ -51,6 +86,8 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
 
   EpisodeResult result;
   result.seed = seed;
+  const auto start = std::chrono::steady_clock::now();
+  const Context& planner_context = d.GetSubsystemContext(*loop.planner, root);
   simulator.Initialize();
   result.trajectory.push_back(Record(loop, root, 0));
   for (int k = 0; k < scenario.max_steps; ++k) {
@@ -58,11 +95,14 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
       result.stopped = true;
       return result;
     }
+    const PlannerStatus before = loop.planner->GetStatus(planner_context);
+    const double cpu_start = ThreadCpuSeconds();
     const SimulatorStatus status = simulator.AdvanceTo(static_cast<double>(k + 1));
+    RecordPlan(before, loop.planner->GetStatus(planner_context), ThreadCpuSeconds() - cpu_start,
+               &result);
     if (k == 0) {
-      const Context& planner = d.GetSubsystemContext(*loop.planner, root);
-      result.first_plan = loop.planner->GetPlan(planner);
-      result.first_plan_time_s = loop.planner->GetStatus(planner).first_plan_time_s;
+      result.first_plan = loop.planner->GetPlan(planner_context);
+      result.first_plan_time_s = loop.planner->GetStatus(planner_context).first_plan_time_s;
     }
     if (status.reached_termination()) {
       result.terminated = true;
@@ -71,6 +111,8 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
     result.steps = k + 1;
     result.trajectory.push_back(Record(loop, root, k + 1));
   }
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto& planner = loop.planner->GetStatus(d.GetSubsystemContext(*loop.planner, root));
   result.replans = planner.replans;
   result.failed_replans = planner.failed_replans;

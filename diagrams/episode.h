@@ -12,7 +12,8 @@
 
 namespace hpomdp {
 
-/// The closed loop's values at the end of step k (t = k + 1).
+/// The closed loop's values at time t = step: the start for step 0, otherwise the end of the step
+/// from t = step - 1 to t = step (docs/outputs.md, "The CSV log").
 struct EpisodeStep {
   int step = 0;
   Eigen::VectorXd true_state;
@@ -20,9 +21,18 @@ struct EpisodeStep {
   Eigen::VectorXd belief_mean;
   Eigen::MatrixXd belief_covariance;
   Eigen::VectorXd mode_probabilities;
-  /// Control applied during the step.
+  /// Control applied from t = step - 1 to t = step (zero at step 0).
   Eigen::VectorXd control;
   int replans = 0;
+  /// Index of the plan the controller followed from t = step - 1 (0 = the first plan, i = the
+  /// i-th replan); -1 at step 0.
+  int plan_index = -1;
+  /// The belief that plan expected at t = step (its nominal mean and covariance); empty at step 0
+  /// (and after a failed replan of a used-up plan, which expects nothing further).
+  Eigen::VectorXd planned_mean;
+  Eigen::MatrixXd planned_covariance;
+  /// The observation z measured from this step's true state (empty at step 0).
+  Eigen::VectorXd observation;
 };
 
 /// The outcome of one closed-loop run.
@@ -41,9 +51,18 @@ struct EpisodeResult {
   int replans = 0;
   /// Replans whose solve failed (the previous plan was kept).
   int failed_replans = 0;
-  /// Wall time of the first plan, and of all planning in the run (s).
+  /// Wall time of the first plan, and of all planning in the run (s), waits for the solver lock
+  /// excluded (PlannerBlock).
   double first_plan_time_s = 0.0;
   double total_plan_time_s = 0.0;
+  /// The time of every plan made, in order (first plan, then each successful replan), as in
+  /// total_plan_time_s; and the CPU time of the thread that made it, measured around the step in
+  /// which it was made (so including that step's controller, plant, sensor and estimator, well
+  /// under a millisecond): with no wait and no preemption the two agree.
+  std::vector<double> plan_times_s;
+  std::vector<double> plan_cpu_times_s;
+  /// Wall time of the whole run (s).
+  double wall_time_s = 0.0;
   /// True final state minus the goal.
   Eigen::VectorXd final_error;
   /// Largest eigenvalue of the final belief covariance.

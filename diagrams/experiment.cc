@@ -60,9 +60,37 @@ PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPla
   return result;
 }
 
+namespace {
+
+// `count` empty cells where a step has no value (step 0: no plan and no observation yet).
+void Cells(std::ostream& out, const Eigen::VectorXd& v, int count) {
+  for (int i = 0; i < count; ++i) {
+    out << ",";
+    if (v.size() == count) out << v(i);
+  }
+}
+
+void LowerTriangle(std::ostream& out, const Eigen::MatrixXd& m, int n) {
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      out << ",";
+      if (m.rows() == n) out << m(i, j);
+    }
+  }
+}
+
+void LowerTriangleHeader(std::ostream& out, const char* prefix, int n) {
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) out << "," << prefix << i << j;
+  }
+}
+
+}  // namespace
+
 std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run) {
   const int n = scenario.model.num_states();
   const int m = scenario.model.num_inputs();
+  const int p = scenario.model.num_outputs();
   const int Q = scenario.model.num_modes();
   std::ostringstream out;
   out.precision(10);
@@ -70,23 +98,28 @@ std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run) {
   for (int i = 0; i < n; ++i) out << ",true_x" << i;
   out << ",true_mode";
   for (int i = 0; i < n; ++i) out << ",mean_x" << i;
-  for (int j = 0; j < n; ++j) {
-    for (int i = j; i < n; ++i) out << ",cov_" << i << j;
-  }
+  LowerTriangleHeader(out, "cov_", n);
   for (int q = 0; q < Q; ++q) out << ",p_" << scenario.model.mode_name(q);
   for (int i = 0; i < m; ++i) out << ",u" << i;
-  out << ",replans\n";
+  out << ",replans,plan_index";
+  for (int i = 0; i < n; ++i) out << ",planned_mean_x" << i;
+  LowerTriangleHeader(out, "planned_cov_", n);
+  for (int i = 0; i < p; ++i) out << ",z" << i;
+  out << "\n";
   for (const EpisodeStep& s : run.trajectory) {
     out << s.step;
     for (int i = 0; i < n; ++i) out << "," << s.true_state(i);
     out << "," << scenario.model.mode_name(s.true_mode);
     for (int i = 0; i < n; ++i) out << "," << s.belief_mean(i);
-    for (int j = 0; j < n; ++j) {
-      for (int i = j; i < n; ++i) out << "," << s.belief_covariance(i, j);
-    }
+    LowerTriangle(out, s.belief_covariance, n);
     for (int q = 0; q < Q; ++q) out << "," << s.mode_probabilities(q);
     for (int i = 0; i < m; ++i) out << "," << s.control(i);
-    out << "," << s.replans << "\n";
+    out << "," << s.replans << ",";
+    if (s.plan_index >= 0) out << s.plan_index;
+    Cells(out, s.planned_mean, n);
+    LowerTriangle(out, s.planned_covariance, n);
+    Cells(out, s.observation, p);
+    out << "\n";
   }
   return out.str();
 }

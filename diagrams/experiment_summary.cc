@@ -8,6 +8,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "hpomdp/diagrams/version.h"
+
 namespace hpomdp {
 
 namespace {
@@ -23,7 +25,38 @@ SummaryStats Summarize(std::vector<double> values) {
   double squares = 0;
   for (double v : values) squares += (v - s.mean) * (v - s.mean);
   s.stddev = n > 1 ? std::sqrt(squares / static_cast<double>(n - 1)) : 0.0;
+  s.min = values.front();
+  auto quantile = [&values, n](double q) {
+    const double position = q * static_cast<double>(n - 1);
+    const std::size_t below = static_cast<std::size_t>(std::floor(position));
+    const std::size_t above = std::min(below + 1, n - 1);
+    return values[below] +
+           (position - static_cast<double>(below)) * (values[above] - values[below]);
+  };
+  s.q10 = quantile(0.10);
+  s.q25 = quantile(0.25);
+  s.q75 = quantile(0.75);
+  s.q90 = quantile(0.90);
   return s;
+}
+
+RunRecord Record(const EpisodeResult& r) {
+  RunRecord record;
+  record.run = r.run;
+  record.seed = r.seed;
+  record.outcome = r.success ? "success" : (r.terminated ? "terminated_off_goal" : "step_limit");
+  record.steps = r.steps;
+  record.replans = r.replans;
+  record.failed_replans = r.failed_replans;
+  record.final_error = r.final_error;
+  record.final_error_norm = r.final_error.norm();
+  record.final_max_cov_eig = r.final_max_cov_eig;
+  record.first_plan_time_s = r.first_plan_time_s;
+  record.total_plan_time_s = r.total_plan_time_s;
+  record.plan_times_s = r.plan_times_s;
+  record.plan_cpu_times_s = r.plan_cpu_times_s;
+  record.wall_time_s = r.wall_time_s;
+  return record;
 }
 
 SummaryStats Summarize(const std::vector<EpisodeResult>& runs, double (*f)(const EpisodeResult&)) {
@@ -61,11 +94,35 @@ PlannerSummary SummarizePlanner(const Scenario& scenario, const PlannerRuns& p) 
   s.steps = Summarize(runs, [](const R& r) { return static_cast<double>(r.steps); });
   if (!runs.empty()) s.mode_sequence = runs.front().mode_sequence;
   s.missing_runs = p.missing;
+  for (const auto& r : runs) s.run_records.push_back(Record(r));
   return s;
 }
 
 nlohmann::json StatsJson(const SummaryStats& s) {
-  return {{"median", s.median}, {"mean", s.mean}, {"max", s.max}, {"stddev", s.stddev}};
+  return {{"median", s.median}, {"mean", s.mean}, {"max", s.max},
+          {"stddev", s.stddev}, {"min", s.min},   {"q10", s.q10},
+          {"q25", s.q25},       {"q75", s.q75},   {"q90", s.q90}};
+}
+
+std::vector<double> ToVector(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+nlohmann::json RecordJson(const RunRecord& r) {
+  return {{"run", r.run},
+          {"seed", r.seed},
+          {"outcome", r.outcome},
+          {"steps", r.steps},
+          {"replans", r.replans},
+          {"failed_replans", r.failed_replans},
+          {"final_error", ToVector(r.final_error)},
+          {"final_error_norm", r.final_error_norm},
+          {"final_max_cov_eig", r.final_max_cov_eig},
+          {"first_plan_time_s", r.first_plan_time_s},
+          {"total_plan_time_s", r.total_plan_time_s},
+          {"plan_times_s", r.plan_times_s},
+          {"plan_cpu_times_s", r.plan_cpu_times_s},
+          {"wall_time_s", r.wall_time_s}};
 }
 
 nlohmann::json PlannerJson(const PlannerSummary& s) {
@@ -77,7 +134,7 @@ nlohmann::json PlannerJson(const PlannerSummary& s) {
   pj["plan_time_s"] = StatsJson(s.plan_time_s);
   pj["total_time_s"] = StatsJson(s.total_time_s);
   const Eigen::VectorXd& e = s.final_error_mean;
-  pj["final_error"] = {{"mean", std::vector<double>(e.data(), e.data() + e.size())},
+  pj["final_error"] = {{"mean", ToVector(e)},
                        {"mean_norm", s.final_error_norm.mean},
                        {"norm", StatsJson(s.final_error_norm)}};
   pj["final_max_cov_eig"] = StatsJson(s.final_max_cov_eig);
@@ -87,6 +144,8 @@ nlohmann::json PlannerJson(const PlannerSummary& s) {
   pj["mode_sequence"] = s.mode_sequence;
   if (!s.chosen_sequences.empty()) pj["chosen_sequences"] = s.chosen_sequences;
   pj["missing_runs"] = s.missing_runs;
+  pj["run_records"] = nlohmann::json::array();
+  for (const RunRecord& r : s.run_records) pj["run_records"].push_back(RecordJson(r));
   return pj;
 }
 
@@ -109,6 +168,7 @@ ExperimentSummary SummarizeExperiment(const Scenario& scenario, uint64_t seed,
   ExperimentSummary summary;
   summary.scenario = scenario.name;
   summary.seed = seed;
+  summary.version = Version();
   summary.runs =
       results.empty()
           ? 0
@@ -124,6 +184,9 @@ std::string SummaryJson(const ExperimentSummary& summary) {
   j["runs"] = summary.runs;
   j["interrupted"] = summary.interrupted;
   if (summary.interrupted) j["signal"] = summary.signal;
+  j["threads"] = summary.threads;
+  j["version"] = summary.version;
+  j["command_line"] = summary.command_line;
   j["planners"] = nlohmann::json::object();
   for (const PlannerSummary& s : summary.planners) j["planners"][s.planner] = PlannerJson(s);
   return j.dump(2) + "\n";

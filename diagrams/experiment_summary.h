@@ -10,13 +10,37 @@
 
 namespace hpomdp {
 
-/// Median, mean, largest and sample standard deviation of a set of values (all zero for an
-/// empty set; the standard deviation is zero for one value).
+/// Median, mean, largest and sample standard deviation of a set of values, its smallest and its
+/// 10, 25, 75 and 90 % quantiles (all zero for an empty set; the standard deviation is zero for one
+/// value). Quantile q is the value at position q (n - 1) of the sorted values, linearly
+/// interpolated between neighbours (numpy's default, R's type 7).
 struct SummaryStats {
   double median = 0.0;
   double mean = 0.0;
   double max = 0.0;
   double stddev = 0.0;
+  double min = 0.0;
+  double q10 = 0.0, q25 = 0.0, q75 = 0.0, q90 = 0.0;
+};
+
+/// One finished run as summary.json records it (docs/outputs.md).
+struct RunRecord {
+  int run = 0;
+  uint64_t seed = 0;
+  /// "success", "terminated_off_goal" (the termination test held, the true state not within
+  /// the goal tolerance) or "step_limit".
+  std::string outcome;
+  int steps = 0;
+  int replans = 0;
+  int failed_replans = 0;
+  Eigen::VectorXd final_error;
+  double final_error_norm = 0.0;
+  double final_max_cov_eig = 0.0;
+  double first_plan_time_s = 0.0;
+  double total_plan_time_s = 0.0;
+  std::vector<double> plan_times_s;
+  std::vector<double> plan_cpu_times_s;
+  double wall_time_s = 0.0;
 };
 
 /// One planner's figures over its runs (the means are over the runs; all zero
@@ -47,6 +71,8 @@ struct PlannerSummary {
   std::vector<std::vector<std::string>> chosen_sequences;
   /// Indices of the runs that did not finish (the experiment was interrupted).
   std::vector<int> missing_runs;
+  /// Every finished run, in run order.
+  std::vector<RunRecord> run_records;
 };
 
 /// The summary of an experiment, computed once by SummarizeExperiment; the
@@ -61,6 +87,11 @@ struct ExperimentSummary {
   /// the signal's name ("SIGINT", "SIGTERM").
   bool interrupted = false;
   std::string signal;
+  /// Threads the runs ran on, and the command line (set by the caller; 1 and "" otherwise).
+  int threads = 1;
+  std::string command_line;
+  /// The tool's version (hpomdp::Version()).
+  std::string version;
   /// In the order the planners ran.
   std::vector<PlannerSummary> planners;
 };

@@ -60,8 +60,24 @@ std::function<void(const std::string&, int, const EpisodeResult&)> RunWriter(
   };
 }
 
+// The command line as a shell would take it back: arguments with spaces or quotes single-quoted.
+std::string CommandLine(int argc, char** argv) {
+  std::string line;
+  for (int i = 0; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg.empty() || arg.find_first_of(" \t\n'\"\\$`*?") != std::string::npos) {
+      std::string quoted = "'";
+      for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      arg = quoted + "'";
+    }
+    line += (i ? " " : "") + arg;
+  }
+  return line;
+}
+
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
-        int threads, std::string out_dir, ProgressStyle progress_style, bool overwrite) {
+        int threads, std::string out_dir, ProgressStyle progress_style, bool overwrite,
+        const std::string& command_line) {
   const Scenario scenario = MakeScenario(name);
   if (runs < 1) throw UsageError("--runs must be at least 1");
   if (threads < 1) throw UsageError("--threads must be at least 1");
@@ -105,6 +121,8 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   ExperimentSummary summary = SummarizeExperiment(scenario, seed, results);
   summary.interrupted = interrupt.requested();
   summary.signal = interrupt.signal_name();
+  summary.threads = threads;
+  summary.command_line = command_line;
   WriteFileAtomically(std::filesystem::path(out_dir) / "summary.json", SummaryJson(summary));
   std::cout << ResultsTable(summary);
   std::cout << "wrote " << out_dir << "/summary.json, per-run CSV logs and figures\n";
@@ -332,7 +350,7 @@ int Main(int argc, char** argv) {
   try {
     if (*run) {
       return Run(scenario, run_planner, runs, ParseSeed(seed_text), threads, out,
-                 ProgressStyleFor(stderr, !no_progress), overwrite);
+                 ProgressStyleFor(stderr, !no_progress), overwrite, CommandLine(argc, argv));
     }
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {

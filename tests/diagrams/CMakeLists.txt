@@ -2,6 +2,11 @@ hpomdp_add_test(closed_loop_test SOURCES closed_loop_test.cc LIBS hpomdp::diagra
 hpomdp_add_test(experiment_test SOURCES experiment_test.cc LIBS hpomdp::diagrams)
 hpomdp_add_test(experiment_summary_test SOURCES experiment_summary_test.cc LIBS hpomdp::diagrams
   nlohmann_json::nlohmann_json)
+# Both check the outputs against the page that documents them.
+target_compile_definitions(experiment_test PRIVATE
+  HPOMDP_OUTPUTS_DOC="${PROJECT_SOURCE_DIR}/docs/outputs.md")
+target_compile_definitions(experiment_summary_test PRIVATE
+  HPOMDP_OUTPUTS_DOC="${PROJECT_SOURCE_DIR}/docs/outputs.md")
 
 # Behaviour identity of the walled experiment (see golden_check.cmake). About 20 s in the release
 # build; labelled long, so the sanitizer pass skips it.

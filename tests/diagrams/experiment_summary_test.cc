@@ -4,11 +4,14 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/diagrams/version.h"
+#include "tests/diagrams/outputs_doc.h"
 
 namespace hpomdp {
 namespace {
@@ -31,6 +34,11 @@ PlannerRuns ThreeRuns(const std::string& planner) {
     r.final_error = Eigen::Vector2d(0.1 * i, -0.1);
     r.final_max_cov_eig = 0.5;
     r.mode_sequence = {"free", "wall_left"};
+    r.run = i;
+    r.seed = 100 + i;
+    r.plan_times_s = {0.1 * (i + 1), 0.1 * (i + 1)};
+    r.plan_cpu_times_s = {0.05, 0.05};
+    r.wall_time_s = 1.0 + i;
     if (i > 0) r.mode_sequence.push_back("other");  // only run 0's sequence is reported
     runs.runs.push_back(r);
   }
@@ -101,7 +109,7 @@ TEST(ExperimentSummaryTest, SummaryJsonHasTheDocumentedFields) {
   EXPECT_EQ(j["seed"], 7);
   EXPECT_EQ(j["runs"], 3);
   const auto& p = j["planners"]["direct"];
-  EXPECT_EQ(p.size(), 13u);  // the fields below, as in the golden summary.json
+  EXPECT_EQ(p.size(), 14u);  // the fields below, as in the golden summary.json
   EXPECT_EQ(p["runs"], 3);
   EXPECT_EQ(p["successes"], 2);
   EXPECT_EQ(p["terminated"], 2);
@@ -201,6 +209,91 @@ TEST(ExperimentSummaryTest, BothPlannersGetARatioColumn) {
   EXPECT_EQ(j["planners"]["hierarchical"]["chosen_sequences"][0][1].get<std::string>(),
             "wall_left");
   EXPECT_FALSE(j["planners"]["direct"].contains("chosen_sequences"));
+}
+
+}  // namespace
+}  // namespace hpomdp
+
+namespace hpomdp {
+namespace {
+
+std::set<std::string> Keys(const nlohmann::json& object) {
+  std::set<std::string> keys;
+  for (const auto& [key, value] : object.items()) keys.insert(key);
+  return keys;
+}
+
+// summary.json has exactly the fields docs/outputs.md documents, at every level (an interrupted
+// hierarchical experiment, so that the optional fields are present too).
+TEST(ExperimentSummaryTest, SummaryJsonHasExactlyTheDocumentedFields) {
+  PlannerRuns hierarchical = ThreeRuns("hierarchical");
+  hierarchical.runs[0].first_plan.hierarchical.mode_sequence = {"free", "goal"};
+  hierarchical.missing = {3};
+  ExperimentSummary summary = SummarizeExperiment(MakeWalledScenario(), 7, {hierarchical});
+  summary.interrupted = true;
+  summary.signal = "SIGTERM";
+  summary.threads = 2;
+  summary.command_line = "hpomdp run walled";
+  const auto j = nlohmann::json::parse(SummaryJson(summary));
+  EXPECT_EQ(Keys(j), test::DocumentedNames("### Top level"));
+  const auto& p = j["planners"]["hierarchical"];
+  EXPECT_EQ(Keys(p), test::DocumentedNames("### `planners.<name>`"));
+  const std::set<std::string> stats = test::DocumentedNames(
+      "### Statistics (`plan_time_s`, `total_time_s`, `final_error.norm`, `final_max_cov_eig`, "
+      "`replans`, `failed_replans`, `steps`)");
+  EXPECT_EQ(stats.size(), 9u);
+  for (const char* field :
+       {"plan_time_s", "total_time_s", "final_max_cov_eig", "replans", "failed_replans", "steps"}) {
+    EXPECT_EQ(Keys(p[field]), stats) << field;
+  }
+  EXPECT_EQ(Keys(p["final_error"]["norm"]), stats);
+  ASSERT_EQ(p["run_records"].size(), 3u);
+  EXPECT_EQ(Keys(p["run_records"][1]), test::DocumentedNames("### `run_records[]`"));
+  EXPECT_EQ(j["threads"], 2);
+  EXPECT_EQ(j["version"], Version());
+  EXPECT_EQ(j["command_line"], "hpomdp run walled");
+}
+
+// Run 1 of ThreeRuns as recorded: its own values, outcome step_limit (neither success nor
+// termination).
+TEST(ExperimentSummaryTest, RunRecordsCarryEachRunsValues) {
+  const auto j = nlohmann::json::parse(
+      SummaryJson(SummarizeExperiment(MakeWalledScenario(), 7, {ThreeRuns("direct")})));
+  const auto& records = j["planners"]["direct"]["run_records"];
+  EXPECT_EQ(records[0]["outcome"], "success");
+  const auto& r = records[1];
+  EXPECT_EQ(r["run"], 1);
+  EXPECT_EQ(r["seed"], 101);
+  EXPECT_EQ(r["outcome"], "step_limit");
+  EXPECT_EQ(r["steps"], 11);
+  EXPECT_EQ(r["replans"], 1);
+  EXPECT_EQ(r["failed_replans"], 2);
+  EXPECT_EQ(r["final_error"], nlohmann::json({0.1, -0.1}));
+  EXPECT_DOUBLE_EQ(r["final_error_norm"].get<double>(), std::hypot(0.1, 0.1));
+  EXPECT_EQ(r["final_max_cov_eig"], 0.5);
+  EXPECT_EQ(r["first_plan_time_s"], 0.2);
+  EXPECT_EQ(r["total_plan_time_s"], 0.4);
+  EXPECT_EQ(r["plan_times_s"], nlohmann::json({0.2, 0.2}));
+  EXPECT_EQ(r["plan_cpu_times_s"], nlohmann::json({0.05, 0.05}));
+  EXPECT_EQ(r["wall_time_s"], 2.0);
+}
+
+// Quantiles by hand, numpy's linear interpolation: of 10, 11, 12 (steps) q10 = 10.2, q25 = 10.5,
+// q75 = 11.5, q90 = 11.8; of one value, that value.
+TEST(ExperimentSummaryTest, QuantilesInterpolateLinearly) {
+  const PlannerSummary p =
+      SummarizeExperiment(MakeWalledScenario(), 7, {ThreeRuns("direct")}).planners[0];
+  EXPECT_DOUBLE_EQ(p.steps.min, 10.0);
+  EXPECT_NEAR(p.steps.q10, 10.2, 1e-12);
+  EXPECT_NEAR(p.steps.q25, 10.5, 1e-12);
+  EXPECT_NEAR(p.steps.q75, 11.5, 1e-12);
+  EXPECT_NEAR(p.steps.q90, 11.8, 1e-12);
+  PlannerRuns one = ThreeRuns("direct");
+  one.runs.resize(1);
+  const PlannerSummary q = SummarizeExperiment(MakeWalledScenario(), 7, {one}).planners[0];
+  EXPECT_EQ(q.steps.q10, 10.0);
+  EXPECT_EQ(q.steps.q90, 10.0);
+  EXPECT_EQ(q.steps.min, 10.0);
 }
 
 }  // namespace

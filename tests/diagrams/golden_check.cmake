@@ -1,6 +1,6 @@
 # Behaviour identity: runs `hpomdp run walled --planner direct --runs 20 --seed 1` and compares its outputs with the
 # committed ones in golden/walled_seed1: every CSV log byte for byte, and summary.json with the timing
-# fields (plan_time_s, total_time_s) removed. A refactoring must pass this unchanged; a change that
+# fields (plan_time_s, total_time_s, and the run records' times) and the command line removed. A refactoring must pass this unchanged; a change that
 # is meant to change results regenerates the folder in the same commit and says why.
 #   cmake -DTOOL=<hpomdp> -DGOLDEN=<dir> -DOUT=<dir> -P golden_check.cmake
 foreach(var TOOL GOLDEN OUT)
@@ -33,15 +33,24 @@ foreach(csv IN LISTS expected)
   endif()
 endforeach()
 
-# summary.json without the fields that time the work.
+# summary.json without the fields that time the work (and the command line, which names the
+# output folder).
 function(strip_timing path result)
   file(READ ${path} json)
+  string(JSON json REMOVE "${json}" command_line)
   string(JSON count LENGTH "${json}" planners)
   math(EXPR last "${count} - 1")
   foreach(i RANGE ${last})
     string(JSON planner MEMBER "${json}" planners ${i})
     foreach(field plan_time_s total_time_s)
       string(JSON json REMOVE "${json}" planners ${planner} ${field})
+    endforeach()
+    string(JSON runs LENGTH "${json}" planners ${planner} run_records)
+    math(EXPR last_run "${runs} - 1")
+    foreach(r RANGE ${last_run})
+      foreach(field first_plan_time_s total_plan_time_s plan_times_s plan_cpu_times_s wall_time_s)
+        string(JSON json REMOVE "${json}" planners ${planner} run_records ${r} ${field})
+      endforeach()
     endforeach()
   endforeach()
   set(${result} "${json}" PARENT_SCOPE)
