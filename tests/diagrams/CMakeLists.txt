@@ -36,3 +36,13 @@ target_compile_definitions(hpomdp_cli_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hp
   HPOMDP_VERSION="${PROJECT_VERSION}")
 add_dependencies(hpomdp_cli_test hpomdp)
 hpomdp_add_test(run_progress_test SOURCES run_progress_test.cc LIBS hpomdp::diagrams)
+# Plan times on 1 and 2 threads agree (the one wall-clock comparison; see the test's comment):
+# 8 runs of the direct planner, about 15 s in the release build on an idle machine. Long and
+# alone, so that neither the sanitizers nor another test skew it.
+# (One CTest test for the one gtest, so that it can carry RUN_SERIAL.)
+add_executable(plan_time_threads_test plan_time_threads_test.cc)
+target_include_directories(plan_time_threads_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(plan_time_threads_test PRIVATE hpomdp::diagrams GTest::gtest
+  GTest::gtest_main hpomdp_options)
+add_test(NAME PlanTimeThreadsTest COMMAND plan_time_threads_test)
+set_tests_properties(PlanTimeThreadsTest PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 600)
