@@ -66,12 +66,14 @@ double ThreadCpuSeconds() {
 
 // Appends the plan made in the step just run, if one was: its time (the growth of the planner's
 // total) and the thread's CPU time over the step.
-void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, double cpu_s,
-                EpisodeResult* result) {
+void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, const BeliefPlan& plan,
+                int step, double cpu_s, EpisodeResult* result) {
   const bool planned = after.has_plan && (!before.has_plan || after.replans > before.replans);
   if (!planned) return;
   result->plan_times_s.push_back(after.total_plan_time_s - before.total_plan_time_s);
   result->plan_cpu_times_s.push_back(cpu_s);
+  result->plans.push_back(plan);
+  result->plan_steps.push_back(step);
 }
 
 }  // namespace
@@ -98,8 +100,8 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
     const PlannerStatus before = loop.planner->GetStatus(planner_context);
     const double cpu_start = ThreadCpuSeconds();
     const SimulatorStatus status = simulator.AdvanceTo(static_cast<double>(k + 1));
-    RecordPlan(before, loop.planner->GetStatus(planner_context), ThreadCpuSeconds() - cpu_start,
-               &result);
+    RecordPlan(before, loop.planner->GetStatus(planner_context),
+               loop.planner->GetPlan(planner_context), k, ThreadCpuSeconds() - cpu_start, &result);
     if (k == 0) {
       result.first_plan = loop.planner->GetPlan(planner_context);
       result.first_plan_time_s = loop.planner->GetStatus(planner_context).first_plan_time_s;

@@ -70,6 +70,10 @@ struct EpisodeResult {
   /// Start (t = 0) followed by the end of every step.
   std::vector<EpisodeStep> trajectory;
   BeliefPlan first_plan;
+  /// Every plan made, in order (plans[0] is first_plan, then each successful replan), and the
+  /// time t (in steps) at which each was made: plan k's means[0] is the belief at plan_steps[k].
+  std::vector<BeliefPlan> plans;
+  std::vector<int> plan_steps;
   /// Most likely modes along the first plan, repeats removed.
   std::vector<std::string> mode_sequence;
 };

@@ -75,12 +75,27 @@ std::string CommandLine(int argc, char** argv) {
   return line;
 }
 
+// Writes <planner>.svg of run `figure_run` if the scenario is 2-D and that run finished.
+void WriteFigure(const Scenario& scenario, const PlannerRuns& p, int figure_run,
+                 const std::filesystem::path& out_dir) {
+  if (scenario.model.num_states() != 2) return;
+  for (const EpisodeResult& r : p.runs) {
+    if (r.run != figure_run) continue;
+    WriteFileAtomically(out_dir / (p.planner + ".svg"),
+                        TrajectoryFigureSvg(scenario, p.planner, r));
+  }
+}
+
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
         int threads, std::string out_dir, ProgressStyle progress_style, bool overwrite,
-        const std::string& command_line) {
+        int figure_run, const std::string& command_line) {
   const Scenario scenario = MakeScenario(name);
   if (runs < 1) throw UsageError("--runs must be at least 1");
   if (threads < 1) throw UsageError("--threads must be at least 1");
+  if (figure_run < 0 || figure_run >= runs) {
+    throw UsageError("--figure-run " + std::to_string(figure_run) + ": runs are numbered 0 to " +
+                     std::to_string(runs - 1));
+  }
   std::vector<std::string> kinds;
   if (planner_kind == "both") {
     kinds = {"hierarchical", "direct"};
@@ -112,11 +127,7 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
     progress.Start(planner->name(), runs);
     results.push_back(RunPlanner(scenario, planner, options));
     progress.Finish();
-    const PlannerRuns& p = results.back();
-    if (scenario.model.num_states() == 2 && !p.runs.empty()) {
-      WriteFileAtomically(std::filesystem::path(out_dir) / (p.planner + ".svg"),
-                          TrajectoryFigureSvg(scenario, p.planner, p.runs.front()));
-    }
+    WriteFigure(scenario, results.back(), figure_run, out_dir);
   }
   ExperimentSummary summary = SummarizeExperiment(scenario, seed, results);
   summary.interrupted = interrupt.requested();
@@ -295,7 +306,7 @@ int Main(int argc, char** argv) {
   app.option_defaults()->always_capture_default();
 
   std::string scenario, run_planner = "both", plan_planner = "direct", out, seed_text = "1";
-  int runs = 20, threads = 1;
+  int runs = 20, threads = 1, figure_run = 0;
   bool no_progress = false, json = false, overwrite = false;
 
   auto* run = app.add_subcommand("run", "run closed-loop experiments and write results");
@@ -308,6 +319,8 @@ int Main(int argc, char** argv) {
       ->type_name("UINT64");
   run->add_option("--threads", threads, "runs in parallel (results do not depend on it)");
   run->add_option("--out", out, "output directory; empty: hpomdp-out/<scenario>");
+  run->add_option("--figure-run", figure_run,
+                  "the run drawn in <planner>.svg (2-D scenarios), 0 to runs - 1");
   run->add_flag("--no-progress", no_progress,
                 "no progress report (otherwise a bar on a terminal, a line per run elsewhere)");
   run->add_flag("--overwrite", overwrite,
@@ -350,7 +363,8 @@ int Main(int argc, char** argv) {
   try {
     if (*run) {
       return Run(scenario, run_planner, runs, ParseSeed(seed_text), threads, out,
-                 ProgressStyleFor(stderr, !no_progress), overwrite, CommandLine(argc, argv));
+                 ProgressStyleFor(stderr, !no_progress), overwrite, figure_run,
+                 CommandLine(argc, argv));
     }
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {

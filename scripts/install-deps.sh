@@ -16,6 +16,7 @@ packages=(
   libcli11-dev             # the hpomdp command line
   nlohmann-json3-dev       # summary.json
   libpagmo-dev             # differential evolution (hierarchical planner)
+  librsvg2-bin             # rsvg-convert: the test that the SVG figure renders
 )
 
 missing=()

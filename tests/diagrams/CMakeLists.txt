@@ -46,3 +46,5 @@ target_link_libraries(plan_time_threads_test PRIVATE hpomdp::diagrams GTest::gte
   GTest::gtest_main hpomdp_options)
 add_test(NAME PlanTimeThreadsTest COMMAND plan_time_threads_test)
 set_tests_properties(PlanTimeThreadsTest PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 600)
+# The SVG figure's layout, and that rsvg-convert (librsvg2-bin) renders it to a non-blank PNG.
+hpomdp_add_test(svg_figure_test SOURCES svg_figure_test.cc LIBS hpomdp::diagrams)

@@ -61,6 +61,8 @@ TEST(HpomdpCliTest, OtherBadInputs) {
   ExpectBadInput({"run", "walled", "--runs", "many"}, "--runs");
   ExpectBadInput({"run", "walled", "--planner", "random"}, "--planner");
   ExpectBadInput({"run", "walled", "--colour"}, "--colour");
+  ExpectBadInput({"run", "walled", "--runs", "3", "--figure-run", "3"},
+                 "--figure-run 3: runs are numbered 0 to 2");
   ExpectBadInput({"plan", "walled", "--threads", "0"}, "--threads must be at least 1");
 }
 
