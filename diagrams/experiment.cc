@@ -19,20 +19,24 @@ PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPla
                        const ExperimentOptions& options) {
   PlannerRuns result;
   result.planner = planner->name();
-  result.runs.resize(options.runs);
+  std::vector<EpisodeResult> runs(options.runs);
+  std::vector<char> finished(options.runs, 0);
   // One diagram serves every run: all that changes lives in each run's context.
   const ClosedLoop loop = BuildClosedLoop(scenario, planner);
   std::atomic<int> next{0};
   std::mutex report;
   std::exception_ptr failure;
+  auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
   auto worker = [&]() {
-    for (int i = next++; i < options.runs; i = next++) {
+    for (int i = next++; i < options.runs && !stopped(); i = next++) {
       try {
-        result.runs[i] = RunEpisode(scenario, loop, RunSeed(options.seed, i));
-        if (options.on_run) {
-          std::lock_guard<std::mutex> lock(report);
-          options.on_run(result.planner, i, result.runs[i]);
-        }
+        EpisodeResult r = RunEpisode(scenario, loop, RunSeed(options.seed, i), options.stop);
+        if (r.stopped) break;
+        r.run = i;
+        std::lock_guard<std::mutex> lock(report);
+        runs[i] = std::move(r);
+        finished[i] = 1;
+        if (options.on_run) options.on_run(result.planner, i, runs[i]);
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);
         if (!failure) failure = std::current_exception();
@@ -46,12 +50,47 @@ PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPla
   worker();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  for (int i = 0; i < options.runs; ++i) {
+    if (finished[i]) {
+      result.runs.push_back(std::move(runs[i]));
+    } else {
+      result.missing.push_back(i);
+    }
+  }
   return result;
 }
+
+namespace {
+
+// `count` empty cells where a step has no value (step 0: no plan and no observation yet).
+void Cells(std::ostream& out, const Eigen::VectorXd& v, int count) {
+  for (int i = 0; i < count; ++i) {
+    out << ",";
+    if (v.size() == count) out << v(i);
+  }
+}
+
+void LowerTriangle(std::ostream& out, const Eigen::MatrixXd& m, int n) {
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      out << ",";
+      if (m.rows() == n) out << m(i, j);
+    }
+  }
+}
+
+void LowerTriangleHeader(std::ostream& out, const char* prefix, int n) {
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) out << "," << prefix << i << j;
+  }
+}
+
+}  // namespace
 
 std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run) {
   const int n = scenario.model.num_states();
   const int m = scenario.model.num_inputs();
+  const int p = scenario.model.num_outputs();
   const int Q = scenario.model.num_modes();
   std::ostringstream out;
   out.precision(10);
@@ -59,23 +98,28 @@ std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run) {
   for (int i = 0; i < n; ++i) out << ",true_x" << i;
   out << ",true_mode";
   for (int i = 0; i < n; ++i) out << ",mean_x" << i;
-  for (int j = 0; j < n; ++j) {
-    for (int i = j; i < n; ++i) out << ",cov_" << i << j;
-  }
+  LowerTriangleHeader(out, "cov_", n);
   for (int q = 0; q < Q; ++q) out << ",p_" << scenario.model.mode_name(q);
   for (int i = 0; i < m; ++i) out << ",u" << i;
-  out << ",replans\n";
+  out << ",replans,plan_index";
+  for (int i = 0; i < n; ++i) out << ",planned_mean_x" << i;
+  LowerTriangleHeader(out, "planned_cov_", n);
+  for (int i = 0; i < p; ++i) out << ",z" << i;
+  out << "\n";
   for (const EpisodeStep& s : run.trajectory) {
     out << s.step;
     for (int i = 0; i < n; ++i) out << "," << s.true_state(i);
     out << "," << scenario.model.mode_name(s.true_mode);
     for (int i = 0; i < n; ++i) out << "," << s.belief_mean(i);
-    for (int j = 0; j < n; ++j) {
-      for (int i = j; i < n; ++i) out << "," << s.belief_covariance(i, j);
-    }
+    LowerTriangle(out, s.belief_covariance, n);
     for (int q = 0; q < Q; ++q) out << "," << s.mode_probabilities(q);
     for (int i = 0; i < m; ++i) out << "," << s.control(i);
-    out << "," << s.replans << "\n";
+    out << "," << s.replans << ",";
+    if (s.plan_index >= 0) out << s.plan_index;
+    Cells(out, s.planned_mean, n);
+    LowerTriangle(out, s.planned_covariance, n);
+    Cells(out, s.observation, p);
+    out << "\n";
   }
   return out.str();
 }

@@ -1,10 +1,12 @@
 // The hpomdp command-line tool; see `hpomdp --help` and the README.
 // Exit status: 0 success, 2 bad input (one line on stderr), 1 internal failure.
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <functional>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -12,8 +14,12 @@
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/experiment.h"
 #include "hpomdp/diagrams/experiment_summary.h"
+#include "hpomdp/diagrams/interrupt.h"
+#include "hpomdp/diagrams/output_folder.h"
+#include "hpomdp/diagrams/run_progress.h"
 #include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/diagrams/svg_figure.h"
+#include "hpomdp/diagrams/version.h"
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/systems/bouncing_ball.h"
 
@@ -32,57 +38,112 @@ std::shared_ptr<const BeliefPlanner> MakePlanner(const Scenario& scenario,
   throw UsageError("--planner: unknown planner '" + kind + "' (direct, hierarchical, both)");
 }
 
-void WriteFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("could not write " + path.string());
+// A seed given on the command line: a decimal integer from 0 to 2^64 - 1 (no sign, no wrap).
+uint64_t ParseSeed(const std::string& text) {
+  uint64_t seed = 0;
+  const char* end = text.data() + text.size();
+  const auto [last, error] = std::from_chars(text.data(), end, seed);
+  if (text.empty() || error != std::errc() || last != end) {
+    throw UsageError("--seed: '" + text + "' is not an integer from 0 to " +
+                     std::to_string(std::numeric_limits<uint64_t>::max()));
+  }
+  return seed;
+}
+
+// Writes each run's CSV log as the run finishes, atomically (output_folder.h), and reports it.
+std::function<void(const std::string&, int, const EpisodeResult&)> RunWriter(
+    const Scenario& scenario, const std::filesystem::path& out_dir, RunProgress* progress) {
+  return [&scenario, out_dir, progress](const std::string& planner, int i, const EpisodeResult& r) {
+    WriteFileAtomically(out_dir / (planner + "_run" + std::to_string(i) + ".csv"),
+                        TrajectoryCsv(scenario, r));
+    progress->Finished(i, r);
+  };
+}
+
+// The command line as a shell would take it back: arguments with spaces or quotes single-quoted.
+std::string CommandLine(int argc, char** argv) {
+  std::string line;
+  for (int i = 0; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg.empty() || arg.find_first_of(" \t\n'\"\\$`*?") != std::string::npos) {
+      std::string quoted = "'";
+      for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      arg = quoted + "'";
+    }
+    line += (i ? " " : "") + arg;
+  }
+  return line;
+}
+
+// Writes <planner>.svg of run `figure_run` if the scenario is 2-D and that run finished.
+void WriteFigure(const Scenario& scenario, const PlannerRuns& p, int figure_run,
+                 const std::filesystem::path& out_dir) {
+  if (scenario.model.num_states() != 2) return;
+  for (const EpisodeResult& r : p.runs) {
+    if (r.run != figure_run) continue;
+    WriteFileAtomically(out_dir / (p.planner + ".svg"),
+                        TrajectoryFigureSvg(scenario, p.planner, r));
+  }
 }
 
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
-        int threads, std::string out_dir, bool progress) {
+        int threads, std::string out_dir, ProgressStyle progress_style, bool overwrite,
+        int figure_run, const std::string& command_line) {
   const Scenario scenario = MakeScenario(name);
   if (runs < 1) throw UsageError("--runs must be at least 1");
   if (threads < 1) throw UsageError("--threads must be at least 1");
+  if (figure_run < 0 || figure_run >= runs) {
+    throw UsageError("--figure-run " + std::to_string(figure_run) + ": runs are numbered 0 to " +
+                     std::to_string(runs - 1));
+  }
   std::vector<std::string> kinds;
   if (planner_kind == "both") {
     kinds = {"hierarchical", "direct"};
   } else {
     kinds = {planner_kind};
   }
+  if (out_dir.empty()) out_dir = "hpomdp-out/" + scenario.name;
+  PrepareOutputFolder(out_dir, overwrite);
   std::vector<std::shared_ptr<const BeliefPlanner>> planners;
   for (const auto& kind : kinds) planners.push_back(MakePlanner(scenario, kind));
-  if (out_dir.empty()) out_dir = "hpomdp-out/" + scenario.name;
-  std::filesystem::create_directories(out_dir);
 
+  const InterruptCatcher interrupt;
   ExperimentOptions options;
   options.runs = runs;
   options.seed = seed;
   options.threads = threads;
-  if (progress) {
-    options.on_run = [runs](const std::string& planner, int i, const EpisodeResult& r) {
-      std::fprintf(stderr, "%s run %d/%d: %s after %d steps, final error %.3f, %d replans\n",
-                   planner.c_str(), i + 1, runs,
-                   r.success ? "success" : (r.terminated ? "terminated off goal" : "step limit"),
-                   r.steps, r.final_error.norm(), r.replans);
-    };
-  }
+  options.stop = &interrupt.requested();
+  RunProgress progress(stderr, progress_style);
+  options.on_run = RunWriter(scenario, out_dir, &progress);
   std::vector<PlannerRuns> results;
   for (const auto& planner : planners) {
+    if (interrupt.requested()) {
+      // Not started: every run is missing.
+      PlannerRuns none{planner->name(), {}, {}};
+      for (int i = 0; i < runs; ++i) none.missing.push_back(i);
+      results.push_back(std::move(none));
+      continue;
+    }
+    progress.Start(planner->name(), runs);
     results.push_back(RunPlanner(scenario, planner, options));
-    const PlannerRuns& p = results.back();
-    for (size_t i = 0; i < p.runs.size(); ++i) {
-      WriteFile(std::filesystem::path(out_dir) / (p.planner + "_run" + std::to_string(i) + ".csv"),
-                TrajectoryCsv(scenario, p.runs[i]));
-    }
-    if (scenario.model.num_states() == 2 && !p.runs.empty()) {
-      WriteFile(std::filesystem::path(out_dir) / (p.planner + ".svg"),
-                TrajectoryFigureSvg(scenario, p.planner, p.runs.front()));
-    }
+    progress.Finish();
+    WriteFigure(scenario, results.back(), figure_run, out_dir);
   }
-  const ExperimentSummary summary = SummarizeExperiment(scenario, seed, results);
-  WriteFile(std::filesystem::path(out_dir) / "summary.json", SummaryJson(summary));
+  ExperimentSummary summary = SummarizeExperiment(scenario, seed, results);
+  summary.interrupted = interrupt.requested();
+  summary.signal = interrupt.signal_name();
+  summary.threads = threads;
+  summary.command_line = command_line;
+  WriteFileAtomically(std::filesystem::path(out_dir) / "summary.json", SummaryJson(summary));
   std::cout << ResultsTable(summary);
   std::cout << "wrote " << out_dir << "/summary.json, per-run CSV logs and figures\n";
+  if (summary.interrupted) {
+    std::fprintf(stderr,
+                 "hpomdp: interrupted by %s: the finished runs are written, "
+                 "summary.json lists the missing ones\n",
+                 summary.signal.c_str());
+    return interrupt.exit_status();
+  }
   return 0;
 }
 
@@ -226,36 +287,57 @@ int DemoBouncingBall() {
   return got.size() >= expected.size() ? 0 : 1;
 }
 
+// The error for a first argument that names no subcommand ("" when it does, or is an option).
+std::string UnknownSubcommand(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return "";
+  std::string known;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_name() == argv[1]) return "";
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+  }
+  return std::string("unknown subcommand '") + argv[1] + "' (" + known + "; see hpomdp --help)";
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"hpomdp: hierarchical POMDP planning under uncertainty with hybrid dynamics"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("hpomdp ") + Version());
+  // --help shows every option's default (subcommands inherit this).
+  app.option_defaults()->always_capture_default();
 
-  std::string scenario, run_planner = "both", plan_planner = "direct", out;
-  int runs = 20, threads = 1;
-  uint64_t seed = 1;
-  bool no_progress = false, json = false;
+  std::string scenario, run_planner = "both", plan_planner = "direct", out, seed_text = "1";
+  int runs = 20, threads = 1, figure_run = 0;
+  bool no_progress = false, json = false, overwrite = false;
 
   auto* run = app.add_subcommand("run", "run closed-loop experiments and write results");
-  run->add_option("scenario", scenario, "built-in scenario name")->required();
-  run->add_option("--planner", run_planner, "hierarchical, direct or both (default both)")
+  run->add_option("scenario", scenario, "built-in scenario name (see hpomdp scenarios)")
+      ->required();
+  run->add_option("--planner", run_planner, "hierarchical, direct or both")
       ->check(CLI::IsMember({"hierarchical", "direct", "both"}));
   run->add_option("--runs", runs, "number of runs per planner");
-  run->add_option("--seed", seed, "seed of all randomness");
+  run->add_option("--seed", seed_text, "seed of all randomness, 0 to 2^64 - 1")
+      ->type_name("UINT64");
   run->add_option("--threads", threads, "runs in parallel (results do not depend on it)");
-  run->add_option("--out", out, "output directory (default hpomdp-out/<scenario>)");
-  run->add_flag("--no-progress", no_progress, "do not print a line per run");
+  run->add_option("--out", out, "output directory; empty: hpomdp-out/<scenario>");
+  run->add_option("--figure-run", figure_run,
+                  "the run drawn in <planner>.svg (2-D scenarios), 0 to runs - 1");
+  run->add_flag("--no-progress", no_progress,
+                "no progress report (otherwise a bar on a terminal, a line per run elsewhere)");
+  run->add_flag("--overwrite", overwrite,
+                "replace the files of an earlier run in the output directory (removed first)");
 
   auto* plan = app.add_subcommand("plan", "make the first plan from the initial belief");
-  plan->add_option("scenario", scenario, "built-in scenario name")->required();
-  plan->add_option("--planner", plan_planner, "hierarchical or direct (default direct)")
+  plan->add_option("scenario", scenario, "built-in scenario name (see hpomdp scenarios)")
+      ->required();
+  plan->add_option("--planner", plan_planner, "hierarchical or direct")
       ->check(CLI::IsMember({"hierarchical", "direct"}));
-  plan->add_option("--seed", seed, "seed (planning is deterministic)");
   plan->add_option("--threads", threads,
                    "hierarchical: legs of one depth in parallel (the plan does not depend on it)");
   plan->add_flag("--json", json, "print the plan as JSON");
 
   auto* diagram = app.add_subcommand("diagram", "print the closed-loop diagram as Graphviz DOT");
-  diagram->add_option("scenario", scenario, "built-in scenario name")->required();
+  diagram->add_option("scenario", scenario, "built-in scenario name (see hpomdp scenarios)")
+      ->required();
 
   auto* scenarios = app.add_subcommand("scenarios", "list the built-in scenarios");
 
@@ -265,17 +347,25 @@ int Main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"bouncing-ball"}));
 
+  if (const std::string unknown = UnknownSubcommand(app, argc, argv); !unknown.empty()) {
+    std::fprintf(stderr, "hpomdp: %s\n", unknown.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "hpomdp: %s\n", e.what());
     return 2;
   }
 
   try {
-    if (*run) return Run(scenario, run_planner, runs, seed, threads, out, !no_progress);
+    if (*run) {
+      return Run(scenario, run_planner, runs, ParseSeed(seed_text), threads, out,
+                 ProgressStyleFor(stderr, !no_progress), overwrite, figure_run,
+                 CommandLine(argc, argv));
+    }
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {
       const Scenario s = MakeScenario(scenario);

@@ -2,6 +2,11 @@ hpomdp_add_test(closed_loop_test SOURCES closed_loop_test.cc LIBS hpomdp::diagra
 hpomdp_add_test(experiment_test SOURCES experiment_test.cc LIBS hpomdp::diagrams)
 hpomdp_add_test(experiment_summary_test SOURCES experiment_summary_test.cc LIBS hpomdp::diagrams
   nlohmann_json::nlohmann_json)
+# Both check the outputs against the page that documents them.
+target_compile_definitions(experiment_test PRIVATE
+  HPOMDP_OUTPUTS_DOC="${PROJECT_SOURCE_DIR}/docs/outputs.md")
+target_compile_definitions(experiment_summary_test PRIVATE
+  HPOMDP_OUTPUTS_DOC="${PROJECT_SOURCE_DIR}/docs/outputs.md")
 
 # Behaviour identity of the walled experiment (see golden_check.cmake). About 20 s in the release
 # build; labelled long, so the sanitizer pass skips it.
@@ -18,3 +23,28 @@ hpomdp_add_test(closed_loop_allocation_test SOURCES closed_loop_allocation_test.
 # The hierarchical planner on walled (a few plans, about 10 s in the release build).
 hpomdp_add_test(hierarchical_planner_test SOURCES hierarchical_planner_test.cc
   LIBS hpomdp::diagrams)
+# The tool's outputs when it is interrupted or given a used folder (child processes of hpomdp;
+# a few runs of the direct planner, about 10 s in the release build).
+hpomdp_add_test(run_outputs_test SOURCES run_outputs_test.cc LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(run_outputs_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
+  HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1")
+add_dependencies(run_outputs_test hpomdp)
+# The command line's errors, help, version and progress lines (child processes of hpomdp; about
+# 5 s in the release build).
+hpomdp_add_test(hpomdp_cli_test SOURCES hpomdp_cli_test.cc)
+target_compile_definitions(hpomdp_cli_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
+  HPOMDP_VERSION="${PROJECT_VERSION}")
+add_dependencies(hpomdp_cli_test hpomdp)
+hpomdp_add_test(run_progress_test SOURCES run_progress_test.cc LIBS hpomdp::diagrams)
+# Plan times on 1 and 2 threads agree (the one wall-clock comparison; see the test's comment):
+# 8 runs of the direct planner, about 15 s in the release build on an idle machine. Long and
+# alone, so that neither the sanitizers nor another test skew it.
+# (One CTest test for the one gtest, so that it can carry RUN_SERIAL.)
+add_executable(plan_time_threads_test plan_time_threads_test.cc)
+target_include_directories(plan_time_threads_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(plan_time_threads_test PRIVATE hpomdp::diagrams GTest::gtest
+  GTest::gtest_main hpomdp_options)
+add_test(NAME PlanTimeThreadsTest COMMAND plan_time_threads_test)
+set_tests_properties(PlanTimeThreadsTest PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 600)
+# The SVG figure's layout, and that rsvg-convert (librsvg2-bin) renders it to a non-blank PNG.
+hpomdp_add_test(svg_figure_test SOURCES svg_figure_test.cc LIBS hpomdp::diagrams)
