@@ -90,6 +90,31 @@ void HybridBeliefUpdate::CheckBelief(const HybridBelief& belief, const char* wha
                                 std::to_string(model_.num_states()) + " states and " +
                                 std::to_string(model_.num_modes()) + " modes");
   }
+  if (const std::string bad = NonFiniteField(belief); !bad.empty()) {
+    throw std::invalid_argument(std::string("HybridBeliefUpdate: ") + what + " has a non-finite " +
+                                bad);
+  }
+}
+
+std::string HybridBeliefUpdate::NonFiniteField(const HybridBelief& belief) {
+  if (!belief.weights().allFinite()) return "mixture weight";
+  if (!belief.mode_probabilities().allFinite()) return "mode probability";
+  for (int l = 0; l < belief.num_components(); ++l) {
+    if (!belief.mean(l).allFinite()) return "mean (component " + std::to_string(l) + ")";
+    if (!belief.covariance(l).allFinite()) {
+      return "covariance (component " + std::to_string(l) + ")";
+    }
+  }
+  return {};
+}
+
+void HybridBeliefUpdate::CheckResult(const HybridBelief& result, const char* what) {
+  // Finite inputs can still overflow (a covariance near 1e300 squared by F Sigma F'): the result is
+  // then reported, never handed on.
+  if (const std::string bad = NonFiniteField(result); !bad.empty()) {
+    throw std::runtime_error(std::string("HybridBeliefUpdate: the ") + what + " has a non-finite " +
+                             bad + " (overflow or 0/0 in the update; the input belief was finite)");
+  }
 }
 
 void HybridBeliefUpdate::EnsureShape(const HybridBelief& like, HybridBelief* out) {
@@ -107,6 +132,7 @@ void HybridBeliefUpdate::CalcPrior(const HybridBelief& belief, const Eigen::Vect
     throw std::invalid_argument("HybridBeliefUpdate: control u has " + std::to_string(u.size()) +
                                 " entries, expected " + std::to_string(model_.num_inputs()));
   }
+  if (!u.allFinite()) throw std::invalid_argument("HybridBeliefUpdate: control u is not finite");
   EnsureShape(belief, prior);
   const Eigen::VectorXd& bq = belief.mode_probabilities();
   for (int l = 0; l < belief.num_components(); ++l) {
@@ -197,6 +223,7 @@ void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::V
     posterior->mutable_covariance(l) = ws->cov_;
   }
   CalcModePosterior(prior, ws, posterior);
+  CheckResult(*posterior, "posterior");
 }
 
 void HybridBeliefUpdate::UpdateComponent(int l, const Eigen::VectorXd& mu,
@@ -250,6 +277,10 @@ void HybridBeliefUpdate::CalcCombineWeights(int l, const Eigen::VectorXd& bq_hat
   for (int q = 0; q < Q; ++q) {
     if (bq_hat(q) > 0.0) best = std::max(best, ws->log_likelihoods(l, q));
   }
+  // Every mode's likelihood underflowed to 0 (log -inf): the observation does not tell the modes
+  // apart here, so the prior weights stay (exp(-inf - -inf) would be NaN). The component's own
+  // weight then goes to 0 in CalcModePosterior, or the whole update fails there.
+  if (!(best > kNegInf)) return;
   double total = 0.0;
   for (int q = 0; q < Q; ++q) {
     ws->mode_weights_(q) =
@@ -291,16 +322,30 @@ void HybridBeliefUpdate::CalcModePosterior(const HybridBelief& prior, BeliefUpda
   for (int l = 0; l < L; ++l) posterior->mutable_weights()(l) = ws->joint_.row(l).sum();
 }
 
-void HybridBeliefUpdate::Update(const HybridBelief& belief, const Eigen::VectorXd& u,
-                                const Eigen::VectorXd& z, BeliefUpdateWorkspace* ws,
-                                HybridBelief* next, std::mt19937_64* rng) const {
+void HybridBeliefUpdate::CalcModePrior(const HybridBelief& belief, const Eigen::VectorXd& u,
+                                       BeliefUpdateWorkspace* ws, std::mt19937_64* rng) const {
   CalcPrior(belief, u, ws, &ws->prior);      // eq. (5)
   CalcTransitionMatrix(ws->prior, ws, rng);  // eq. (4)
   Eigen::VectorXd& bq_hat = ws->mode_weights_;
   bq_hat.noalias() = ws->transition_matrix.transpose().lazyProduct(belief.mode_probabilities());
   bq_hat /= bq_hat.sum();                           // rows are stochastic; remove round-off
   ws->prior.mutable_mode_probabilities() = bq_hat;  // b_q_hat = Pi' b_q
-  CalcPosterior(ws->prior, z, ws, next);            // eqs. (6), (7)
+}
+
+void HybridBeliefUpdate::Update(const HybridBelief& belief, const Eigen::VectorXd& u,
+                                const Eigen::VectorXd& z, BeliefUpdateWorkspace* ws,
+                                HybridBelief* next, std::mt19937_64* rng) const {
+  CalcModePrior(belief, u, ws, rng);      // eqs. (5), (4), b_q_hat
+  CalcPosterior(ws->prior, z, ws, next);  // eqs. (6), (7)
+}
+
+void HybridBeliefUpdate::Predict(const HybridBelief& belief, const Eigen::VectorXd& u,
+                                 BeliefUpdateWorkspace* ws, HybridBelief* next,
+                                 std::mt19937_64* rng) const {
+  CalcModePrior(belief, u, ws, rng);
+  CheckResult(ws->prior, "prediction");
+  EnsureShape(ws->prior, next);
+  *next = ws->prior;  // same shape: copies without allocating
 }
 
 }  // namespace hpomdp

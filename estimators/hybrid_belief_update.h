@@ -6,6 +6,7 @@
 /// model/workspace split.
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -126,11 +127,28 @@ class HybridBeliefUpdate {
   /// (the input is fully read into the workspace before *next is written).
   /// Throws std::invalid_argument on size mismatches (naming the field and sizes) and if the
   /// Monte-Carlo estimator is selected without rng.
+  ///
+  /// Numerical contract (docs/faults.md): a belief with a non-finite entry, a non-finite u or z
+  /// is bad input (std::invalid_argument naming the field); a finite input whose update overflows
+  /// or has zero likelihood everywhere gives std::runtime_error. *next is otherwise always finite.
   void Update(const HybridBelief& belief, const Eigen::VectorXd& u, const Eigen::VectorXd& z,
               BeliefUpdateWorkspace* ws, HybridBelief* next, std::mt19937_64* rng = nullptr) const;
 
+  /// The update without a measurement (a sensor dropout): prior (eq. (5)) and mode prior
+  /// b_q_hat = Pi' b_q (eq. (4)); no posterior. The mixture weights are kept. Same contract and
+  /// aliasing as Update (*next may be &belief).
+  void Predict(const HybridBelief& belief, const Eigen::VectorXd& u, BeliefUpdateWorkspace* ws,
+               HybridBelief* next, std::mt19937_64* rng = nullptr) const;
+
  private:
   void CheckBelief(const HybridBelief& belief, const char* what) const;
+  // The first non-finite field of a belief ("mean (component 0)"), or empty.
+  static std::string NonFiniteField(const HybridBelief& belief);
+  // Throws std::runtime_error if the result of an update is not finite.
+  static void CheckResult(const HybridBelief& result, const char* what);
+  // Prior, transition matrix and b_q_hat = Pi' b_q into ws->prior.
+  void CalcModePrior(const HybridBelief& belief, const Eigen::VectorXd& u,
+                     BeliefUpdateWorkspace* ws, std::mt19937_64* rng) const;
   static void EnsureShape(const HybridBelief& like, HybridBelief* out);
   // eq. (5) for one component: every mode with b_q > 0, moment-matched into ws->mean_, ws->cov_.
   void PredictComponent(const Eigen::VectorXd& mu, const Eigen::MatrixXd& Sigma,
