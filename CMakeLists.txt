@@ -14,6 +14,9 @@ option(HPOMDP_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(HPOMDP_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(HPOMDP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HPOMDP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The libFuzzer targets (tests/fuzz, clang only): scripts/fuzz.sh turns this on in a build of its
+# own (build/fuzz); every hpomdp library is then instrumented for coverage and ASan/UBSan.
+option(HPOMDP_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -55,6 +58,16 @@ if(HPOMDP_WERROR)
 endif()
 if(HPOMDP_SANITIZE)
   target_compile_options(hpomdp_options INTERFACE -fsanitize=address,undefined
+    -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(hpomdp_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(HPOMDP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HPOMDP_BUILD_FUZZERS needs clang (libFuzzer); CMAKE_CXX_COMPILER is "
+      "${CMAKE_CXX_COMPILER_ID}. Use scripts/fuzz.sh.")
+  endif()
+  # Libraries get coverage instrumentation without libFuzzer's main; the fuzz targets link it.
+  target_compile_options(hpomdp_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
     -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(hpomdp_options INTERFACE -fsanitize=address,undefined)
 endif()
@@ -113,6 +126,9 @@ if(HPOMDP_BUILD_TESTS)
 endif()
 if(HPOMDP_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(HPOMDP_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---- the exported CMake package: find_package(hpomdp) ----

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   clang-format             # the house style, checked in CI (scripts/check-format.sh)
+  clang libclang-rt-14-dev # libFuzzer and the sanitizers for clang (scripts/fuzz.sh)
   libeigen3-dev            # linear algebra, AutoDiff
   libsundials-dev          # CVODE: integration and root finding
   coinor-libipopt-dev      # Ipopt: belief-space trajectory optimization

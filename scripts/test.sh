@@ -6,7 +6,10 @@
 #   1. Release build, warnings as errors: all tests (ctest).
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer build: all tests again but those labelled
 #      `long` (the many-seed closed-loop runs and the golden-output check, run once above).
-#   3. Install, then build and run examples/consumer against the installed
+#   3. Fuzzing (scripts/fuzz.sh): the libFuzzer targets of tests/fuzz built with clang in
+#      build/fuzz and run for a bounded time each (HPOMDP_FUZZ_SECONDS, default 45) over their
+#      committed seed corpora.
+#   4. Install, then build and run examples/consumer against the installed
 #      CMake package (find_package(hpomdp)), and run briefly its microbenchmark
 #      of a user-written block (hpomdp::benchmarking).
 set -euo pipefail
@@ -42,6 +45,10 @@ UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
   ctest --test-dir "$build/asan" --output-on-failure -j"$jobs" --label-exclude long
 asan_done=$SECONDS
 
+stamp "fuzz (libFuzzer + address, undefined; clang)"
+HPOMDP_BUILD_DIR="$build" bash "$root/scripts/fuzz.sh"
+fuzz_done=$SECONDS
+
 stamp "install and build the out-of-tree consumer"
 rm -rf "$build/install" "$build/consumer"
 cmake --install "$build/release" --prefix "$build/install"
@@ -51,5 +58,6 @@ cmake --build "$build/consumer" -j"$jobs"
 "$build/consumer/consumer"
 "$build/consumer/consumer_bench" --benchmark_min_time=0.01
 
-printf '\nTimes: release build+tests %ds, sanitizer build+tests %ds, consumer %ds; total %ds\n' \
-  "$release_done" "$((asan_done - release_done))" "$((SECONDS - asan_done))" "$SECONDS"
+printf '\nTimes: release build+tests %ds, sanitizer build+tests %ds, fuzz %ds, consumer %ds; total %ds\n' \
+  "$release_done" "$((asan_done - release_done))" "$((fuzz_done - asan_done))" \
+  "$((SECONDS - fuzz_done))" "$SECONDS"
