@@ -18,11 +18,12 @@ cxx=${HPOMDP_FUZZ_CXX:-clang++}
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 
+mkdir -p "$build"
 start=$SECONDS
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" "${launcher[@]}" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DHPOMDP_BUILD_FUZZERS=ON -DHPOMDP_BUILD_TESTS=OFF -DHPOMDP_BUILD_BENCH=OFF -DHPOMDP_WERROR=OFF \
-  >"$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
+  >"$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 if [ $# -gt 0 ]; then
   cmake --build "$build" -j"$jobs" --target "$@"
 else
