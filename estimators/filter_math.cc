@@ -14,6 +14,7 @@ FilterWorkspace<Scalar>::FilterWorkspace(int n, int k)
       HP(MatrixX<Scalar>::Zero(k, n)),
       S(MatrixX<Scalar>::Zero(k, k)),
       S_chol(MatrixX<Scalar>::Zero(k, k)),
+      W_chol(MatrixX<Scalar>::Zero(k, k)),
       K(MatrixX<Scalar>::Zero(n, k)),
       IKH(MatrixX<Scalar>::Zero(n, n)),
       nn(MatrixX<Scalar>::Zero(n, n)),
@@ -56,6 +57,45 @@ void MomentMatch(ZeroWeightRule rule, const VectorX<Scalar>& w,
   SymmetrizeInPlace(cov);
 }
 
+namespace {
+
+// The Cholesky factor of S = H Sigma H' + W into fw->S_chol with pivot j floored at pivot j of W's
+// factor (a lower bound of the exact pivot, see FactorInnovationCovariance). False if W has a
+// pivot that is not positive.
+template <class Scalar>
+bool FlooredCholesky(const MatrixX<Scalar>& S, const MatrixX<Scalar>& W,
+                     FilterWorkspace<Scalar>* fw) {
+  using std::sqrt;
+  const int k = static_cast<int>(S.rows());
+  MatrixX<Scalar>& L = fw->S_chol;
+  MatrixX<Scalar>& LW = fw->W_chol;
+  for (int j = 0; j < k; ++j) {
+    Scalar dw = W(j, j), d = S(j, j);
+    for (int p = 0; p < j; ++p) {
+      dw -= LW(j, p) * LW(j, p);
+      d -= L(j, p) * L(j, p);
+    }
+    if (!(ValueOf(dw) > 0.0)) return false;
+    if (!(ValueOf(d) >= ValueOf(dw))) d = dw;
+    const Scalar lw = sqrt(dw), l = sqrt(d);
+    LW(j, j) = lw;
+    L(j, j) = l;
+    for (int i = 0; i < j; ++i) LW(i, j) = L(i, j) = Scalar(0.0);
+    for (int i = j + 1; i < k; ++i) {
+      Scalar vw = W(i, j), v = S(i, j);
+      for (int p = 0; p < j; ++p) {
+        vw -= LW(i, p) * LW(j, p);
+        v -= L(i, p) * L(j, p);
+      }
+      LW(i, j) = vw / lw;
+      L(i, j) = v / l;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 template <class Scalar>
 bool FactorInnovationCovariance(const MatrixX<Scalar>& H, const MatrixX<Scalar>& Sigma,
                                 const MatrixX<Scalar>& W, FilterWorkspace<Scalar>* fw) {
@@ -66,7 +106,7 @@ bool FactorInnovationCovariance(const MatrixX<Scalar>& H, const MatrixX<Scalar>&
   SymmetrizeInPlace(&fw->S);
   SemidefiniteCholesky(fw->S, k, &fw->S_chol);
   for (int i = 0; i < k; ++i) {
-    if (!(ValueOf(fw->S_chol(i, i)) > 0.0)) return false;
+    if (!(ValueOf(fw->S_chol(i, i)) > 0.0)) return FlooredCholesky(fw->S, W, fw);
   }
   return true;
 }

@@ -31,6 +31,7 @@ struct FilterWorkspace {
   MatrixX<Scalar> HP;      ///< k x n: H Sigma, then (after the update) the transposed gain K'
   MatrixX<Scalar> S;       ///< k x k: innovation covariance H Sigma H' + W
   MatrixX<Scalar> S_chol;  ///< k x k: its Cholesky factor L
+  MatrixX<Scalar> W_chol;  ///< k x k: Cholesky factor of W (only when S is badly conditioned)
   MatrixX<Scalar> K;       ///< n x k: gain Sigma H' S^{-1}
   MatrixX<Scalar> IKH;     ///< n x n: I - K H
   MatrixX<Scalar> nn;      ///< n x n: product scratch
@@ -69,8 +70,11 @@ void MomentMatch(ZeroWeightRule rule, const VectorX<Scalar>& w,
                  VectorX<Scalar>* mean, MatrixX<Scalar>* cov);
 
 /// Innovation covariance fw->S = H Sigma H' + W (symmetrized), fw->HP = H Sigma and the Cholesky
-/// factor fw->S_chol. Returns false when a pivot is not positive (S not positive definite); the
-/// caller names the mode in its error.
+/// factor fw->S_chol. S is positive definite because W is, and every pivot of its factor is at
+/// least the same pivot of W's (Schur complements are monotone in the Loewner order): when
+/// Sigma is so large in one direction that round-off takes a pivot below that bound (condition
+/// number of S beyond about 1e14), the factor is recomputed with each pivot floored at W's.
+/// Returns false only when W itself has a pivot that is not positive; the caller names the mode.
 template <class Scalar>
 bool FactorInnovationCovariance(const MatrixX<Scalar>& H, const MatrixX<Scalar>& Sigma,
                                 const MatrixX<Scalar>& W, FilterWorkspace<Scalar>* fw);

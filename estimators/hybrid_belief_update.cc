@@ -183,9 +183,10 @@ void HybridBeliefUpdate::CalcTransitionMatrix(const HybridBelief& prior, BeliefU
       // of the prior conditioned on the domain (a copy; the prior itself is not truncated).
       ws->mean_ = *mu;
       ws->cov_ = *Sigma;
-      TruncateGaussianToBox(options_.domain_lower, options_.domain_upper, &ws->mean_, &ws->cov_);
-      mu = &ws->mean_;
-      Sigma = &ws->cov_;
+      if (TruncateInDomain(&ws->mean_, &ws->cov_)) {
+        mu = &ws->mean_;
+        Sigma = &ws->cov_;
+      }
     }
     if (monte_carlo) {
       transition_.CalcModeMassesMonteCarlo(*mu, *Sigma, rng, &ws->mass_ws_, &ws->masses_l_);
@@ -196,6 +197,18 @@ void HybridBeliefUpdate::CalcTransitionMatrix(const HybridBelief& prior, BeliefU
   }
   ws->transition_fallback_rows =
       transition_.CalcTransitionMatrix(ws->mode_masses, &ws->transition_matrix);  // eq. (4)
+}
+
+bool HybridBeliefUpdate::TruncateInDomain(Eigen::VectorXd* mean, Eigen::MatrixXd* cov) const {
+  try {
+    TruncateGaussianToBox(options_.domain_lower, options_.domain_upper, mean, cov);
+    return true;
+  } catch (const std::runtime_error&) {
+    // A (near-)degenerate component with no mass inside the domain (e.g. a rank-one covariance
+    // along a line that misses the box): conditioning on the domain is undefined, and the masses
+    // are taken of the component as it is, as without a domain.
+    return false;
+  }
 }
 
 void HybridBeliefUpdate::CalcPosterior(const HybridBelief& prior, const Eigen::VectorXd& z,

@@ -36,7 +36,9 @@ struct BeliefUpdateOptions {
   /// masses of eq. (4) are those of each prior component conditioned on the box
   /// (TruncateGaussianToBox on a copy): a Gaussian's mass beyond a wall is an artifact of the
   /// Gaussian form, not contact with the wall, and counting it as contact gives the wall mode's
-  /// precise reading weight while the robot is not at the wall (docs/estimators.md).
+  /// precise reading weight while the robot is not at the wall (docs/estimators.md). A component
+  /// that cannot be conditioned on the box (a degenerate one with no mass in it) keeps its
+  /// unconditioned masses (docs/faults.md).
   Eigen::VectorXd domain_lower, domain_upper;
 };
 
@@ -146,6 +148,9 @@ class HybridBeliefUpdate {
   static std::string NonFiniteField(const HybridBelief& belief);
   // Throws std::runtime_error if the result of an update is not finite.
   static void CheckResult(const HybridBelief& result, const char* what);
+  // TruncateGaussianToBox to the domain; false (and *mean, *cov unusable) when the Gaussian has no
+  // mass in it.
+  bool TruncateInDomain(Eigen::VectorXd* mean, Eigen::MatrixXd* cov) const;
   // Prior, transition matrix and b_q_hat = Pi' b_q into ws->prior.
   void CalcModePrior(const HybridBelief& belief, const Eigen::VectorXd& u,
                      BeliefUpdateWorkspace* ws, std::mt19937_64* rng) const;
