@@ -46,6 +46,14 @@ DirectPlannerOptions DirectOptions(const Scenario& scenario) {
 
 }  // namespace
 
+DirectPlannerOptions MakeDirectPlannerOptions(const Scenario& scenario) {
+  return DirectOptions(scenario);
+}
+
+std::shared_ptr<const BeliefDynamics> MakePlanningDynamics(const Scenario& scenario) {
+  return PlanningDynamics(scenario);
+}
+
 std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario) {
   return std::make_shared<DirectPlanner>(PlanningDynamics(scenario), DirectOptions(scenario));
 }
@@ -55,7 +63,8 @@ std::shared_ptr<const HierarchicalPlanner> MakeHierarchicalPlanner(const Scenari
                                                DirectOptions(scenario), scenario.hierarchical);
 }
 
-TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder) {
+TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
+                             const ClosedLoopFaults& faults) {
   BlqrControllerOptions control;
   control.period = kPeriod;
   control.offset = 0.2 * kPeriod;
@@ -89,6 +98,7 @@ TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder) 
   estimator_options.update.transition.epsilon = scenario.epsilon;
   estimator_options.domain_lower = scenario.domain_lower;
   estimator_options.domain_upper = scenario.domain_upper;
+  estimator_options.has_measurement_valid_input = !faults.sensor_dropout.empty();
   auto* estimator = builder->AddSystem(std::make_unique<HybridBeliefEstimator>(
       scenario.model, InitialBelief(scenario), estimator_options));
   estimator->set_name("estimator");
@@ -98,11 +108,22 @@ TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder) 
   builder->Connect(plant->state_output(), sensor->state_input());
   builder->Connect(plant->mode_output(), sensor->mode_input());
   builder->Connect(controller->control_output(), estimator->control_input());
-  builder->Connect(sensor->measurement_output(), estimator->measurement_input());
-  return {controller, plant, sensor, estimator};
+  SensorDropout* dropout = nullptr;
+  if (faults.sensor_dropout.empty()) {
+    builder->Connect(sensor->measurement_output(), estimator->measurement_input());
+  } else {
+    dropout = builder->AddSystem(
+        std::make_unique<SensorDropout>(scenario.model.num_outputs(), faults.sensor_dropout));
+    dropout->set_name("sensor_dropout");
+    builder->Connect(sensor->measurement_output(), dropout->measurement_input());
+    builder->Connect(dropout->measurement_output(), estimator->measurement_input());
+    builder->Connect(dropout->valid_output(), estimator->measurement_valid_input());
+  }
+  return {controller, plant, sensor, estimator, dropout};
 }
 
-ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner) {
+ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
+                           const ClosedLoopFaults& faults) {
   const int n = scenario.model.num_states();
   const int Q = scenario.model.num_modes();
   DiagramBuilder builder;
@@ -119,7 +140,7 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
       builder.AddSystem(std::make_unique<PlannerBlock>(std::move(planner), n, Q, planner_options));
   planner_block->set_name("planner");
 
-  const TrackingLoop tracking = AddTrackingLoop(scenario, &builder);
+  const TrackingLoop tracking = AddTrackingLoop(scenario, &builder, faults);
 
   auto* monitor = builder.AddSystem(
       std::make_unique<GuardMonitor>(scenario.plant_model, GuardMonitor::Input::kState));
@@ -142,6 +163,7 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
   loop.planner = planner_block;
   loop.controller = tracking.controller;
   loop.guard_monitor = monitor;
+  loop.sensor_dropout = tracking.sensor_dropout;
   return loop;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/estimators/guard_monitor.h"
@@ -10,10 +11,12 @@
 #include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/planners/belief_planner.h"
 #include "hpomdp/planners/blqr_controller.h"
+#include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/hierarchical_planner.h"
 #include "hpomdp/planners/planner_block.h"
 #include "hpomdp/systems/hybrid_plant.h"
 #include "hpomdp/systems/noisy_sensor.h"
+#include "hpomdp/systems/sensor_dropout.h"
 
 namespace hpomdp {
 
@@ -36,6 +39,17 @@ struct ClosedLoop {
   const BlqrController* controller = nullptr;
   /// Watches the true state's mode (for logs).
   const GuardMonitor* guard_monitor = nullptr;
+  /// Between sensor and estimator when ClosedLoopFaults::sensor_dropout is set, else null.
+  const SensorDropout* sensor_dropout = nullptr;
+};
+
+/// Faults injected into the closed loop (docs/faults.md); none by default.
+struct ClosedLoopFaults {
+  /// Times during which the sensor is silent: a SensorDropout block ("sensor_dropout") sits
+  /// between sensor and estimator, and the estimator predicts only while a window holds (the
+  /// estimator updates at t = k + 0.8, so the window [k, k + j) drops the measurements of steps
+  /// k .. k + j - 1).
+  std::vector<TimeWindow> sensor_dropout;
 };
 
 /// The closed loop without its planner: the B-LQR controller, plant, sensor and belief estimator,
@@ -45,17 +59,26 @@ struct TrackingLoop {
   HybridPlant* plant = nullptr;
   NoisySensor* sensor = nullptr;
   HybridBeliefEstimator* estimator = nullptr;
+  SensorDropout* sensor_dropout = nullptr;  ///< with ClosedLoopFaults::sensor_dropout only
 };
 
 /// Adds the TrackingLoop's blocks to *builder (named "blqr", "plant", "sensor", "estimator") and
 /// connects them to each other: controller -> plant -> sensor -> estimator -> controller. The
 /// controller's "plan" and "plan_step" inputs are left to the caller (BuildClosedLoop feeds them
 /// from the planner block).
-TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder);
+TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
+                             const ClosedLoopFaults& faults = {});
 
 /// The belief the scenario starts from: N(belief_mean, belief_covariance)
 /// with mode probabilities = its mass in each mode's region.
 HybridBelief InitialBelief(const Scenario& scenario);
+
+/// The direct planner's options from the scenario: horizon, segments, costs, control and state
+/// bounds (the planners' defaults otherwise).
+DirectPlannerOptions MakeDirectPlannerOptions(const Scenario& scenario);
+
+/// The planners' belief dynamics of the scenario: MLO on scenario.model with its epsilon.
+std::shared_ptr<const BeliefDynamics> MakePlanningDynamics(const Scenario& scenario);
 
 /// The direct planner of the scenario (section 4.2, appendix A).
 std::shared_ptr<const BeliefPlanner> MakeDirectPlanner(const Scenario& scenario);
@@ -66,6 +89,7 @@ std::shared_ptr<const HierarchicalPlanner> MakeHierarchicalPlanner(const Scenari
 
 /// Assembles plant, sensor, estimator, planner block, B-LQR and guard
 /// monitor for `scenario` with `planner`.
-ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner);
+ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
+                           const ClosedLoopFaults& faults = {});
 
 }  // namespace hpomdp

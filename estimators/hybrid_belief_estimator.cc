@@ -36,6 +36,7 @@ HybridBeliefEstimator::HybridBeliefEstimator(HybridModel model, HybridBelief ini
   const HybridModel& m = update_.model();
   DeclareVectorInputPort("u", m.num_inputs());
   DeclareVectorInputPort("z", m.num_outputs());
+  if (options_.has_measurement_valid_input) DeclareVectorInputPort("z_valid", 1);
   DeclareAbstractState(initial_belief);
   DeclareAbstractState(std::mt19937_64(options_.seed));
   workspace_index_ = DeclareCacheEntry(update_.MakeWorkspace(initial_belief.num_components()));
@@ -56,6 +57,14 @@ void HybridBeliefEstimator::CheckBelief(const HybridBelief& belief) const {
   }
 }
 
+const InputPort& HybridBeliefEstimator::measurement_valid_input() const {
+  if (!options_.has_measurement_valid_input) {
+    throw std::logic_error("HybridBeliefEstimator '" + GetSystemPathname() +
+                           "': no input z_valid (options has_measurement_valid_input is off)");
+  }
+  return get_input_port(2);
+}
+
 const HybridBelief& HybridBeliefEstimator::GetBelief(const Context& context) const {
   ValidateContext(context);
   return context.get_abstract_state<HybridBelief>(0);
@@ -72,8 +81,14 @@ EventStatus HybridBeliefEstimator::Update(const Context& context, State* state) 
   auto& workspace = get_mutable_cache_value<BeliefUpdateWorkspace>(context, workspace_index_);
   auto* rng = &state->get_mutable_abstract_state<std::mt19937_64>(1);
   HybridBelief& next = state->get_mutable_abstract_state<HybridBelief>(0);
-  update_.Update(belief, control_input().Eval(context), measurement_input().Eval(context),
-                 &workspace, &next, rng);
+  const bool missing =
+      options_.has_measurement_valid_input && measurement_valid_input().Eval(context)(0) == 0.0;
+  if (missing) {
+    update_.Predict(belief, control_input().Eval(context), &workspace, &next, rng);
+  } else {
+    update_.Update(belief, control_input().Eval(context), measurement_input().Eval(context),
+                   &workspace, &next, rng);
+  }
   if (options_.domain_lower.size() > 0) {
     // Only a component whose mean left the domain is truncated. Truncating every step re-cut the
     // moment-matched Gaussian's tail beyond a wall at every update and counted the same wall as

@@ -26,6 +26,11 @@ struct HybridBeliefEstimatorOptions {
   /// is inside is left as it is: truncating it again every step would count
   /// the same wall as new information each time.
   Eigen::VectorXd domain_lower, domain_upper;
+  /// Declare a third input "z_valid" (size 1): while it is 0 the measurement is missing (a
+  /// sensor dropout, e.g. SensorDropout's "valid" output) and the update predicts only
+  /// (HybridBeliefUpdate::Predict: the belief grows, no measurement is read). Any other value is
+  /// a measurement. Off by default: then every update reads "z".
+  bool has_measurement_valid_input = false;
 };
 
 /// The hybrid belief estimator of the paper (section 4.1) as a block: at
@@ -41,6 +46,9 @@ class HybridBeliefEstimator final : public LeafSystem {
 
   const InputPort& control_input() const { return get_input_port(0); }
   const InputPort& measurement_input() const { return get_input_port(1); }
+  /// "z_valid"; only with HybridBeliefEstimatorOptions::has_measurement_valid_input (throws
+  /// std::logic_error otherwise).
+  const InputPort& measurement_valid_input() const;
   const OutputPort& belief_output() const { return get_output_port(0); }
   const HybridBeliefUpdate& belief_update() const { return update_; }
 

@@ -10,6 +10,7 @@ hpomdp_add_library(systems
     pass_through.cc
     random_source.cc
     zero_order_hold.cc
+    sensor_dropout.cc
     bouncing_ball.cc
     hybrid_plant.cc
     noisy_sensor.cc

@@ -18,3 +18,5 @@ hpomdp_add_test(closed_loop_allocation_test SOURCES closed_loop_allocation_test.
 # The hierarchical planner on walled (a few plans, about 10 s in the release build).
 hpomdp_add_test(hierarchical_planner_test SOURCES hierarchical_planner_test.cc
   LIBS hpomdp::diagrams)
+# Faults in the closed loop (docs/faults.md): dropout, kidnapping, failed solves; a few runs each.
+hpomdp_add_test(fault_test SOURCES fault_test.cc LIBS hpomdp::diagrams)

@@ -14,3 +14,4 @@ hpomdp_add_test(guard_monitor_test SOURCES guard_monitor_test.cc LIBS hpomdp::es
 hpomdp_add_test(gaussian_truncation_test SOURCES gaussian_truncation_test.cc
   LIBS hpomdp::estimators)
 hpomdp_add_test(numerical_sweep_test SOURCES numerical_sweep_test.cc LIBS hpomdp::estimators)
+hpomdp_add_test(measurement_dropout_test SOURCES measurement_dropout_test.cc LIBS hpomdp::estimators)

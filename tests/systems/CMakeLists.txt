@@ -11,3 +11,4 @@ hpomdp_add_test(steady_state_allocation_test SOURCES steady_state_allocation_tes
   LIBS hpomdp::systems hpomdp::benchmarking)
 hpomdp_add_test(insertion_scene_test SOURCES insertion_scene_test.cc
   LIBS hpomdp::insertion Threads::Threads)
+hpomdp_add_test(sensor_dropout_test SOURCES sensor_dropout_test.cc LIBS hpomdp::systems)
