@@ -79,8 +79,9 @@ TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
   HybridPlantOptions plant_options;
   plant_options.period = kPeriod;
   plant_options.offset = 0.4 * kPeriod;
-  plant_options.domain_lower = scenario.domain_lower;
-  plant_options.domain_upper = scenario.domain_upper;
+  const bool own_walls = faults.plant_domain_lower.size() > 0;
+  plant_options.domain_lower = own_walls ? faults.plant_domain_lower : scenario.domain_lower;
+  plant_options.domain_upper = own_walls ? faults.plant_domain_upper : scenario.domain_upper;
   auto* plant = builder->AddSystem(
       std::make_unique<HybridPlant>(scenario.plant_model, scenario.true_start, plant_options));
   plant->set_name("plant");

@@ -50,6 +50,9 @@ struct ClosedLoopFaults {
   /// estimator updates at t = k + 0.8, so the window [k, k + j) drops the measurements of steps
   /// k .. k + j - 1).
   std::vector<TimeWindow> sensor_dropout;
+  /// The true plant's walls when they differ from the scenario's domain (model mismatch: the
+  /// estimator and planners keep scenario.domain_lower/upper); empty: the scenario's.
+  Eigen::VectorXd plant_domain_lower, plant_domain_upper;
 };
 
 /// The closed loop without its planner: the B-LQR controller, plant, sensor and belief estimator,

@@ -20,3 +20,5 @@ hpomdp_add_test(hierarchical_planner_test SOURCES hierarchical_planner_test.cc
   LIBS hpomdp::diagrams)
 # Faults in the closed loop (docs/faults.md): dropout, kidnapping, failed solves; a few runs each.
 hpomdp_add_test(fault_test SOURCES fault_test.cc LIBS hpomdp::diagrams)
+# Many-seed fault sweeps (dropout length, model mismatch): 8 tests of 10 runs, labelled long.
+hpomdp_add_test(fault_long_test SOURCES fault_long_test.cc LIBS hpomdp::diagrams LABELS long)
