@@ -48,3 +48,7 @@ add_test(NAME PlanTimeThreadsTest COMMAND plan_time_threads_test)
 set_tests_properties(PlanTimeThreadsTest PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 600)
 # The SVG figure's layout, and that rsvg-convert (librsvg2-bin) renders it to a non-blank PNG.
 hpomdp_add_test(svg_figure_test SOURCES svg_figure_test.cc LIBS hpomdp::diagrams)
+# Faults in the closed loop (docs/faults.md): dropout, kidnapping, failed solves; a few runs each.
+hpomdp_add_test(fault_test SOURCES fault_test.cc LIBS hpomdp::diagrams)
+# Many-seed fault sweeps (dropout length, model mismatch): 8 tests of 10 runs, labelled long.
+hpomdp_add_test(fault_long_test SOURCES fault_long_test.cc LIBS hpomdp::diagrams LABELS long)
