@@ -23,8 +23,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-# Bullet (the insertion scene) and yaml-cpp (scenario files) are in the install list and are
-# found by the targets that use them once those land.
+# Bullet (the insertion scene) is in the install list and is found by the target that uses it.
+find_package(yaml-cpp REQUIRED)  # scenario files (diagrams/scenario_file.h)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)

@@ -6,9 +6,19 @@ hpomdp_add_library(diagrams
     experiment.cc
     experiment_summary.cc
     scenario.cc
+    scenario_file.cc
+    scenario_regions.cc
+    scenario_writer.cc
     svg_figure.cc
+    yaml_field.cc
   PUBLIC_DEPS hpomdp::planners hpomdp::systems hpomdp::estimators hpomdp::framework
-  PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads yaml-cpp)
+# Built-in scenarios are the shipped files: found in the source tree by a build-tree program, in
+# <prefix>/share/hpomdp/scenarios by an installed one (ScenarioSearchPath, scenario_file.h).
+target_compile_definitions(hpomdp_diagrams PRIVATE
+  HPOMDP_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/hpomdp/scenarios FILES_MATCHING PATTERN "*.yaml")
 
 add_executable(hpomdp hpomdp_main.cc)
 target_link_libraries(hpomdp PRIVATE hpomdp::diagrams nlohmann_json::nlohmann_json CLI11::CLI11

@@ -13,6 +13,7 @@
 #include "hpomdp/diagrams/experiment.h"
 #include "hpomdp/diagrams/experiment_summary.h"
 #include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/diagrams/scenario_file.h"
 #include "hpomdp/diagrams/svg_figure.h"
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/systems/bouncing_ball.h"
@@ -40,7 +41,7 @@ void WriteFile(const std::filesystem::path& path, const std::string& text) {
 
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
         int threads, std::string out_dir, bool progress) {
-  const Scenario scenario = MakeScenario(name);
+  const Scenario scenario = ResolveScenario(name);
   if (runs < 1) throw UsageError("--runs must be at least 1");
   if (threads < 1) throw UsageError("--threads must be at least 1");
   std::vector<std::string> kinds;
@@ -157,7 +158,7 @@ void PrintHierarchical(const HierarchicalPlanner& planner, const BeliefPlan& pla
 
 int Plan(const std::string& name, const std::string& planner_kind, int threads, bool json) {
   if (threads < 1) throw UsageError("--threads must be at least 1");
-  Scenario scenario = MakeScenario(name);
+  Scenario scenario = ResolveScenario(name);
   scenario.hierarchical.threads = threads;
   auto planner = MakePlanner(scenario, planner_kind);
   const BeliefPlan plan = planner->Plan(InitialBelief(scenario), scenario.goal, nullptr, 0);
@@ -236,7 +237,7 @@ int Main(int argc, char** argv) {
   bool no_progress = false, json = false;
 
   auto* run = app.add_subcommand("run", "run closed-loop experiments and write results");
-  run->add_option("scenario", scenario, "built-in scenario name")->required();
+  run->add_option("scenario", scenario, "built-in scenario name or scenario file")->required();
   run->add_option("--planner", run_planner, "hierarchical, direct or both (default both)")
       ->check(CLI::IsMember({"hierarchical", "direct", "both"}));
   run->add_option("--runs", runs, "number of runs per planner");
@@ -246,7 +247,7 @@ int Main(int argc, char** argv) {
   run->add_flag("--no-progress", no_progress, "do not print a line per run");
 
   auto* plan = app.add_subcommand("plan", "make the first plan from the initial belief");
-  plan->add_option("scenario", scenario, "built-in scenario name")->required();
+  plan->add_option("scenario", scenario, "built-in scenario name or scenario file")->required();
   plan->add_option("--planner", plan_planner, "hierarchical or direct (default direct)")
       ->check(CLI::IsMember({"hierarchical", "direct"}));
   plan->add_option("--seed", seed, "seed (planning is deterministic)");
@@ -255,9 +256,13 @@ int Main(int argc, char** argv) {
   plan->add_flag("--json", json, "print the plan as JSON");
 
   auto* diagram = app.add_subcommand("diagram", "print the closed-loop diagram as Graphviz DOT");
-  diagram->add_option("scenario", scenario, "built-in scenario name")->required();
+  diagram->add_option("scenario", scenario, "built-in scenario name or scenario file")->required();
 
   auto* scenarios = app.add_subcommand("scenarios", "list the built-in scenarios");
+
+  std::string check_file;
+  auto* check = app.add_subcommand("check", "validate a scenario file and print its summary");
+  check->add_option("file", check_file, "scenario file (or built-in name)")->required();
 
   std::string demo_name;
   auto* demo = app.add_subcommand("demo", "run a built-in demo diagram");
@@ -278,11 +283,16 @@ int Main(int argc, char** argv) {
     if (*run) return Run(scenario, run_planner, runs, seed, threads, out, !no_progress);
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {
-      const Scenario s = MakeScenario(scenario);
+      const Scenario s = ResolveScenario(scenario);
       std::cout << BuildClosedLoop(s, MakeDirectPlanner(s)).diagram->GetGraphvizString();
       return 0;
     }
     if (*demo) return DemoBouncingBall();
+    if (*check) {
+      const Scenario s = ResolveScenario(check_file);
+      std::cout << check_file << ": valid\n" << ScenarioSummary(s);
+      return 0;
+    }
     if (*scenarios) {
       for (const auto& name : BuiltInScenarioNames()) {
         std::cout << name << "\t" << MakeScenario(name).description << "\n";

@@ -1,5 +1,7 @@
 #include "hpomdp/diagrams/scenario.h"
 
+#include "hpomdp/diagrams/scenario_file.h"
+
 #include <limits>
 #include <stdexcept>
 
@@ -9,14 +11,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-std::vector<std::string> BuiltInScenarioNames() { return {"walled", "walled-constrained"}; }
-
 Scenario MakeScenario(const std::string& name) {
-  if (name == "walled") return MakeWalledScenario();
-  if (name == "walled-constrained") return MakeWalledScenario(/*constrained_walls=*/true);
-  std::string known;
-  for (const auto& n : BuiltInScenarioNames()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown scenario '" + name + "' (built-in: " + known + ")");
+  return LoadScenarioFile(FindBuiltInScenario(name));
 }
 
 Scenario MakeWalledScenario(bool constrained_walls) {

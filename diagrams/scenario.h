@@ -11,7 +11,8 @@ namespace hpomdp {
 
 /// Everything that defines a planning experiment: the model the estimator
 /// and planner use, the true plant, the start, the goal, the costs and the
-/// termination test. Built-in scenarios come from MakeScenario(name).
+/// termination test. Read from a scenario file (diagrams/scenario_file.h, docs/scenario-format.md);
+/// the built-in scenarios are the shipped files (MakeScenario).
 struct Scenario {
   std::string name;
   std::string description;
@@ -54,16 +55,19 @@ struct Scenario {
   int max_steps = 200;
 };
 
-/// The names of the built-in scenarios.
+/// The names of the built-in scenarios: the `<name>.yaml` files of the scenario search path
+/// (ScenarioSearchPath in scenario_file.h: the shipped `scenarios/` folder), sorted.
 std::vector<std::string> BuiltInScenarioNames();
 
-/// A built-in scenario by name; throws std::invalid_argument listing the
-/// known names.
+/// A built-in scenario by name, read from its shipped file `<name>.yaml` by the same loader as a
+/// user's file; throws std::invalid_argument listing the known names.
 Scenario MakeScenario(const std::string& name);
 
-/// Domain I of the paper (section 5.1, appendix B.1); see docs/scenarios.md
-/// for how the walls are modeled. `constrained_walls` gives the planner and
-/// estimator the paper's wall dynamics (motion only along a wall).
+/// Domain I of the paper (section 5.1, appendix B.1) built in code; see docs/scenarios.md for how
+/// the walls are modeled. `constrained_walls` gives the planner and estimator the paper's wall
+/// dynamics (motion only along a wall). The reference that scenarios/walled.yaml and
+/// scenarios/walled-constrained.yaml are tested against (tests/diagrams/scenario_file_test.cc):
+/// the tool and MakeScenario read the files.
 Scenario MakeWalledScenario(bool constrained_walls = false);
 
 }  // namespace hpomdp

@@ -18,3 +18,6 @@ hpomdp_add_test(closed_loop_allocation_test SOURCES closed_loop_allocation_test.
 # The hierarchical planner on walled (a few plans, about 10 s in the release build).
 hpomdp_add_test(hierarchical_planner_test SOURCES hierarchical_planner_test.cc
   LIBS hpomdp::diagrams)
+# Scenario files: errors, the shipped walled files against the compiled scenario, the round trip.
+hpomdp_add_test(scenario_file_test SOURCES scenario_file_test.cc LIBS hpomdp::diagrams
+  nlohmann_json::nlohmann_json)

@@ -1,0 +1,499 @@
+#include "hpomdp/diagrams/scenario_file.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <tuple>
+#include <utility>
+
+#include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_regions.h"
+
+namespace hpomdp {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Sizes above these are refused: the format is for problems a planner can solve, and a fuzzed
+// file must not allocate without bound.
+constexpr int kMaxDimension = 64;
+constexpr int kMaxModes = 64;
+
+// The scenario's name when the file gives none: the file name without folder and extension.
+std::string ScenarioNameOf(const std::string& file) {
+  std::string name = file.substr(file.find_last_of('/') + 1);
+  const std::size_t dot = name.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+struct Dimensions {
+  int n = 0, m = 0, k = 0;
+};
+
+// A symmetric matrix, positive definite (`definite`) or semidefinite, to the relative tolerance of
+// HybridModel's own check.
+void CheckCovariance(const YamlField& f, const Eigen::MatrixXd& M, bool definite) {
+  const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
+  const double asymmetry = (M - M.transpose()).cwiseAbs().maxCoeff();
+  if (asymmetry > 1e-10 * scale) {
+    f.Fail("not symmetric (largest |M - M'| entry " + FormatNumber(asymmetry) + ")");
+  }
+  const double smallest =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  if (definite ? !(smallest > 1e-10 * scale) : smallest < -1e-10 * scale) {
+    f.Fail(std::string(definite ? "not positive definite" : "not positive semidefinite") +
+           " (smallest eigenvalue " + FormatNumber(smallest) + ")");
+  }
+}
+
+Eigen::MatrixXd ReadCovariance(const YamlField& f, int n, bool definite) {
+  const Eigen::MatrixXd M = f.Matrix(n, n);
+  CheckCovariance(f, M, definite);
+  return M;
+}
+
+double ReadPositive(const YamlField& f) {
+  const double v = f.Double();
+  if (!(v > 0)) f.Fail("must be > 0, got " + FormatNumber(v));
+  return v;
+}
+
+double ReadNonNegative(const YamlField& f) {
+  const double v = f.Double();
+  if (v < 0) f.Fail("must be >= 0, got " + FormatNumber(v));
+  return v;
+}
+
+int ReadIntAtLeast(const YamlField& f, int least) {
+  const int v = f.Int();
+  if (v < least) f.Fail("must be >= " + std::to_string(least) + ", got " + std::to_string(v));
+  return v;
+}
+
+std::uint64_t ReadSeed(const YamlField& f) {
+  const double v = f.Double();
+  if (v < 0 || v != std::floor(v) || v > 9007199254740992.0) {
+    f.Fail("expected an integer in [0, 2^53], got " + f.String());
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
+Dimensions ReadDimensions(const YamlField& f) {
+  f.ExpectKeys({"states", "inputs", "outputs"});
+  auto read = [&](const char* key) {
+    const YamlField d = f.Get(key);
+    const int v = ReadIntAtLeast(d, 1);
+    if (v > kMaxDimension) d.Fail("at most " + std::to_string(kMaxDimension) + " supported");
+    return v;
+  };
+  return {read("states"), read("inputs"), read("outputs")};
+}
+
+// A pair of bounds `lower`, `upper` of size n (infinite entries when `allow_infinite`, a missing
+// side then meaning -inf or +inf); lower <= upper (lower < upper when `strict`).
+std::pair<Eigen::VectorXd, Eigen::VectorXd> ReadBounds(const YamlField& f, int n,
+                                                       bool allow_infinite, bool strict) {
+  f.ExpectKeys({"lower", "upper"});
+  auto side = [&](const char* key, double missing) {
+    if (!allow_infinite || f.Has(key)) return f.Get(key).Vector(n, allow_infinite);
+    return Eigen::VectorXd::Constant(n, missing).eval();
+  };
+  const Eigen::VectorXd lower = side("lower", -kInf), upper = side("upper", kInf);
+  for (int i = 0; i < n; ++i) {
+    if (strict ? !(lower(i) < upper(i)) : !(lower(i) <= upper(i))) {
+      (f.Has("upper") ? f.Get("upper") : f)
+          .Fail("upper[" + std::to_string(i) + "] = " + FormatNumber(upper(i)) +
+                (strict ? " is not above" : " is below") + " lower[" + std::to_string(i) +
+                "] = " + FormatNumber(lower(i)));
+    }
+    if ((lower(i) == kInf) || (upper(i) == -kInf)) {
+      f.Fail("bound " + std::to_string(i) + " leaves the set empty");
+    }
+  }
+  return {lower, upper};
+}
+
+GuardSet ReadRegion(const YamlField& f, int n) {
+  f.ExpectKeys({"box", "half_spaces"});
+  if (f.Has("box") == f.Has("half_spaces")) f.Fail("give exactly one of box or half_spaces");
+  if (f.Has("box")) {
+    auto [lower, upper] = ReadBounds(f.Get("box"), n, /*allow_infinite=*/true, /*strict=*/false);
+    return GuardSet::Box(lower, upper);
+  }
+  const YamlField list = f.Get("half_spaces");
+  const int r = list.Size();
+  if (r < 1 || r > 4 * kMaxDimension) {
+    list.Fail("expected 1 to " + std::to_string(4 * kMaxDimension) + " half-spaces, got " +
+              std::to_string(r));
+  }
+  Eigen::MatrixXd A(r, n);
+  Eigen::VectorXd b(r);
+  for (int i = 0; i < r; ++i) {
+    const YamlField h = list.Item(i);
+    h.ExpectKeys({"a", "b"});
+    A.row(i) = h.Get("a").Vector(n).transpose();
+    if (A.row(i).isZero(0)) h.Get("a").Fail("the normal a of a half-space a'x <= b must not be 0");
+    b(i) = h.Get("b").Double();
+  }
+  return GuardSet::Polytope(A, b);
+}
+
+// A mode's dynamics, observation and noises: each field from `f`, else from `base` (the planning
+// model's mode, for the true plant's differences), else the format's default.
+ModeSpec ReadModeFields(const YamlField& f, const Dimensions& d, const ModeSpec* base) {
+  auto matrix = [&](const char* key, int rows, int cols, const Eigen::MatrixXd* from,
+                    std::optional<double> identity_default) -> Eigen::MatrixXd {
+    if (f.Has(key)) return f.Get(key).Matrix(rows, cols);
+    if (from) return *from;
+    if (!identity_default) f.Fail("missing required key '" + std::string(key) + "'");
+    return *identity_default * Eigen::MatrixXd::Identity(rows, cols);
+  };
+  auto vector = [&](const char* key, int size, const Eigen::VectorXd* from) -> Eigen::VectorXd {
+    if (f.Has(key)) return f.Get(key).Vector(size);
+    return from ? *from : Eigen::VectorXd::Zero(size).eval();
+  };
+  const AffineDynamics* bd = base ? &std::get<AffineDynamics>(base->dynamics) : nullptr;
+  const AffineObservation* bo = base ? &std::get<AffineObservation>(base->observation) : nullptr;
+  // Defaults: A = I; B = I and C = I when square (else required); c = d = 0; V = 0; W required.
+  const std::optional<double> one = 1.0, none;
+  ModeSpec mode;
+  mode.dynamics =
+      AffineDynamics{matrix("A", d.n, d.n, bd ? &bd->A : nullptr, one),
+                     matrix("B", d.n, d.m, bd ? &bd->B : nullptr, d.n == d.m ? one : none),
+                     vector("c", d.n, bd ? &bd->c : nullptr)};
+  mode.observation =
+      AffineObservation{matrix("C", d.k, d.n, bo ? &bo->C : nullptr, d.k == d.n ? one : none),
+                        vector("d", d.k, bo ? &bo->d : nullptr)};
+  mode.V = f.Has("V") ? ReadCovariance(f.Get("V"), d.n, false)
+                      : (base ? base->V : Eigen::MatrixXd::Zero(d.n, d.n).eval());
+  mode.W = f.Has("W") || !base ? ReadCovariance(f.Get("W"), d.k, true) : base->W;
+  return mode;
+}
+
+// The planning model's modes, with the fields that locate errors in them.
+std::vector<ModeSpec> ReadModes(const YamlField& list, const Dimensions& d,
+                                std::vector<YamlField>* region_fields) {
+  const int count = list.Size();
+  if (count < 1 || count > kMaxModes) {
+    list.Fail("expected 1 to " + std::to_string(kMaxModes) + " modes, got " +
+              std::to_string(count));
+  }
+  std::vector<ModeSpec> modes;
+  int default_mode = -1;
+  for (int q = 0; q < count; ++q) {
+    const YamlField f = list.Item(q);
+    f.ExpectKeys({"name", "A", "B", "c", "C", "d", "V", "W", "region"});
+    ModeSpec mode = ReadModeFields(f, d, nullptr);
+    const YamlField name = f.Get("name");
+    mode.name = name.String();
+    if (mode.name.empty()) name.Fail("a mode's name must not be empty");
+    for (int p = 0; p < q; ++p) {
+      if (modes[p].name == mode.name) {
+        name.Fail("mode name '" + mode.name + "' is also modes[" + std::to_string(p) + "]'s");
+      }
+    }
+    if (f.Has("region")) {
+      mode.region = ReadRegion(f.Get("region"), d.n);
+      region_fields->push_back(f.Get("region"));
+    } else {
+      if (default_mode >= 0) {
+        f.Fail("a second mode without a region: modes[" + std::to_string(default_mode) + "] ('" +
+               modes[default_mode].name + "') is already the default mode");
+      }
+      default_mode = q;
+      region_fields->push_back(f);
+    }
+    modes.push_back(std::move(mode));
+  }
+  return modes;
+}
+
+// HybridModel's own checks, should one remain that the reader did not make, at the modes' list.
+HybridModel MakeModel(const YamlField& modes, const Dimensions& d, std::vector<ModeSpec> specs) {
+  try {
+    return HybridModel(d.n, d.m, d.k, std::move(specs));
+  } catch (const std::invalid_argument& e) {
+    modes.Fail(e.what());
+  }
+}
+
+// The true plant: its kind, and its modes' differences from the planning model.
+HybridModel ReadPlant(const std::optional<YamlField>& f, const Dimensions& d,
+                      const HybridModel& model) {
+  if (!f) return model;
+  f->ExpectKeys({"kind", "modes"});
+  const YamlField kind = f->Get("kind");
+  if (kind.String() != "hybrid") {
+    kind.Fail("unknown plant kind '" + kind.String() + "' (known: hybrid)");
+  }
+  std::vector<ModeSpec> modes;
+  for (int q = 0; q < model.num_modes(); ++q) modes.push_back(model.mode(q));
+  if (const auto changes = f->Find("modes")) {
+    changes->ExpectKeys([&] {
+      std::vector<std::string> names;
+      for (int q = 0; q < model.num_modes(); ++q) names.push_back(model.mode_name(q));
+      return names;
+    }());
+    for (const std::string& name : changes->Keys()) {
+      const int q = model.FindMode(name);
+      const YamlField change = changes->Get(name);
+      change.ExpectKeys({"A", "B", "c", "C", "d", "V", "W"});
+      ModeSpec mode = ReadModeFields(change, d, &modes[q]);
+      mode.name = modes[q].name;
+      mode.region = modes[q].region;
+      modes[q] = std::move(mode);
+    }
+  }
+  return MakeModel(*f, d, std::move(modes));
+}
+
+void ReadPlanner(const YamlField& f, Scenario* s) {
+  f.ExpectKeys({"Q", "R", "Q_T", "Lambda", "horizon", "segments", "replan_threshold", "epsilon"});
+  const int n = s->model.num_states(), m = s->model.num_inputs();
+  s->Q = ReadCovariance(f.Get("Q"), n, false);
+  s->R = ReadCovariance(f.Get("R"), m, true);
+  if (const auto v = f.Find("Q_T")) s->Q_T = ReadNonNegative(*v);
+  if (const auto v = f.Find("Lambda")) s->Lambda = ReadNonNegative(*v);
+  if (const auto v = f.Find("horizon")) s->horizon = ReadIntAtLeast(*v, 1);
+  if (const auto v = f.Find("segments")) s->num_segments = ReadIntAtLeast(*v, 1);
+  if (s->horizon % s->num_segments != 0) {
+    f.Get("horizon").Fail("horizon " + std::to_string(s->horizon) + " is not a multiple of " +
+                          std::to_string(s->num_segments) + " segments");
+  }
+  if (const auto v = f.Find("replan_threshold")) s->replan_threshold = ReadPositive(*v);
+  if (const auto v = f.Find("epsilon")) {
+    s->epsilon = ReadNonNegative(*v);
+    if (s->epsilon >= 1) v->Fail("must be below 1");
+  }
+}
+
+void ReadModeGoals(const YamlField& f, const Scenario& s, ModeGoalOptions* g) {
+  f.ExpectKeys({"method", "confidence_covariance", "lower", "upper", "tie_break_point",
+                "tie_tolerance", "population", "generations", "seed", "samples", "rbf_shape",
+                "rbf_smoothing"});
+  const int n = s.model.num_states();
+  if (const auto v = f.Find("method")) {
+    const std::string method = v->String();
+    if (method != "exact" && method != "sampled") {
+      v->Fail("unknown method '" + method + "' (exact, sampled)");
+    }
+    g->method =
+        method == "exact" ? ModeGoalMethod::kExactConfidence : ModeGoalMethod::kSampledInterpolated;
+  }
+  if (const auto v = f.Find("confidence_covariance"))
+    g->confidence_covariance = ReadCovariance(*v, n, true);
+  if (f.Has("lower") != f.Has("upper")) f.Fail("give both lower and upper, or neither");
+  if (f.Has("lower")) {
+    auto [lower, upper] = ReadBounds(f, n, /*allow_infinite=*/false, /*strict=*/true);
+    g->lower = lower;
+    g->upper = upper;
+  }
+  if (const auto v = f.Find("tie_break_point")) g->tie_break_point = v->Vector(n);
+  if (const auto v = f.Find("tie_tolerance")) g->tie_tolerance = ReadNonNegative(*v);
+  if (const auto v = f.Find("population")) g->population = ReadIntAtLeast(*v, 5);
+  if (const auto v = f.Find("generations")) g->generations = ReadIntAtLeast(*v, 1);
+  if (const auto v = f.Find("seed")) g->seed = ReadSeed(*v);
+  if (const auto v = f.Find("samples")) g->samples = ReadIntAtLeast(*v, 1);
+  if (const auto v = f.Find("rbf_shape")) g->rbf_shape = ReadNonNegative(*v);
+  if (const auto v = f.Find("rbf_smoothing")) g->rbf_smoothing = ReadNonNegative(*v);
+}
+
+// The hierarchical planner's settings. Defaults where the file is silent: Algorithm 1's
+// confidence covariance is the termination test's (max_covariance I) and its ties go toward the
+// goal (docs/scenario-format.md).
+void ReadHierarchical(const std::optional<YamlField>& f, Scenario* s) {
+  HierarchicalPlannerOptions& h = s->hierarchical;
+  const int n = s->model.num_states();
+  h.goals.confidence_covariance = s->max_covariance * Eigen::MatrixXd::Identity(n, n);
+  h.goals.tie_break_point = s->goal;
+  if (!f) return;
+  f->ExpectKeys({"leg_horizon", "leg_segments", "max_candidates", "max_intermediate_modes",
+                 "length_penalty", "ranking_tolerance", "mode_goals"});
+  if (const auto v = f->Find("leg_horizon")) h.leg_horizon = ReadIntAtLeast(*v, 0);
+  if (const auto v = f->Find("leg_segments")) h.leg_segments = ReadIntAtLeast(*v, 0);
+  const int horizon = h.leg_horizon > 0 ? h.leg_horizon : s->horizon;
+  const int segments = h.leg_segments > 0 ? h.leg_segments : s->num_segments;
+  if (horizon % segments != 0) {
+    f->Fail("leg horizon " + std::to_string(horizon) + " is not a multiple of " +
+            std::to_string(segments) + " leg segments");
+  }
+  if (const auto v = f->Find("max_candidates")) h.sequences.max_candidates = ReadIntAtLeast(*v, 1);
+  if (const auto v = f->Find("max_intermediate_modes")) {
+    h.sequences.max_intermediate_modes = ReadIntAtLeast(*v, -1);
+  }
+  if (const auto v = f->Find("length_penalty")) h.length_penalty = ReadNonNegative(*v);
+  if (const auto v = f->Find("ranking_tolerance")) h.ranking_tolerance = ReadNonNegative(*v);
+  if (const auto v = f->Find("mode_goals")) ReadModeGoals(*v, *s, &h.goals);
+}
+
+// The goal and the termination test; the goal mode's name is checked against the model.
+void ReadGoal(const YamlField& f, Scenario* s) {
+  f.ExpectKeys({"point", "mode", "radius", "tolerance", "max_covariance", "max_steps"});
+  const int n = s->model.num_states();
+  const YamlField point = f.Get("point");
+  s->goal = point.Vector(n);
+  if ((s->goal.array() < s->domain_lower.array()).any() ||
+      (s->goal.array() > s->domain_upper.array()).any()) {
+    point.Fail("the goal " + FormatVector(s->goal) + " is outside the domain");
+  }
+  const YamlField mode = f.Get("mode");
+  s->hierarchical.goal_mode = mode.String();
+  bool known = false;
+  std::string names;
+  for (int q = 0; q < s->model.num_modes(); ++q) {
+    known = known || s->model.mode_name(q) == s->hierarchical.goal_mode;
+    names += (q ? ", " : "") + s->model.mode_name(q);
+  }
+  if (!known) mode.Fail("no mode named '" + s->hierarchical.goal_mode + "' (modes: " + names + ")");
+  if (const auto v = f.Find("radius")) s->goal_radius = ReadPositive(*v);
+  if (const auto v = f.Find("tolerance")) s->goal_tolerance = ReadPositive(*v);
+  if (const auto v = f.Find("max_covariance")) s->max_covariance = ReadPositive(*v);
+  if (const auto v = f.Find("max_steps")) s->max_steps = ReadIntAtLeast(*v, 1);
+}
+
+void CheckInDomain(const YamlField& f, const Scenario& s, const Eigen::VectorXd& x,
+                   const char* what) {
+  if ((x.array() < s.domain_lower.array()).any() || (x.array() > s.domain_upper.array()).any()) {
+    f.Fail(std::string(what) + " " + FormatVector(x) + " is outside the domain");
+  }
+}
+
+// The start belief and the true start; the start may not already be in the goal mode.
+void ReadStart(const YamlField& f, Scenario* s) {
+  f.ExpectKeys({"belief", "true_state"});
+  const int n = s->model.num_states();
+  const YamlField belief = f.Get("belief");
+  belief.ExpectKeys({"mean", "covariance"});
+  s->belief_mean = belief.Get("mean").Vector(n);
+  CheckInDomain(belief.Get("mean"), *s, s->belief_mean, "the belief mean");
+  s->belief_covariance = ReadCovariance(belief.Get("covariance"), n, true);
+  const YamlField truth = f.Get("true_state");
+  s->true_start = truth.Vector(n);
+  CheckInDomain(truth, *s, s->true_start, "the true start");
+  const int goal = s->model.FindMode(s->hierarchical.goal_mode);
+  const int most_likely = InitialBelief(*s).MostLikelyMode();
+  if (most_likely == goal) {
+    belief.Fail("the start belief's most likely mode is the goal mode '" +
+                s->hierarchical.goal_mode + "'");
+  }
+  int true_mode = -1;
+  try {
+    true_mode = s->model.ActiveMode(s->true_start);
+  } catch (const std::runtime_error&) {
+    truth.Fail("the true start is in no mode's region and there is no default mode");
+  }
+  if (true_mode == goal) {
+    truth.Fail("the true start is in the goal mode '" + s->hierarchical.goal_mode + "'");
+  }
+}
+
+Scenario ReadScenario(const YamlField& root, const std::string& file) {
+  root.ExpectKeys({"version", "name", "description", "dimensions", "domain", "controls", "modes",
+                   "plant", "start", "goal", "planner", "hierarchical"});
+  if (const auto v = root.Find("version"); v && v->Int() != kScenarioFormatVersion) {
+    v->Fail("this hpomdp reads version " + std::to_string(kScenarioFormatVersion));
+  }
+  const Dimensions d = ReadDimensions(root.Get("dimensions"));
+  std::vector<YamlField> region_fields;
+  const YamlField modes = root.Get("modes");
+  std::vector<ModeSpec> specs = ReadModes(modes, d, &region_fields);
+  auto [lower, upper] = ReadBounds(root.Get("domain"), d.n, /*allow_infinite=*/false, true);
+  CheckRegions(modes, specs, region_fields, lower, upper);
+  HybridModel model = MakeModel(modes, d, std::move(specs));
+  Scenario s{.name = root.Has("name") ? root.Get("name").String() : ScenarioNameOf(file),
+             .description = root.Has("description") ? root.Get("description").String() : "",
+             .model = model,
+             .plant_model = ReadPlant(root.Find("plant"), d, model)};
+  if (s.name.empty()) root.Get("name").Fail("must not be empty");
+  s.domain_lower = lower;
+  s.domain_upper = upper;
+  if (const auto c = root.Find("controls")) {
+    std::tie(s.u_lower, s.u_upper) = ReadBounds(*c, d.m, /*allow_infinite=*/true, false);
+  }
+  ReadGoal(root.Get("goal"), &s);
+  ReadStart(root.Get("start"), &s);
+  ReadPlanner(root.Get("planner"), &s);
+  ReadHierarchical(root.Find("hierarchical"), &s);
+  return s;
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& text, const std::string& file) {
+  const YamlField root = YamlField::Parse(text, file);
+  if (!root.is_map()) root.Fail("a scenario file is a map of fields (docs/scenario-format.md)");
+  return ReadScenario(root, file);
+}
+
+Scenario LoadScenarioFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot read the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseScenario(text.str(), path);
+}
+
+namespace {
+
+bool LooksLikePath(const std::string& s) {
+  auto ends_with = [&](const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  return s.find('/') != std::string::npos || ends_with(".yaml") || ends_with(".yml") ||
+         std::filesystem::is_regular_file(s);
+}
+
+}  // namespace
+
+std::vector<std::string> ScenarioSearchPath() {
+  std::vector<std::string> path;
+  if (const char* env = std::getenv("HPOMDP_SCENARIO_PATH")) {
+    std::stringstream list(env);
+    for (std::string dir; std::getline(list, dir, ':');) {
+      if (!dir.empty()) path.push_back(dir);
+    }
+  }
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    path.push_back((exe.parent_path().parent_path() / "share" / "hpomdp" / "scenarios").string());
+  }
+  path.push_back(HPOMDP_SOURCE_SCENARIO_DIR);
+  return path;
+}
+
+std::vector<std::string> BuiltInScenarioNames() {
+  std::set<std::string> names;
+  for (const std::string& dir : ScenarioSearchPath()) {
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+      if (entry.path().extension() == ".yaml") names.insert(entry.path().stem().string());
+    }
+  }
+  return {names.begin(), names.end()};
+}
+
+std::string FindBuiltInScenario(const std::string& name) {
+  for (const std::string& dir : ScenarioSearchPath()) {
+    const std::filesystem::path file = std::filesystem::path(dir) / (name + ".yaml");
+    if (std::filesystem::is_regular_file(file)) return file.string();
+  }
+  std::string known, searched;
+  for (const auto& n : BuiltInScenarioNames()) known += (known.empty() ? "" : ", ") + n;
+  for (const auto& d : ScenarioSearchPath()) searched += (searched.empty() ? "" : ":") + d;
+  throw std::invalid_argument("unknown scenario '" + name + "' (built-in: " + known +
+                              "; searched " + searched + "; or give a path to a .yaml file)");
+}
+
+Scenario ResolveScenario(const std::string& name_or_path) {
+  if (LooksLikePath(name_or_path)) return LoadScenarioFile(name_or_path);
+  return LoadScenarioFile(FindBuiltInScenario(name_or_path));
+}
+
+}  // namespace hpomdp

@@ -1,0 +1,267 @@
+// WriteScenario and ScenarioSummary (declared in scenario_file.h).
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_file.h"
+#include "hpomdp/planners/mode_sequences.h"
+
+namespace hpomdp {
+
+namespace {
+
+YAML::Emitter& Number(YAML::Emitter& out, double v) { return out << FormatNumber(v); }
+
+YAML::Emitter& Vector(YAML::Emitter& out, const Eigen::VectorXd& v) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (Eigen::Index i = 0; i < v.size(); ++i) Number(out, v(i));
+  return out << YAML::EndSeq;
+}
+
+// A square s I as s, a square diagonal matrix as its diagonal, any other as a list of rows.
+YAML::Emitter& Matrix(YAML::Emitter& out, const Eigen::MatrixXd& M) {
+  const bool square = M.rows() == M.cols() && M.rows() > 0;
+  const Eigen::MatrixXd diagonal = square ? M.diagonal().asDiagonal().toDenseMatrix() : M;
+  if (square && M == diagonal) {
+    if ((M.diagonal().array() == M(0, 0)).all()) return Number(out, M(0, 0));
+    return Vector(out, M.diagonal());
+  }
+  out << YAML::BeginSeq;
+  for (Eigen::Index i = 0; i < M.rows(); ++i) Vector(out, M.row(i).transpose());
+  return out << YAML::EndSeq;
+}
+
+void Region(YAML::Emitter& out, const GuardSet& g) {
+  out << YAML::Key << "region" << YAML::Value << YAML::BeginMap;
+  if (g.kind() == GuardKind::kBox) {
+    out << YAML::Key << "box" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "lower" << YAML::Value;
+    Vector(out, g.lower()) << YAML::Key << "upper" << YAML::Value;
+    Vector(out, g.upper()) << YAML::EndMap;
+  } else if (g.kind() == GuardKind::kPolytope) {
+    out << YAML::Key << "half_spaces" << YAML::Value << YAML::BeginSeq;
+    for (Eigen::Index i = 0; i < g.A().rows(); ++i) {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "a" << YAML::Value;
+      Vector(out, g.A().row(i).transpose()) << YAML::Key << "b" << YAML::Value;
+      Number(out, g.b()(i)) << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  } else {
+    throw std::invalid_argument("WriteScenario: a predicate region (" + g.Describe() +
+                                ") has no file form");
+  }
+  out << YAML::EndMap;
+}
+
+// The fields of mode `mode` that differ from `base` (all of them without a base).
+void ModeFields(YAML::Emitter& out, const ModeSpec& mode, const ModeSpec* base) {
+  if (!std::holds_alternative<AffineDynamics>(mode.dynamics) ||
+      !std::holds_alternative<AffineObservation>(mode.observation)) {
+    throw std::invalid_argument("WriteScenario: mode '" + mode.name +
+                                "' is nonlinear and has no file form");
+  }
+  const auto& f = std::get<AffineDynamics>(mode.dynamics);
+  const auto& h = std::get<AffineObservation>(mode.observation);
+  const AffineDynamics* bf = base ? &std::get<AffineDynamics>(base->dynamics) : nullptr;
+  const AffineObservation* bh = base ? &std::get<AffineObservation>(base->observation) : nullptr;
+  auto matrix = [&](const char* key, const Eigen::MatrixXd& M, const Eigen::MatrixXd* from) {
+    if (!from || *from != M) Matrix(out << YAML::Key << key << YAML::Value, M);
+  };
+  auto vector = [&](const char* key, const Eigen::VectorXd& v, const Eigen::VectorXd* from) {
+    if (!from || *from != v) Vector(out << YAML::Key << key << YAML::Value, v);
+  };
+  matrix("A", f.A, bf ? &bf->A : nullptr);
+  matrix("B", f.B, bf ? &bf->B : nullptr);
+  vector("c", f.c, bf ? &bf->c : nullptr);
+  matrix("C", h.C, bh ? &bh->C : nullptr);
+  vector("d", h.d, bh ? &bh->d : nullptr);
+  matrix("V", mode.V, base ? &base->V : nullptr);
+  matrix("W", mode.W, base ? &base->W : nullptr);
+}
+
+void Modes(YAML::Emitter& out, const HybridModel& model) {
+  out << YAML::Key << "modes" << YAML::Value << YAML::BeginSeq;
+  for (int q = 0; q < model.num_modes(); ++q) {
+    const ModeSpec& mode = model.mode(q);
+    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << mode.name;
+    ModeFields(out, mode, nullptr);
+    if (mode.region) Region(out, *mode.region);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+void Plant(YAML::Emitter& out, const Scenario& s) {
+  out << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "kind" << YAML::Value << "hybrid";
+  bool any = false;
+  for (int q = 0; q < s.model.num_modes(); ++q) {
+    YAML::Emitter fields;
+    fields << YAML::BeginMap;
+    ModeFields(fields, s.plant_model.mode(q), &s.model.mode(q));
+    fields << YAML::EndMap;
+    if (std::string(fields.c_str()) == "{}") continue;
+    if (!any) out << YAML::Key << "modes" << YAML::Value << YAML::BeginMap;
+    any = true;
+    out << YAML::Key << s.model.mode_name(q) << YAML::Value << YAML::BeginMap;
+    ModeFields(out, s.plant_model.mode(q), &s.model.mode(q));
+    out << YAML::EndMap;
+  }
+  if (any) out << YAML::EndMap;
+  out << YAML::EndMap;
+}
+
+void Bounds(YAML::Emitter& out, const char* key, const Eigen::VectorXd& lower,
+            const Eigen::VectorXd& upper) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "lower" << YAML::Value;
+  Vector(out, lower) << YAML::Key << "upper" << YAML::Value;
+  Vector(out, upper) << YAML::EndMap;
+}
+
+template <class T>
+void Entry(YAML::Emitter& out, const char* key, const T& value) {
+  out << YAML::Key << key << YAML::Value << value;
+}
+void Real(YAML::Emitter& out, const char* key, double value) {
+  out << YAML::Key << key << YAML::Value;
+  Number(out, value);
+}
+
+void ModeGoals(YAML::Emitter& out, const Scenario& s) {
+  const ModeGoalOptions& g = s.hierarchical.goals;
+  const int n = s.model.num_states();
+  out << YAML::Key << "mode_goals" << YAML::Value << YAML::BeginMap;
+  Entry(out, "method", g.method == ModeGoalMethod::kExactConfidence ? "exact" : "sampled");
+  // The planner's empty defaults written as what they mean: I, and the centre of the search box.
+  const Eigen::MatrixXd cov = g.confidence_covariance.size() == 0 ? Eigen::MatrixXd::Identity(n, n)
+                                                                  : g.confidence_covariance;
+  Matrix(out << YAML::Key << "confidence_covariance" << YAML::Value, cov);
+  const bool box = g.lower.size() > 0;
+  if (box) {
+    Vector(out << YAML::Key << "lower" << YAML::Value, g.lower);
+    Vector(out << YAML::Key << "upper" << YAML::Value, g.upper);
+  }
+  const Eigen::VectorXd centre = 0.5 * (box ? Eigen::VectorXd(g.lower + g.upper)
+                                            : Eigen::VectorXd(s.domain_lower + s.domain_upper));
+  Vector(out << YAML::Key << "tie_break_point" << YAML::Value,
+         g.tie_break_point.size() == 0 ? centre : g.tie_break_point);
+  Real(out, "tie_tolerance", g.tie_tolerance);
+  Entry(out, "population", g.population);
+  Entry(out, "generations", g.generations);
+  Entry(out, "seed", g.seed);
+  Entry(out, "samples", g.samples);
+  Real(out, "rbf_shape", g.rbf_shape);
+  Real(out, "rbf_smoothing", g.rbf_smoothing);
+  out << YAML::EndMap;
+}
+
+void Hierarchical(YAML::Emitter& out, const Scenario& s) {
+  const HierarchicalPlannerOptions& h = s.hierarchical;
+  out << YAML::Key << "hierarchical" << YAML::Value << YAML::BeginMap;
+  Entry(out, "leg_horizon", h.leg_horizon);
+  Entry(out, "leg_segments", h.leg_segments);
+  Entry(out, "max_candidates", h.sequences.max_candidates);
+  Entry(out, "max_intermediate_modes", h.sequences.max_intermediate_modes);
+  Real(out, "length_penalty", h.length_penalty);
+  Real(out, "ranking_tolerance", h.ranking_tolerance);
+  ModeGoals(out, s);
+  out << YAML::EndMap;
+}
+
+void StartGoalPlanner(YAML::Emitter& out, const Scenario& s) {
+  out << YAML::Key << "start" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "belief" << YAML::Value << YAML::BeginMap << YAML::Key << "mean"
+      << YAML::Value;
+  Vector(out, s.belief_mean) << YAML::Key << "covariance" << YAML::Value;
+  Matrix(out, s.belief_covariance) << YAML::EndMap << YAML::Key << "true_state" << YAML::Value;
+  Vector(out, s.true_start) << YAML::EndMap;
+
+  out << YAML::Key << "goal" << YAML::Value << YAML::BeginMap << YAML::Key << "point"
+      << YAML::Value;
+  Vector(out, s.goal);
+  Entry(out, "mode", s.hierarchical.goal_mode);
+  Real(out, "radius", s.goal_radius);
+  Real(out, "tolerance", s.goal_tolerance);
+  Real(out, "max_covariance", s.max_covariance);
+  Entry(out, "max_steps", s.max_steps);
+  out << YAML::EndMap;
+
+  out << YAML::Key << "planner" << YAML::Value << YAML::BeginMap << YAML::Key << "Q" << YAML::Value;
+  Matrix(out, s.Q) << YAML::Key << "R" << YAML::Value;
+  Matrix(out, s.R);
+  Real(out, "Q_T", s.Q_T);
+  Real(out, "Lambda", s.Lambda);
+  Entry(out, "horizon", s.horizon);
+  Entry(out, "segments", s.num_segments);
+  Real(out, "replan_threshold", s.replan_threshold);
+  Real(out, "epsilon", s.epsilon);
+  out << YAML::EndMap;
+}
+
+std::string Join(const std::vector<std::string>& names, const char* separator) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : separator) + n;
+  return out;
+}
+
+}  // namespace
+
+std::string WriteScenario(const Scenario& s) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  Entry(out, "version", kScenarioFormatVersion);
+  Entry(out, "name", s.name);
+  Entry(out, "description", s.description);
+  out << YAML::Key << "dimensions" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  Entry(out, "states", s.model.num_states());
+  Entry(out, "inputs", s.model.num_inputs());
+  Entry(out, "outputs", s.model.num_outputs());
+  out << YAML::EndMap;
+  Bounds(out, "domain", s.domain_lower, s.domain_upper);
+  if (s.u_lower.size() > 0) Bounds(out, "controls", s.u_lower, s.u_upper);
+  Modes(out, s.model);
+  Plant(out, s);
+  StartGoalPlanner(out, s);
+  Hierarchical(out, s);
+  out << YAML::EndMap;
+  if (!out.good()) throw std::logic_error("WriteScenario: " + out.GetLastError());
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string ScenarioSummary(const Scenario& s) {
+  const HybridModel& model = s.model;
+  std::ostringstream out;
+  out << "scenario '" << s.name << "': " << model.num_states() << " states, " << model.num_inputs()
+      << " inputs, " << model.num_outputs() << " outputs; domain " << FormatVector(s.domain_lower)
+      << " to " << FormatVector(s.domain_upper) << "\n";
+  out << "modes (" << model.num_modes() << "):\n";
+  const int goal = model.FindMode(s.hierarchical.goal_mode);
+  for (int q = 0; q < model.num_modes(); ++q) {
+    const ModeSpec& m = model.mode(q);
+    out << "  " << m.name << ": " << (m.region ? m.region->Describe() : "default (no region)")
+        << (q == goal ? "  [goal mode]" : "") << "\n";
+  }
+  std::vector<std::string> edges;
+  for (const auto& [from, to] : model.edges()) {
+    if (from != to) edges.push_back(model.mode_name(from) + " -> " + model.mode_name(to));
+  }
+  out << "mode graph: " << edges.size()
+      << " feasible edges (self-loops aside): " << Join(edges, ", ") << "\n";
+  const HybridBelief b0 = InitialBelief(s);
+  const int start = b0.MostLikelyMode();
+  const ModeSequenceSet candidates =
+      EnumerateModeSequences(ModeGraph::Of(model), start, goal, s.hierarchical.sequences);
+  out << "start: belief mean " << FormatVector(s.belief_mean) << ", most likely mode "
+      << model.mode_name(start) << "; true start " << FormatVector(s.true_start) << " in mode "
+      << model.mode_name(model.ActiveMode(s.true_start)) << "\n";
+  out << "goal: " << FormatVector(s.goal) << " in mode " << s.hierarchical.goal_mode << ", radius "
+      << FormatNumber(s.goal_radius) << ", max covariance " << FormatNumber(s.max_covariance)
+      << ", at most " << s.max_steps << " steps\n";
+  out << "hierarchical planner: " << candidates.sequences.size()
+      << " candidate mode sequences from the start"
+      << (candidates.capped ? " (capped by max_candidates)" : "") << "\n";
+  return out.str();
+}
+
+}  // namespace hpomdp
