@@ -198,5 +198,180 @@ TEST(ScenarioFileTest, OptionsOutOfRange) {
               "upper[1] = -2 is not above lower[1] = -2");
 }
 
+// Field by field, independently of the writer: the models (every mode's matrices and region, the
+// mode graph), the start, the goal and every planner option a file can set.
+void ExpectSameModel(const HybridModel& a, const HybridModel& b) {
+  ASSERT_EQ(a.num_modes(), b.num_modes());
+  EXPECT_EQ(a.num_states(), b.num_states());
+  EXPECT_EQ(a.num_inputs(), b.num_inputs());
+  EXPECT_EQ(a.num_outputs(), b.num_outputs());
+  EXPECT_EQ(a.default_mode(), b.default_mode());
+  EXPECT_EQ(a.edges(), b.edges());
+  for (int q = 0; q < a.num_modes(); ++q) {
+    SCOPED_TRACE(a.mode_name(q));
+    EXPECT_EQ(a.mode_name(q), b.mode_name(q));
+    EXPECT_EQ(a.affine_dynamics(q).A, b.affine_dynamics(q).A);
+    EXPECT_EQ(a.affine_dynamics(q).B, b.affine_dynamics(q).B);
+    EXPECT_EQ(a.affine_dynamics(q).c, b.affine_dynamics(q).c);
+    EXPECT_EQ(a.affine_observation(q).C, b.affine_observation(q).C);
+    EXPECT_EQ(a.affine_observation(q).d, b.affine_observation(q).d);
+    EXPECT_EQ(a.mode(q).V, b.mode(q).V);
+    EXPECT_EQ(a.mode(q).W, b.mode(q).W);
+    ASSERT_EQ(a.mode(q).region.has_value(), b.mode(q).region.has_value());
+    if (a.mode(q).region) {
+      EXPECT_EQ(a.mode(q).region->Describe(), b.mode(q).region->Describe());
+      if (a.mode(q).region->kind() == GuardKind::kPolytope) {
+        EXPECT_EQ(a.mode(q).region->A(), b.mode(q).region->A());
+        EXPECT_EQ(a.mode(q).region->b(), b.mode(q).region->b());
+      } else {
+        EXPECT_EQ(a.mode(q).region->lower(), b.mode(q).region->lower());
+        EXPECT_EQ(a.mode(q).region->upper(), b.mode(q).region->upper());
+      }
+    }
+  }
+}
+
+void ExpectSameScenario(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
+  {
+    SCOPED_TRACE("planning model");
+    ExpectSameModel(a.model, b.model);
+  }
+  {
+    SCOPED_TRACE("plant model");
+    ExpectSameModel(a.plant_model, b.plant_model);
+  }
+  EXPECT_EQ(a.domain_lower, b.domain_lower);
+  EXPECT_EQ(a.domain_upper, b.domain_upper);
+  EXPECT_EQ(a.belief_mean, b.belief_mean);
+  EXPECT_EQ(a.belief_covariance, b.belief_covariance);
+  EXPECT_EQ(a.true_start, b.true_start);
+  EXPECT_EQ(a.goal, b.goal);
+  EXPECT_EQ(a.Q, b.Q);
+  EXPECT_EQ(a.R, b.R);
+  EXPECT_EQ(a.Q_T, b.Q_T);
+  EXPECT_EQ(a.Lambda, b.Lambda);
+  EXPECT_EQ(a.horizon, b.horizon);
+  EXPECT_EQ(a.num_segments, b.num_segments);
+  EXPECT_EQ(a.u_lower, b.u_lower);
+  EXPECT_EQ(a.u_upper, b.u_upper);
+  EXPECT_EQ(a.epsilon, b.epsilon);
+  EXPECT_EQ(a.replan_threshold, b.replan_threshold);
+  EXPECT_EQ(a.goal_radius, b.goal_radius);
+  EXPECT_EQ(a.max_covariance, b.max_covariance);
+  EXPECT_EQ(a.goal_tolerance, b.goal_tolerance);
+  EXPECT_EQ(a.max_steps, b.max_steps);
+  const HierarchicalPlannerOptions &h = a.hierarchical, &g = b.hierarchical;
+  EXPECT_EQ(h.goal_mode, g.goal_mode);
+  EXPECT_EQ(h.leg_horizon, g.leg_horizon);
+  EXPECT_EQ(h.leg_segments, g.leg_segments);
+  EXPECT_EQ(h.sequences.max_candidates, g.sequences.max_candidates);
+  EXPECT_EQ(h.sequences.max_intermediate_modes, g.sequences.max_intermediate_modes);
+  EXPECT_EQ(h.length_penalty, g.length_penalty);
+  EXPECT_EQ(h.ranking_tolerance, g.ranking_tolerance);
+  EXPECT_EQ(h.goals.method, g.goals.method);
+  EXPECT_EQ(h.goals.confidence_covariance, g.goals.confidence_covariance);
+  EXPECT_EQ(h.goals.lower, g.goals.lower);
+  EXPECT_EQ(h.goals.upper, g.goals.upper);
+  EXPECT_EQ(h.goals.tie_break_point, g.goals.tie_break_point);
+  EXPECT_EQ(h.goals.tie_tolerance, g.goals.tie_tolerance);
+  EXPECT_EQ(h.goals.population, g.goals.population);
+  EXPECT_EQ(h.goals.generations, g.goals.generations);
+  EXPECT_EQ(h.goals.seed, g.goals.seed);
+  EXPECT_EQ(h.goals.samples, g.goals.samples);
+  EXPECT_EQ(h.goals.rbf_shape, g.goals.rbf_shape);
+  EXPECT_EQ(h.goals.rbf_smoothing, g.goals.rbf_smoothing);
+}
+
+// summary.json without the fields that time the work (as tests/diagrams/golden_check.cmake).
+std::string SummaryWithoutTimes(const Scenario& s, const std::vector<PlannerRuns>& runs) {
+  nlohmann::json j = nlohmann::json::parse(SummaryJson(SummarizeExperiment(s, 1, runs)));
+  for (auto& [name, planner] : j["planners"].items()) {
+    planner.erase("plan_time_s");
+    planner.erase("total_time_s");
+  }
+  return j.dump(1);
+}
+
+// The shipped walled files are the compiled scenarios: the same fields, and the same closed loop
+// (two runs of the direct planner: CSV logs byte for byte, summary.json apart from its times).
+// About 4 s in the release build.
+TEST(ScenarioFileTest, ShippedWalledFilesAreTheCompiledScenarios) {
+  for (const bool constrained : {false, true}) {
+    const Scenario compiled = MakeWalledScenario(constrained);
+    SCOPED_TRACE(compiled.name);
+    const Scenario file = MakeScenario(compiled.name);
+    ExpectSameScenario(compiled, file);
+    EXPECT_EQ(WriteScenario(compiled), WriteScenario(file));
+
+    ExperimentOptions options;
+    options.runs = 2;
+    options.seed = 1;
+    const PlannerRuns a = RunPlanner(compiled, MakeDirectPlanner(compiled), options);
+    const PlannerRuns b = RunPlanner(file, MakeDirectPlanner(file), options);
+    ASSERT_EQ(a.runs.size(), 2u);
+    ASSERT_EQ(b.runs.size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(TrajectoryCsv(compiled, a.runs[i]), TrajectoryCsv(file, b.runs[i])) << "run " << i;
+    }
+    EXPECT_EQ(SummaryWithoutTimes(compiled, {a}), SummaryWithoutTimes(file, {b}));
+  }
+}
+
+// The hierarchical planner's first plan on walled from the file and from the compiled scenario:
+// the same mode sequence and the same means. About 1 s in the release build.
+TEST(ScenarioFileTest, HierarchicalPlanFromTheFileIsTheCompiledOne) {
+  const Scenario compiled = MakeWalledScenario();
+  const Scenario file = MakeScenario("walled");
+  const BeliefPlan a =
+      MakeHierarchicalPlanner(compiled)->Plan(InitialBelief(compiled), compiled.goal, nullptr, 0);
+  const BeliefPlan b =
+      MakeHierarchicalPlanner(file)->Plan(InitialBelief(file), file.goal, nullptr, 0);
+  EXPECT_EQ(a.hierarchical.mode_sequence, b.hierarchical.mode_sequence);
+  ASSERT_EQ(a.means.size(), b.means.size());
+  for (std::size_t t = 0; t < a.means.size(); ++t) EXPECT_EQ(a.means[t], b.means[t]) << t;
+}
+
+// Load, write, load: the same scenario, for every shipped file; and the written text is a fixed
+// point of the writer.
+TEST(ScenarioFileTest, RoundTrip) {
+  for (const std::string& name : BuiltInScenarioNames()) {
+    SCOPED_TRACE(name);
+    const Scenario first = MakeScenario(name);
+    const std::string text = WriteScenario(first);
+    const Scenario second = ParseScenario(text, name + ".written.yaml");
+    ExpectSameScenario(first, second);
+    EXPECT_EQ(WriteScenario(second), text);
+  }
+}
+
+// The writer makes the documented defaults visible: a minimal file, written out, shows them.
+TEST(ScenarioFileTest, WriterShowsTheDefaults) {
+  const std::string minimal = R"(dimensions: {states: 1, inputs: 1, outputs: 1}
+domain: {lower: [0], upper: [10]}
+modes:
+  - name: free
+    W: 2
+  - name: goal
+    region: {box: {lower: [4], upper: [6]}}
+    W: 2
+start: {belief: {mean: [1], covariance: 1}, true_state: [1]}
+goal: {point: [5], mode: goal}
+planner: {Q: 1, R: 1}
+)";
+  const Scenario s = ParseScenario(minimal, "dir/minimal.yaml");
+  EXPECT_EQ(s.name, "minimal");
+  const std::string text = WriteScenario(s);
+  for (const char* line :
+       {"    A: 1\n", "    c: [0]\n", "    V: 0\n", "  horizon: 20\n", "  segments: 5\n",
+        "  Q_T: 10000\n", "  Lambda: 1e+07\n", "  max_steps: 200\n", "  radius: 0.2\n",
+        "  max_candidates: 128\n", "    confidence_covariance: 1\n", "    tie_break_point: [5]\n",
+        "  epsilon: 1e-06\n"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << " not in\n" << text;
+  }
+  EXPECT_EQ(s.plant_model.mode(1).W, s.model.mode(1).W);
+}
+
 }  // namespace
 }  // namespace hpomdp
