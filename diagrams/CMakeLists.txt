@@ -8,6 +8,7 @@ hpomdp_add_library(diagrams
     scenario.cc
     scenario_file.cc
     scenario_regions.cc
+    scenario_summary.cc
     scenario_writer.cc
     svg_figure.cc
     yaml_field.cc

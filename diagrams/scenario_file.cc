@@ -12,8 +12,8 @@
 #include <tuple>
 #include <utility>
 
-#include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/scenario_regions.h"
+#include "hpomdp/estimators/mode_transition.h"
 
 namespace hpomdp {
 
@@ -364,6 +364,18 @@ void CheckInDomain(const YamlField& f, const Scenario& s, const Eigen::VectorXd&
   }
 }
 
+// The mode of largest mass under the start belief: the most likely mode of InitialBelief
+// (closed_loop.h), which the hierarchical planner starts from.
+int MostLikelyStartMode(const Scenario& s) {
+  ModeTransition transition(s.model);
+  auto ws = transition.MakeWorkspace<double>();
+  Eigen::VectorXd masses(s.model.num_modes());
+  transition.CalcModeMasses<double>(s.belief_mean, s.belief_covariance, &ws, &masses);
+  Eigen::Index q = 0;
+  masses.maxCoeff(&q);
+  return static_cast<int>(q);
+}
+
 // The start belief and the true start; the start may not already be in the goal mode.
 void ReadStart(const YamlField& f, Scenario* s) {
   f.ExpectKeys({"belief", "true_state"});
@@ -377,7 +389,7 @@ void ReadStart(const YamlField& f, Scenario* s) {
   s->true_start = truth.Vector(n);
   CheckInDomain(truth, *s, s->true_start, "the true start");
   const int goal = s->model.FindMode(s->hierarchical.goal_mode);
-  const int most_likely = InitialBelief(*s).MostLikelyMode();
+  const int most_likely = MostLikelyStartMode(*s);
   if (most_likely == goal) {
     belief.Fail("the start belief's most likely mode is the goal mode '" +
                 s->hierarchical.goal_mode + "'");
