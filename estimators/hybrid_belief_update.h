@@ -6,6 +6,7 @@
 /// model/workspace split.
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -35,7 +36,9 @@ struct BeliefUpdateOptions {
   /// masses of eq. (4) are those of each prior component conditioned on the box
   /// (TruncateGaussianToBox on a copy): a Gaussian's mass beyond a wall is an artifact of the
   /// Gaussian form, not contact with the wall, and counting it as contact gives the wall mode's
-  /// precise reading weight while the robot is not at the wall (docs/estimators.md).
+  /// precise reading weight while the robot is not at the wall (docs/estimators.md). A component
+  /// that cannot be conditioned on the box (a degenerate one with no mass in it) keeps its
+  /// unconditioned masses (docs/faults.md).
   Eigen::VectorXd domain_lower, domain_upper;
 };
 
@@ -126,11 +129,31 @@ class HybridBeliefUpdate {
   /// (the input is fully read into the workspace before *next is written).
   /// Throws std::invalid_argument on size mismatches (naming the field and sizes) and if the
   /// Monte-Carlo estimator is selected without rng.
+  ///
+  /// Numerical contract (docs/faults.md): a belief with a non-finite entry, a non-finite u or z
+  /// is bad input (std::invalid_argument naming the field); a finite input whose update overflows
+  /// or has zero likelihood everywhere gives std::runtime_error. *next is otherwise always finite.
   void Update(const HybridBelief& belief, const Eigen::VectorXd& u, const Eigen::VectorXd& z,
               BeliefUpdateWorkspace* ws, HybridBelief* next, std::mt19937_64* rng = nullptr) const;
 
+  /// The update without a measurement (a sensor dropout): prior (eq. (5)) and mode prior
+  /// b_q_hat = Pi' b_q (eq. (4)); no posterior. The mixture weights are kept. Same contract and
+  /// aliasing as Update (*next may be &belief).
+  void Predict(const HybridBelief& belief, const Eigen::VectorXd& u, BeliefUpdateWorkspace* ws,
+               HybridBelief* next, std::mt19937_64* rng = nullptr) const;
+
  private:
   void CheckBelief(const HybridBelief& belief, const char* what) const;
+  // The first non-finite field of a belief ("mean (component 0)"), or empty.
+  static std::string NonFiniteField(const HybridBelief& belief);
+  // Throws std::runtime_error if the result of an update is not finite.
+  static void CheckResult(const HybridBelief& result, const char* what);
+  // TruncateGaussianToBox to the domain; false (and *mean, *cov unusable) when the Gaussian has no
+  // mass in it.
+  bool TruncateInDomain(Eigen::VectorXd* mean, Eigen::MatrixXd* cov) const;
+  // Prior, transition matrix and b_q_hat = Pi' b_q into ws->prior.
+  void CalcModePrior(const HybridBelief& belief, const Eigen::VectorXd& u,
+                     BeliefUpdateWorkspace* ws, std::mt19937_64* rng) const;
   static void EnsureShape(const HybridBelief& like, HybridBelief* out);
   // eq. (5) for one component: every mode with b_q > 0, moment-matched into ws->mean_, ws->cov_.
   void PredictComponent(const Eigen::VectorXd& mu, const Eigen::MatrixXd& Sigma,
