@@ -18,6 +18,7 @@
 #include "hpomdp/diagrams/output_folder.h"
 #include "hpomdp/diagrams/run_progress.h"
 #include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/diagrams/scenario_file.h"
 #include "hpomdp/diagrams/svg_figure.h"
 #include "hpomdp/diagrams/version.h"
 #include "hpomdp/framework/simulator.h"
@@ -89,7 +90,7 @@ void WriteFigure(const Scenario& scenario, const PlannerRuns& p, int figure_run,
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
         int threads, std::string out_dir, ProgressStyle progress_style, bool overwrite,
         int figure_run, const std::string& command_line) {
-  const Scenario scenario = MakeScenario(name);
+  const Scenario scenario = ResolveScenario(name);
   if (runs < 1) throw UsageError("--runs must be at least 1");
   if (threads < 1) throw UsageError("--threads must be at least 1");
   if (figure_run < 0 || figure_run >= runs) {
@@ -218,7 +219,7 @@ void PrintHierarchical(const HierarchicalPlanner& planner, const BeliefPlan& pla
 
 int Plan(const std::string& name, const std::string& planner_kind, int threads, bool json) {
   if (threads < 1) throw UsageError("--threads must be at least 1");
-  Scenario scenario = MakeScenario(name);
+  Scenario scenario = ResolveScenario(name);
   scenario.hierarchical.threads = threads;
   auto planner = MakePlanner(scenario, planner_kind);
   const BeliefPlan plan = planner->Plan(InitialBelief(scenario), scenario.goal, nullptr, 0);
@@ -310,8 +311,7 @@ int Main(int argc, char** argv) {
   bool no_progress = false, json = false, overwrite = false;
 
   auto* run = app.add_subcommand("run", "run closed-loop experiments and write results");
-  run->add_option("scenario", scenario, "built-in scenario name (see hpomdp scenarios)")
-      ->required();
+  run->add_option("scenario", scenario, "built-in scenario name or scenario file")->required();
   run->add_option("--planner", run_planner, "hierarchical, direct or both")
       ->check(CLI::IsMember({"hierarchical", "direct", "both"}));
   run->add_option("--runs", runs, "number of runs per planner");
@@ -327,8 +327,7 @@ int Main(int argc, char** argv) {
                 "replace the files of an earlier run in the output directory (removed first)");
 
   auto* plan = app.add_subcommand("plan", "make the first plan from the initial belief");
-  plan->add_option("scenario", scenario, "built-in scenario name (see hpomdp scenarios)")
-      ->required();
+  plan->add_option("scenario", scenario, "built-in scenario name or scenario file")->required();
   plan->add_option("--planner", plan_planner, "hierarchical or direct")
       ->check(CLI::IsMember({"hierarchical", "direct"}));
   plan->add_option("--threads", threads,
@@ -336,10 +335,13 @@ int Main(int argc, char** argv) {
   plan->add_flag("--json", json, "print the plan as JSON");
 
   auto* diagram = app.add_subcommand("diagram", "print the closed-loop diagram as Graphviz DOT");
-  diagram->add_option("scenario", scenario, "built-in scenario name (see hpomdp scenarios)")
-      ->required();
+  diagram->add_option("scenario", scenario, "built-in scenario name or scenario file")->required();
 
   auto* scenarios = app.add_subcommand("scenarios", "list the built-in scenarios");
+
+  std::string check_file;
+  auto* check = app.add_subcommand("check", "validate a scenario file and print its summary");
+  check->add_option("file", check_file, "scenario file (or built-in name)")->required();
 
   std::string demo_name;
   auto* demo = app.add_subcommand("demo", "run a built-in demo diagram");
@@ -368,11 +370,16 @@ int Main(int argc, char** argv) {
     }
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {
-      const Scenario s = MakeScenario(scenario);
+      const Scenario s = ResolveScenario(scenario);
       std::cout << BuildClosedLoop(s, MakeDirectPlanner(s)).diagram->GetGraphvizString();
       return 0;
     }
     if (*demo) return DemoBouncingBall();
+    if (*check) {
+      const Scenario s = ResolveScenario(check_file);
+      std::cout << check_file << ": valid\n" << ScenarioSummary(s);
+      return 0;
+    }
     if (*scenarios) {
       for (const auto& name : BuiltInScenarioNames()) {
         std::cout << name << "\t" << MakeScenario(name).description << "\n";

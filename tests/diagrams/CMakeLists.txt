@@ -52,3 +52,6 @@ hpomdp_add_test(svg_figure_test SOURCES svg_figure_test.cc LIBS hpomdp::diagrams
 hpomdp_add_test(fault_test SOURCES fault_test.cc LIBS hpomdp::diagrams)
 # Many-seed fault sweeps (dropout length, model mismatch): 8 tests of 10 runs, labelled long.
 hpomdp_add_test(fault_long_test SOURCES fault_long_test.cc LIBS hpomdp::diagrams LABELS long)
+# Scenario files: errors, the shipped walled files against the compiled scenario, the round trip.
+hpomdp_add_test(scenario_file_test SOURCES scenario_file_test.cc LIBS hpomdp::diagrams
+  nlohmann_json::nlohmann_json)

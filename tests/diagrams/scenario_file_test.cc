@@ -1,0 +1,377 @@
+// Scenario files: every error class reported at its file, line, column and field path; the
+// shipped walled files against the compiled scenario (same model and options, same closed-loop
+// results); the writer's round trip.
+#include "hpomdp/diagrams/scenario_file.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/experiment.h"
+#include "hpomdp/diagrams/experiment_summary.h"
+
+namespace hpomdp {
+namespace {
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string WalledText() { return ReadText(FindBuiltInScenario("walled")); }
+
+// `text` with the first occurrence of `from` replaced by `to` (which must be there).
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// The 1-based line and column of the first occurrence of `snippet` in `text`.
+std::pair<int, int> Where(const std::string& text, const std::string& snippet) {
+  const std::size_t at = text.find(snippet);
+  EXPECT_NE(at, std::string::npos) << snippet;
+  const std::size_t line_start = text.rfind('\n', at);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  const int column = static_cast<int>(at - (line_start == std::string::npos ? 0 : line_start + 1));
+  return {line, column + 1};
+}
+
+// Parsing `text` fails `offset` characters into the first occurrence of `at`, with `field` and a
+// reason containing `reason`.
+void ExpectError(const std::string& text, const std::string& at, const std::string& field,
+                 const std::string& reason, int offset = 0) {
+  const auto [line, at_column] = Where(text, at);
+  const int column = at_column + offset;
+  try {
+    ParseScenario(text, "test.yaml");
+    ADD_FAILURE() << "no error for " << field;
+  } catch (const YamlFileError& e) {
+    EXPECT_EQ(e.file(), "test.yaml");
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_EQ(e.column(), column) << e.what();
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()), "test.yaml:" + std::to_string(line) + ":" +
+                                         std::to_string(column) + ": " +
+                                         (field.empty() ? "" : field + ": ") + e.reason());
+  }
+}
+
+TEST(ScenarioFileTest, ShippedWalledParses) {
+  const Scenario s = ParseScenario(WalledText(), "walled.yaml");
+  EXPECT_EQ(s.name, "walled");
+  EXPECT_EQ(s.model.num_modes(), 4);
+  EXPECT_EQ(s.model.default_mode(), 0);
+  EXPECT_EQ(s.model.mode(1).W(0, 0), 0.01);
+  EXPECT_EQ(s.hierarchical.goal_mode, "goal");
+}
+
+TEST(ScenarioFileTest, YamlSyntaxErrorAtItsPosition) {
+  const std::string text = Replace(WalledText(), "  horizon: 20", "  horizon: [20");
+  try {
+    ParseScenario(text, "test.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const YamlFileError& e) {
+    // The parser notices the unclosed list at the end of the document or at the next key.
+    EXPECT_GE(e.line(), Where(text, "horizon: [20").first) << e.what();
+    EXPECT_NE(e.reason().find("YAML syntax"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioFileTest, WrongTypes) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "horizon: 20", "horizon: twenty"), "twenty", "planner.horizon",
+              "expected an integer, got 'twenty'");
+  ExpectError(Replace(w, "horizon: 20", "horizon: 20.5"), "20.5", "planner.horizon",
+              "expected an integer");
+  ExpectError(Replace(w, "Q_T: 1e4", "Q_T: [1e4]"), "[1e4]", "planner.Q_T",
+              "expected a number, got a list of 1");
+  ExpectError(Replace(w, "mode: goal", "mode: {name: goal}"), "{name: goal}", "goal.mode",
+              "expected a text, got a map");
+  ExpectError(Replace(w, "Lambda: 1e7", "Lambda: .nan"), ".nan", "planner.Lambda", "NaN");
+  ExpectError(Replace(w, "Lambda: 1e7", "Lambda: .inf"), "Lambda: .inf", "planner.Lambda",
+              "expected a finite number", 8);
+}
+
+TEST(ScenarioFileTest, WrongSizes) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "W: [0.01, 15]", "W: [[1, 0], [0, 1], [0, 0]]"), "[[1, 0]", "modes[1].W",
+              "expected a 2x2 matrix, got 3 rows");
+  ExpectError(Replace(w, "W: [0.01, 15]", "W: [[1, 0], [0, 1, 2]]"), "[0, 1, 2]", "modes[1].W[1]",
+              "expected a row of 2 numbers");
+  ExpectError(Replace(w, "mean: [5, 5]", "mean: [5, 5, 5]"), "[5, 5, 5]", "start.belief.mean",
+              "expected a list of 2 numbers, got 3");
+  ExpectError(Replace(w, "W: [15, 0.01]", "W: [15, 0.01, 1]"), "[15, 0.01, 1]", "modes[2].W",
+              "(or its diagonal of 2), got 3 numbers");
+}
+
+TEST(ScenarioFileTest, UnknownRepeatedAndMissingKeys) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "  horizon: 20", "  horizn: 20"), "horizn", "planner.horizn",
+              "unknown key 'horizn'");
+  ExpectError(Replace(w, "    W: [0.01, 15]", "    W: [0.01, 15]\n    w: 1"), "w: 1", "modes[1].w",
+              "unknown key 'w'");
+  ExpectError(Replace(w, "  horizon: 20", "  horizon: 20\n  horizon: 30"), "horizon: 30",
+              "planner.horizon", "key given twice");
+  ExpectError(Replace(w, "  Q: 0.5\n", ""), "R: 10", "planner", "missing required key 'Q'");
+}
+
+TEST(ScenarioFileTest, Covariances) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "W: [0.01, 15]", "W: [[1, 0.5], [0.4, 1]]"), "[[1, 0.5]", "modes[1].W",
+              "not symmetric");
+  ExpectError(Replace(w, "W: [0.01, 15]", "W: [0, 15]"), "[0, 15]", "modes[1].W",
+              "not positive definite");
+  ExpectError(Replace(w, "covariance: 11.5", "covariance: [[1, 2], [2, 1]]"), "[[1, 2]",
+              "start.belief.covariance", "not positive definite (smallest eigenvalue -");
+  // V may be singular (the paper's V = 0), not indefinite.
+  ExpectError(Replace(w, "  - name: goal ", "  - name: goal\n    V: [1, -1]\n "), "[1, -1]",
+              "modes[3].V", "not positive semidefinite");
+}
+
+TEST(ScenarioFileTest, GoalAndStart) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "point: [0, 0]", "point: [0, 16]"), "[0, 16]", "goal.point",
+              "the goal [0, 16] is outside the domain");
+  ExpectError(Replace(w, "true_state: [3.5, 2.0]", "true_state: [3.5, -3]"), "[3.5, -3]",
+              "start.true_state", "outside the domain");
+  ExpectError(Replace(w, "mode: goal", "mode: gaol"), "gaol", "goal.mode", "no mode named 'gaol'");
+  // A start belief concentrated in the goal region.
+  ExpectError(Replace(w, "belief: {mean: [5, 5], covariance: 11.5}",
+                      "belief: {mean: [0.05, 0], covariance: 0.001}"),
+              "{mean: [0.05", "start.belief", "most likely mode is the goal mode 'goal'");
+  ExpectError(Replace(w, "true_state: [3.5, 2.0]", "true_state: [0.1, 0.1]"), "[0.1, 0.1]",
+              "start.true_state", "in the goal mode");
+}
+
+TEST(ScenarioFileTest, OverlappingRegions) {
+  const std::string w = WalledText();
+  // Box against box: exact.
+  ExpectError(Replace(w, "lower: [-0.2, -0.2], upper: [0.2, 0.2]",
+                      "lower: [-2.5, -0.2], upper: [0.2, 0.2]"),
+              "{box: {lower: [-2.5", "modes[3].region",
+              "overlaps modes[1] ('wall_left')'s with positive volume");
+  // A half-space against a box: found on the grid.
+  ExpectError(Replace(w, "{box: {lower: [-0.2, -0.2], upper: [0.2, 0.2]}}",
+                      "{half_spaces: [{a: [1, 1], b: -3}]}"),
+              "{half_spaces", "modes[3].region", "overlaps modes[1] ('wall_left')'s, e.g. at");
+  // Sharing only a boundary is not an overlap (walled's wall regions meet at x = -1.9).
+  EXPECT_NO_THROW(ParseScenario(w, "test.yaml"));
+}
+
+TEST(ScenarioFileTest, GapsWithoutDefaultModeAreErrors) {
+  // The free mode given a region above y = 0.2: the strip -1.9 < y < 0.2 beside the goal is in no
+  // mode.
+  const std::string w = Replace(
+      WalledText(), "  - name: free          # no region",
+      "  - name: free\n    region: {box: {lower: [-1.9, 0.2], upper: [.inf, .inf]}}\n    #");
+  try {
+    ParseScenario(w, "test.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const YamlFileError& e) {
+    EXPECT_EQ(e.field(), "modes") << e.what();
+    EXPECT_EQ(e.line(), Where(w, "  - name: free").first) << e.what();
+    EXPECT_NE(e.reason().find("is in no mode's region"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioFileTest, OptionsOutOfRange) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "segments: 5", "segments: 3"), "horizon: 20", "planner.horizon",
+              "not a multiple of 3 segments", 9);
+  ExpectError(Replace(w, "radius: 0.2", "radius: 0"), "radius: 0", "goal.radius", "must be > 0", 8);
+  ExpectError(Replace(w, "plant: {kind: hybrid}", "plant: {kind: bullet}"), "bullet", "plant.kind",
+              "unknown plant kind 'bullet'");
+  ExpectError(Replace(w, "plant: {kind: hybrid}", "plant: {kind: hybrid, modes: {wal: {B: 1}}}"),
+              "wal:", "plant.modes.wal", "unknown key 'wal'");
+  ExpectError(Replace(w, "version: 1", "version: 2"), "version: 2", "version", "reads version 1",
+              9);
+  ExpectError(Replace(w, "upper: [15, 15]", "upper: [15, -2]"), "[15, -2]", "domain.upper",
+              "upper[1] = -2 is not above lower[1] = -2");
+}
+
+// Field by field, independently of the writer: the models (every mode's matrices and region, the
+// mode graph), the start, the goal and every planner option a file can set.
+void ExpectSameModel(const HybridModel& a, const HybridModel& b) {
+  ASSERT_EQ(a.num_modes(), b.num_modes());
+  EXPECT_EQ(a.num_states(), b.num_states());
+  EXPECT_EQ(a.num_inputs(), b.num_inputs());
+  EXPECT_EQ(a.num_outputs(), b.num_outputs());
+  EXPECT_EQ(a.default_mode(), b.default_mode());
+  EXPECT_EQ(a.edges(), b.edges());
+  for (int q = 0; q < a.num_modes(); ++q) {
+    SCOPED_TRACE(a.mode_name(q));
+    EXPECT_EQ(a.mode_name(q), b.mode_name(q));
+    EXPECT_EQ(a.affine_dynamics(q).A, b.affine_dynamics(q).A);
+    EXPECT_EQ(a.affine_dynamics(q).B, b.affine_dynamics(q).B);
+    EXPECT_EQ(a.affine_dynamics(q).c, b.affine_dynamics(q).c);
+    EXPECT_EQ(a.affine_observation(q).C, b.affine_observation(q).C);
+    EXPECT_EQ(a.affine_observation(q).d, b.affine_observation(q).d);
+    EXPECT_EQ(a.mode(q).V, b.mode(q).V);
+    EXPECT_EQ(a.mode(q).W, b.mode(q).W);
+    ASSERT_EQ(a.mode(q).region.has_value(), b.mode(q).region.has_value());
+    if (a.mode(q).region) {
+      EXPECT_EQ(a.mode(q).region->Describe(), b.mode(q).region->Describe());
+      if (a.mode(q).region->kind() == GuardKind::kPolytope) {
+        EXPECT_EQ(a.mode(q).region->A(), b.mode(q).region->A());
+        EXPECT_EQ(a.mode(q).region->b(), b.mode(q).region->b());
+      } else {
+        EXPECT_EQ(a.mode(q).region->lower(), b.mode(q).region->lower());
+        EXPECT_EQ(a.mode(q).region->upper(), b.mode(q).region->upper());
+      }
+    }
+  }
+}
+
+void ExpectSameScenario(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
+  {
+    SCOPED_TRACE("planning model");
+    ExpectSameModel(a.model, b.model);
+  }
+  {
+    SCOPED_TRACE("plant model");
+    ExpectSameModel(a.plant_model, b.plant_model);
+  }
+  EXPECT_EQ(a.domain_lower, b.domain_lower);
+  EXPECT_EQ(a.domain_upper, b.domain_upper);
+  EXPECT_EQ(a.belief_mean, b.belief_mean);
+  EXPECT_EQ(a.belief_covariance, b.belief_covariance);
+  EXPECT_EQ(a.true_start, b.true_start);
+  EXPECT_EQ(a.goal, b.goal);
+  EXPECT_EQ(a.Q, b.Q);
+  EXPECT_EQ(a.R, b.R);
+  EXPECT_EQ(a.Q_T, b.Q_T);
+  EXPECT_EQ(a.Lambda, b.Lambda);
+  EXPECT_EQ(a.horizon, b.horizon);
+  EXPECT_EQ(a.num_segments, b.num_segments);
+  EXPECT_EQ(a.u_lower, b.u_lower);
+  EXPECT_EQ(a.u_upper, b.u_upper);
+  EXPECT_EQ(a.epsilon, b.epsilon);
+  EXPECT_EQ(a.replan_threshold, b.replan_threshold);
+  EXPECT_EQ(a.goal_radius, b.goal_radius);
+  EXPECT_EQ(a.max_covariance, b.max_covariance);
+  EXPECT_EQ(a.goal_tolerance, b.goal_tolerance);
+  EXPECT_EQ(a.max_steps, b.max_steps);
+  const HierarchicalPlannerOptions &h = a.hierarchical, &g = b.hierarchical;
+  EXPECT_EQ(h.goal_mode, g.goal_mode);
+  EXPECT_EQ(h.leg_horizon, g.leg_horizon);
+  EXPECT_EQ(h.leg_segments, g.leg_segments);
+  EXPECT_EQ(h.sequences.max_candidates, g.sequences.max_candidates);
+  EXPECT_EQ(h.sequences.max_intermediate_modes, g.sequences.max_intermediate_modes);
+  EXPECT_EQ(h.length_penalty, g.length_penalty);
+  EXPECT_EQ(h.ranking_tolerance, g.ranking_tolerance);
+  EXPECT_EQ(h.goals.method, g.goals.method);
+  EXPECT_EQ(h.goals.confidence_covariance, g.goals.confidence_covariance);
+  EXPECT_EQ(h.goals.lower, g.goals.lower);
+  EXPECT_EQ(h.goals.upper, g.goals.upper);
+  EXPECT_EQ(h.goals.tie_break_point, g.goals.tie_break_point);
+  EXPECT_EQ(h.goals.tie_tolerance, g.goals.tie_tolerance);
+  EXPECT_EQ(h.goals.population, g.goals.population);
+  EXPECT_EQ(h.goals.generations, g.goals.generations);
+  EXPECT_EQ(h.goals.seed, g.goals.seed);
+  EXPECT_EQ(h.goals.samples, g.goals.samples);
+  EXPECT_EQ(h.goals.rbf_shape, g.goals.rbf_shape);
+  EXPECT_EQ(h.goals.rbf_smoothing, g.goals.rbf_smoothing);
+}
+
+// summary.json without the fields that time the work (as tests/diagrams/golden_check.cmake).
+std::string SummaryWithoutTimes(const Scenario& s, const std::vector<PlannerRuns>& runs) {
+  nlohmann::json j = nlohmann::json::parse(SummaryJson(SummarizeExperiment(s, 1, runs)));
+  for (auto& [name, planner] : j["planners"].items()) {
+    planner.erase("plan_time_s");
+    planner.erase("total_time_s");
+  }
+  return j.dump(1);
+}
+
+// The shipped walled files are the compiled scenarios: the same fields, and the same closed loop
+// (two runs of the direct planner: CSV logs byte for byte, summary.json apart from its times).
+// About 4 s in the release build.
+TEST(ScenarioFileTest, ShippedWalledFilesAreTheCompiledScenarios) {
+  for (const bool constrained : {false, true}) {
+    const Scenario compiled = MakeWalledScenario(constrained);
+    SCOPED_TRACE(compiled.name);
+    const Scenario file = MakeScenario(compiled.name);
+    ExpectSameScenario(compiled, file);
+    EXPECT_EQ(WriteScenario(compiled), WriteScenario(file));
+
+    ExperimentOptions options;
+    options.runs = 2;
+    options.seed = 1;
+    const PlannerRuns a = RunPlanner(compiled, MakeDirectPlanner(compiled), options);
+    const PlannerRuns b = RunPlanner(file, MakeDirectPlanner(file), options);
+    ASSERT_EQ(a.runs.size(), 2u);
+    ASSERT_EQ(b.runs.size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(TrajectoryCsv(compiled, a.runs[i]), TrajectoryCsv(file, b.runs[i])) << "run " << i;
+    }
+    EXPECT_EQ(SummaryWithoutTimes(compiled, {a}), SummaryWithoutTimes(file, {b}));
+  }
+}
+
+// The hierarchical planner's first plan on walled from the file and from the compiled scenario:
+// the same mode sequence and the same means. About 1 s in the release build.
+TEST(ScenarioFileTest, HierarchicalPlanFromTheFileIsTheCompiledOne) {
+  const Scenario compiled = MakeWalledScenario();
+  const Scenario file = MakeScenario("walled");
+  const BeliefPlan a =
+      MakeHierarchicalPlanner(compiled)->Plan(InitialBelief(compiled), compiled.goal, nullptr, 0);
+  const BeliefPlan b =
+      MakeHierarchicalPlanner(file)->Plan(InitialBelief(file), file.goal, nullptr, 0);
+  EXPECT_EQ(a.hierarchical.mode_sequence, b.hierarchical.mode_sequence);
+  ASSERT_EQ(a.means.size(), b.means.size());
+  for (std::size_t t = 0; t < a.means.size(); ++t) EXPECT_EQ(a.means[t], b.means[t]) << t;
+}
+
+// Load, write, load: the same scenario, for every shipped file; and the written text is a fixed
+// point of the writer.
+TEST(ScenarioFileTest, RoundTrip) {
+  for (const std::string& name : BuiltInScenarioNames()) {
+    SCOPED_TRACE(name);
+    const Scenario first = MakeScenario(name);
+    const std::string text = WriteScenario(first);
+    const Scenario second = ParseScenario(text, name + ".written.yaml");
+    ExpectSameScenario(first, second);
+    EXPECT_EQ(WriteScenario(second), text);
+  }
+}
+
+// The writer makes the documented defaults visible: a minimal file, written out, shows them.
+TEST(ScenarioFileTest, WriterShowsTheDefaults) {
+  const std::string minimal = R"(dimensions: {states: 1, inputs: 1, outputs: 1}
+domain: {lower: [0], upper: [10]}
+modes:
+  - name: free
+    W: 2
+  - name: goal
+    region: {box: {lower: [4], upper: [6]}}
+    W: 2
+start: {belief: {mean: [1], covariance: 1}, true_state: [1]}
+goal: {point: [5], mode: goal}
+planner: {Q: 1, R: 1}
+)";
+  const Scenario s = ParseScenario(minimal, "dir/minimal.yaml");
+  EXPECT_EQ(s.name, "minimal");
+  const std::string text = WriteScenario(s);
+  for (const char* line :
+       {"    A: 1\n", "    c: [0]\n", "    V: 0\n", "  horizon: 20\n", "  segments: 5\n",
+        "  Q_T: 10000\n", "  Lambda: 1e+07\n", "  max_steps: 200\n", "  radius: 0.2\n",
+        "  max_candidates: 128\n", "    confidence_covariance: 1\n", "    tie_break_point: [5]\n",
+        "  epsilon: 1e-06\n"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << " not in\n" << text;
+  }
+  EXPECT_EQ(s.plant_model.mode(1).W, s.model.mode(1).W);
+}
+
+}  // namespace
+}  // namespace hpomdp
