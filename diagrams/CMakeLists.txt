@@ -5,9 +5,13 @@ hpomdp_add_library(diagrams
     episode.cc
     experiment.cc
     experiment_summary.cc
+    insertion_episode.cc
+    insertion_figure.cc
+    insertion_loop.cc
+    insertion_scenario.cc
     scenario.cc
     svg_figure.cc
-  PUBLIC_DEPS hpomdp::planners hpomdp::systems hpomdp::estimators hpomdp::framework
+  PUBLIC_DEPS hpomdp::planners hpomdp::insertion hpomdp::systems hpomdp::estimators hpomdp::framework
   PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(hpomdp hpomdp_main.cc)

@@ -15,20 +15,19 @@ uint64_t RunSeed(uint64_t seed, int run) {
   return MixSeed(seed, 1000 + static_cast<uint64_t>(run));
 }
 
-PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
-                       const ExperimentOptions& options) {
+PlannerRuns RunEpisodes(const std::string& planner,
+                        const std::function<EpisodeResult(int, uint64_t)>& episode,
+                        const ExperimentOptions& options) {
   PlannerRuns result;
-  result.planner = planner->name();
+  result.planner = planner;
   result.runs.resize(options.runs);
-  // One diagram serves every run: all that changes lives in each run's context.
-  const ClosedLoop loop = BuildClosedLoop(scenario, planner);
   std::atomic<int> next{0};
   std::mutex report;
   std::exception_ptr failure;
   auto worker = [&]() {
     for (int i = next++; i < options.runs; i = next++) {
       try {
-        result.runs[i] = RunEpisode(scenario, loop, RunSeed(options.seed, i));
+        result.runs[i] = episode(i, RunSeed(options.seed, i));
         if (options.on_run) {
           std::lock_guard<std::mutex> lock(report);
           options.on_run(result.planner, i, result.runs[i]);
@@ -47,6 +46,15 @@ PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPla
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
   return result;
+}
+
+PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
+                       const ExperimentOptions& options) {
+  // One diagram serves every run: all that changes lives in each run's context.
+  const ClosedLoop loop = BuildClosedLoop(scenario, planner);
+  return RunEpisodes(
+      planner->name(), [&](int, uint64_t seed) { return RunEpisode(scenario, loop, seed); },
+      options);
 }
 
 std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run) {

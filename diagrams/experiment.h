@@ -30,6 +30,12 @@ struct ExperimentOptions {
 /// The seed of run i of an experiment seeded with `seed`.
 uint64_t RunSeed(uint64_t seed, int run);
 
+/// Runs `options.runs` episodes named `planner`: run i is episode(i, RunSeed(options.seed, i)),
+/// on options.threads threads (episode must be safe to call from several at once).
+PlannerRuns RunEpisodes(const std::string& planner,
+                        const std::function<EpisodeResult(int, uint64_t)>& episode,
+                        const ExperimentOptions& options);
+
 /// Runs `options.runs` closed-loop episodes of `planner` on `scenario`. Run i
 /// uses RunSeed(options.seed, i), so the results are the same for any
 /// thread count.

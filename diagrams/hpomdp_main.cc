@@ -12,6 +12,9 @@
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/experiment.h"
 #include "hpomdp/diagrams/experiment_summary.h"
+#include "hpomdp/diagrams/insertion_episode.h"
+#include "hpomdp/diagrams/insertion_figure.h"
+#include "hpomdp/diagrams/insertion_loop.h"
 #include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/diagrams/svg_figure.h"
 #include "hpomdp/framework/simulator.h"
@@ -36,6 +39,22 @@ void WriteFile(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
   if (!out) throw std::runtime_error("could not write " + path.string());
+}
+
+// The runs of a scenario whose plant is the Bullet insertion scene: CSV logs with the scene's
+// columns, the figure in the wing's plane.
+PlannerRuns RunInsertion(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
+                         const ExperimentOptions& options, const std::filesystem::path& out_dir) {
+  const InsertionTask task = MakeInsertionTask();
+  InsertionPlannerRuns r = RunInsertionPlanner(scenario, task, std::move(planner), options);
+  const std::string& name = r.runs.planner;
+  for (std::size_t i = 0; i < r.runs.runs.size(); ++i) {
+    WriteFile(out_dir / (name + "_run" + std::to_string(i) + ".csv"),
+              InsertionTrajectoryCsv(scenario, r.runs.runs[i], r.steps[i]));
+  }
+  WriteFile(out_dir / (name + ".svg"),
+            InsertionFigureSvg(scenario, task, name, r.runs.runs.front(), r.steps.front()));
+  return std::move(r.runs);
 }
 
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
@@ -68,6 +87,10 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   }
   std::vector<PlannerRuns> results;
   for (const auto& planner : planners) {
+    if (scenario.plant_kind == PlantKind::kInsertion) {
+      results.push_back(RunInsertion(scenario, planner, options, out_dir));
+      continue;
+    }
     results.push_back(RunPlanner(scenario, planner, options));
     const PlannerRuns& p = results.back();
     for (size_t i = 0; i < p.runs.size(); ++i) {
@@ -279,6 +302,11 @@ int Main(int argc, char** argv) {
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {
       const Scenario s = MakeScenario(scenario);
+      if (s.plant_kind == PlantKind::kInsertion) {
+        std::cout << BuildInsertionLoop(s, MakeInsertionTask(), MakeDirectPlanner(s))
+                         .diagram->GetGraphvizString();
+        return 0;
+      }
       std::cout << BuildClosedLoop(s, MakeDirectPlanner(s)).diagram->GetGraphvizString();
       return 0;
     }

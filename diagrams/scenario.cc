@@ -3,17 +3,23 @@
 #include <limits>
 #include <stdexcept>
 
+#include "hpomdp/diagrams/insertion_scenario.h"
+
 namespace hpomdp {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-std::vector<std::string> BuiltInScenarioNames() { return {"walled", "walled-constrained"}; }
+std::vector<std::string> BuiltInScenarioNames() {
+  return {"walled", "walled-constrained", "insertion", "insertion-paper-noise"};
+}
 
 Scenario MakeScenario(const std::string& name) {
   if (name == "walled") return MakeWalledScenario();
   if (name == "walled-constrained") return MakeWalledScenario(/*constrained_walls=*/true);
+  if (name == "insertion") return MakeInsertionScenario();
+  if (name == "insertion-paper-noise") return MakeInsertionScenario(kPaperProcessNoise);
   std::string known;
   for (const auto& n : BuiltInScenarioNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown scenario '" + name + "' (built-in: " + known + ")");

@@ -9,6 +9,10 @@
 
 namespace hpomdp {
 
+/// What simulates the true plant of a scenario: the hybrid model itself (HybridPlant, clamped
+/// to the domain), or the Bullet insertion scene (diagrams/insertion_loop.h).
+enum class PlantKind { kHybrid, kInsertion };
+
 /// Everything that defines a planning experiment: the model the estimator
 /// and planner use, the true plant, the start, the goal, the costs and the
 /// termination test. Built-in scenarios come from MakeScenario(name).
@@ -17,8 +21,10 @@ struct Scenario {
   std::string description;
   /// The model of the estimator and the planners.
   HybridModel model;
-  /// The model of the true plant (often the same as `model`).
+  /// The model of the true plant (often the same as `model`). For kInsertion, the model of
+  /// the sensor only (its observation noise in each contact state).
   HybridModel plant_model;
+  PlantKind plant_kind = PlantKind::kHybrid;
   /// Walls of the true plant: the state is clamped into this box.
   Eigen::VectorXd domain_lower{}, domain_upper{};
   /// Initial belief N(belief_mean, belief_covariance) and the true start.

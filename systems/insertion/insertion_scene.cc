@@ -31,6 +31,9 @@ void RequirePositive(double value, const char* field) {
 void ValidateOptions(const InsertionSceneOptions& o) {
   RequirePositive(o.step_period, "step_period");
   RequirePositive(o.internal_rate, "internal_rate");
+  if (!(o.offset >= 0) || !std::isfinite(o.offset)) {
+    throw std::invalid_argument("InsertionScene: options.offset must be >= 0 and finite");
+  }
   RequirePositive(o.gear_half_width, "gear_half_width");
   RequirePositive(o.gear_height, "gear_height");
   RequirePositive(o.gear_mass, "gear_mass");
@@ -134,7 +137,8 @@ InsertionScene::InsertionScene(InsertionSceneOptions options) : options_(std::mo
   DeclareVectorOutputPort("pose", 3, &InsertionScene::CalcPose, kDiscreteStateTicket);
   DeclareVectorOutputPort("contact", 4, &InsertionScene::CalcContact, kDiscreteStateTicket);
   DeclareVectorOutputPort("seated", 1, &InsertionScene::CalcSeated, kDiscreteStateTicket);
-  DeclarePeriodicDiscreteUpdateEvent(options_.step_period, 0.0, &InsertionScene::Update);
+  DeclarePeriodicDiscreteUpdateEvent(options_.step_period, options_.offset,
+                                     &InsertionScene::Update);
 }
 
 void InsertionScene::CheckClearOfWing(const Eigen::Vector3d& tip, const char* what) const {

@@ -27,6 +27,8 @@ struct InsertionSceneOptions {
   /// step_period * internal_rate must be a whole number of internal steps.
   double step_period = 0.5;
   double internal_rate = 1000.0;
+  /// The updates run at t = offset + k step_period (a closed loop orders its blocks this way).
+  double offset = 0.0;
   /// The gear: a square peg of this half width and height, and its mass.
   double gear_half_width = 0.25;
   double gear_height = 2.0;

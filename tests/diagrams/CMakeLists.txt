@@ -18,3 +18,8 @@ hpomdp_add_test(closed_loop_allocation_test SOURCES closed_loop_allocation_test.
 # The hierarchical planner on walled (a few plans, about 10 s in the release build).
 hpomdp_add_test(hierarchical_planner_test SOURCES hierarchical_planner_test.cc
   LIBS hpomdp::diagrams)
+# The insertion scenario's closed loop with the Bullet scene as the plant.
+hpomdp_add_test(insertion_loop_test SOURCES insertion_loop_test.cc LIBS hpomdp::diagrams)
+# Ten hierarchical insertion runs on two threads (about 40 s of CPU): labelled long.
+hpomdp_add_test(insertion_experiment_test SOURCES insertion_experiment_test.cc
+  LIBS hpomdp::diagrams LABELS long)

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hpomdp/diagrams/episode.h"
+#include "hpomdp/diagrams/experiment.h"
+#include "hpomdp/diagrams/insertion_loop.h"
+#include "hpomdp/diagrams/insertion_scenario.h"
+
+namespace hpomdp {
+
+/// What an insertion run's steps have beyond EpisodeStep (whose true_state is the tip's (x, y)
+/// and true_mode the contact's mode, InsertionContactMode).
+struct InsertionStepInfo {
+  /// The tip's height (cm), the scene's contact code (InsertionContact) and seated flag.
+  double z = 0.0;
+  int contact = 0;
+  bool seated = false;
+  /// 1: localization (the closed loop), 2: the move above the hole and the insertion.
+  int phase = 1;
+};
+
+/// One insertion run: the EpisodeResult in the fields every scenario has (terminated = the
+/// localization's termination test held; success = Bullet's seated flag at the end;
+/// final_error = the tip's final (x, y) minus the hole's centre; final_max_cov_eig = that of
+/// the belief the insertion started from), and the steps' extra values, one per trajectory
+/// entry.
+struct InsertionRun {
+  EpisodeResult result;
+  std::vector<InsertionStepInfo> steps;
+  /// Steps of the localization phase.
+  int localization_steps = 0;
+};
+
+/// Runs the localization closed loop `loop` until the termination test holds or
+/// scenario.max_steps pass, then (if it held) the scripted phase 2 of `task` from the belief
+/// mean: lift, move above the hole, move down (docs/insertion.md). All noise comes from `seed`.
+InsertionRun RunInsertionEpisode(const Scenario& scenario, const InsertionTask& task,
+                                 const InsertionLoop& loop, uint64_t seed);
+
+/// Runs of one planner on the insertion scenario, with each run's step extras.
+struct InsertionPlannerRuns {
+  PlannerRuns runs;
+  std::vector<std::vector<InsertionStepInfo>> steps;
+};
+
+/// options.runs insertion runs of `planner` (RunEpisodes: results independent of the threads).
+InsertionPlannerRuns RunInsertionPlanner(const Scenario& scenario, const InsertionTask& task,
+                                         std::shared_ptr<const BeliefPlanner> planner,
+                                         const ExperimentOptions& options);
+
+/// The CSV log of one run: TrajectoryCsv's columns, then true_z, contact, seated, phase.
+std::string InsertionTrajectoryCsv(const Scenario& scenario, const EpisodeResult& run,
+                                   const std::vector<InsertionStepInfo>& steps);
+
+}  // namespace hpomdp
