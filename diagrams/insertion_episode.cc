@@ -41,6 +41,7 @@ void RecordLoop(const InsertionLoop& loop, const Context& root, int step, Insert
   s.mode_probabilities = belief.mode_probabilities();
   s.control = loop.controller->control_output().Eval(d.GetSubsystemContext(*loop.controller, root));
   s.replans = loop.planner->GetStatus(d.GetSubsystemContext(*loop.planner, root)).replans;
+  if (step > 0) info.motion << s.control, 0.0;
   run->result.trajectory.push_back(std::move(s));
   run->steps.push_back(info);
 }
@@ -80,6 +81,7 @@ void RunInsertionPhase(const InsertionTask& task, const InsertionLoop& loop,
     s.control = motion.head<2>();
     s.belief_mean += motion.head<2>();
     RecordScene(scene, context, 2, &s, &info);
+    info.motion = motion;
     run->result.trajectory.push_back(s);
     run->steps.push_back(info);
   }
@@ -163,12 +165,13 @@ std::string InsertionTrajectoryCsv(const Scenario& scenario, const EpisodeResult
   out.precision(10);
   std::string line;
   std::getline(base, line);
-  out << line << ",true_z,contact,seated,phase\n";
+  out << line << ",true_z,contact,seated,phase,motion_x,motion_y,motion_z\n";
   for (const InsertionStepInfo& info : steps) {
     std::getline(base, line);
     out << line << "," << info.z << ","
         << InsertionContactName(static_cast<InsertionContact>(info.contact)) << ","
-        << (info.seated ? 1 : 0) << "," << info.phase << "\n";
+        << (info.seated ? 1 : 0) << "," << info.phase << "," << info.motion.x() << ","
+        << info.motion.y() << "," << info.motion.z() << "\n";
   }
   return out.str();
 }

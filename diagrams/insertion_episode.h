@@ -22,6 +22,8 @@ struct InsertionStepInfo {
   bool seated = false;
   /// 1: localization (the closed loop), 2: the move above the hole and the insertion.
   int phase = 1;
+  /// The hand's motion commanded during the step (the scene's input; zero at the start).
+  Eigen::Vector3d motion = Eigen::Vector3d::Zero();
 };
 
 /// One insertion run: the EpisodeResult in the fields every scenario has (terminated = the
@@ -53,7 +55,8 @@ InsertionPlannerRuns RunInsertionPlanner(const Scenario& scenario, const Inserti
                                          std::shared_ptr<const BeliefPlanner> planner,
                                          const ExperimentOptions& options);
 
-/// The CSV log of one run: TrajectoryCsv's columns, then true_z, contact, seated, phase.
+/// The CSV log of one run: TrajectoryCsv's columns, then true_z, contact, seated, phase,
+/// motion_x, motion_y, motion_z.
 std::string InsertionTrajectoryCsv(const Scenario& scenario, const EpisodeResult& run,
                                    const std::vector<InsertionStepInfo>& steps);
 

@@ -1,6 +1,8 @@
 #include "hpomdp/diagrams/insertion_loop.h"
 
 #include <stdexcept>
+#include <variant>
+#include <vector>
 
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/framework/diagram_builder.h"
@@ -59,13 +61,26 @@ Blocks AddBeliefBlocks(const Scenario& scenario, std::shared_ptr<const BeliefPla
   e.update.transition.epsilon = scenario.epsilon;
   e.domain_lower = scenario.domain_lower;
   e.domain_upper = scenario.domain_upper;
-  auto* estimator = builder->AddSystem(
-      std::make_unique<HybridBeliefEstimator>(scenario.model, InitialBelief(scenario), e));
+  auto* estimator = builder->AddSystem(std::make_unique<HybridBeliefEstimator>(
+      InsertionEstimatorModel(scenario), InitialBelief(scenario), e));
   estimator->set_name("estimator");
   return {planner_block, controller, estimator};
 }
 
 }  // namespace
+
+HybridModel InsertionEstimatorModel(const Scenario& scenario) {
+  const HybridModel& model = scenario.model;
+  std::vector<ModeSpec> modes;
+  for (int q = 0; q < model.num_modes(); ++q) {
+    ModeSpec mode = model.mode(q);
+    if (auto* affine = std::get_if<AffineDynamics>(&mode.dynamics)) {
+      affine->B = Eigen::MatrixXd::Identity(model.num_states(), model.num_inputs());
+    }
+    modes.push_back(std::move(mode));
+  }
+  return HybridModel(model.num_states(), model.num_inputs(), model.num_outputs(), std::move(modes));
+}
 
 InsertionLoop BuildInsertionLoop(const Scenario& scenario, const InsertionTask& task,
                                  std::shared_ptr<const BeliefPlanner> planner) {
