@@ -11,3 +11,5 @@ hpomdp_add_test(steady_state_allocation_test SOURCES steady_state_allocation_tes
   LIBS hpomdp::systems hpomdp::benchmarking)
 hpomdp_add_test(insertion_scene_test SOURCES insertion_scene_test.cc
   LIBS hpomdp::insertion Threads::Threads)
+hpomdp_add_test(insertion_contact_mode_test SOURCES insertion_contact_mode_test.cc
+  LIBS hpomdp::insertion)

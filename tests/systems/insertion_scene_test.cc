@@ -241,6 +241,20 @@ TEST(InsertionSceneTest, SameInputsSameBitsInAnyOrderAndOnAnyThread) {
   for (const auto& r : results) EXPECT_EQ(r, reference);
 }
 
+// With an offset, the update (and so the motion) happens at t = offset + k step_period.
+TEST(InsertionSceneTest, TheOffsetDelaysTheUpdate) {
+  InsertionSceneOptions o;
+  o.offset = 0.2;
+  const InsertionScene scene(o);
+  Simulator simulator(scene);
+  Context& context = simulator.get_mutable_context();
+  scene.motion_input().FixValue(&context, Eigen::VectorXd(Eigen::Vector3d(0.5, 0.0, 0.0)));
+  simulator.AdvanceTo(0.1);
+  EXPECT_EQ(scene.pose_output().Eval(context)(0), o.initial_position.x());
+  simulator.AdvanceTo(0.3);
+  EXPECT_NEAR(scene.pose_output().Eval(context)(0), o.initial_position.x() + 0.5, 1e-4);
+}
+
 TEST(InsertionSceneTest, BadOptionsNameTheField) {
   auto message = [](InsertionSceneOptions o) {
     try {
@@ -262,6 +276,9 @@ TEST(InsertionSceneTest, BadOptionsNameTheField) {
   o = {};
   o.initial_position = Eigen::Vector3d(6.0, 0.0, -0.5);
   EXPECT_NE(message(o).find("initial_position"), std::string::npos) << message(o);
+  o = {};
+  o.offset = -0.1;
+  EXPECT_NE(message(o).find("offset"), std::string::npos) << message(o);
   const InsertionScene scene;
   SceneRun run(scene);
   EXPECT_NO_THROW(run.Place(Eigen::Vector3d(0.0, -18.0, -0.5)));  // in the hole
