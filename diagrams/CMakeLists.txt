@@ -8,6 +8,10 @@ hpomdp_add_library(diagrams
     interrupt.cc
     output_folder.cc
     run_progress.cc
+    insertion_episode.cc
+    insertion_figure.cc
+    insertion_loop.cc
+    insertion_scenario.cc
     scenario.cc
     scenario_file.cc
     scenario_regions.cc
@@ -16,7 +20,7 @@ hpomdp_add_library(diagrams
     svg_figure.cc
     version.cc
     yaml_field.cc
-  PUBLIC_DEPS hpomdp::planners hpomdp::systems hpomdp::estimators hpomdp::framework
+  PUBLIC_DEPS hpomdp::planners hpomdp::insertion hpomdp::systems hpomdp::estimators hpomdp::framework
   PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads yaml-cpp)
 set_source_files_properties(version.cc PROPERTIES
   COMPILE_DEFINITIONS HPOMDP_VERSION="${PROJECT_VERSION}")

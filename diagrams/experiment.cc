@@ -15,14 +15,14 @@ uint64_t RunSeed(uint64_t seed, int run) {
   return MixSeed(seed, 1000 + static_cast<uint64_t>(run));
 }
 
-PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
-                       const ExperimentOptions& options) {
+PlannerRuns RunEpisodes(
+    const std::string& planner,
+    const std::function<EpisodeResult(int, uint64_t, const std::atomic<bool>*)>& episode,
+    const ExperimentOptions& options) {
   PlannerRuns result;
-  result.planner = planner->name();
+  result.planner = planner;
   std::vector<EpisodeResult> runs(options.runs);
   std::vector<char> finished(options.runs, 0);
-  // One diagram serves every run: all that changes lives in each run's context.
-  const ClosedLoop loop = BuildClosedLoop(scenario, planner);
   std::atomic<int> next{0};
   std::mutex report;
   std::exception_ptr failure;
@@ -30,7 +30,7 @@ PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPla
   auto worker = [&]() {
     for (int i = next++; i < options.runs && !stopped(); i = next++) {
       try {
-        EpisodeResult r = RunEpisode(scenario, loop, RunSeed(options.seed, i), options.stop);
+        EpisodeResult r = episode(i, RunSeed(options.seed, i), options.stop);
         if (r.stopped) break;
         r.run = i;
         std::lock_guard<std::mutex> lock(report);
@@ -58,6 +58,18 @@ PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPla
     }
   }
   return result;
+}
+
+PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
+                       const ExperimentOptions& options) {
+  // One diagram serves every run: all that changes lives in each run's context.
+  const ClosedLoop loop = BuildClosedLoop(scenario, planner);
+  return RunEpisodes(
+      planner->name(),
+      [&](int, uint64_t seed, const std::atomic<bool>* stop) {
+        return RunEpisode(scenario, loop, seed, stop);
+      },
+      options);
 }
 
 namespace {

@@ -38,6 +38,15 @@ struct ExperimentOptions {
 /// The seed of run i of an experiment seeded with `seed`.
 uint64_t RunSeed(uint64_t seed, int run);
 
+/// Runs `options.runs` episodes named `planner`: run i is episode(i, RunSeed(options.seed, i),
+/// options.stop), on options.threads threads (episode must be safe to call from several at once).
+/// An episode that returns with EpisodeResult::stopped, and every run not started once
+/// options.stop is set, is missing from the result; on_run is called for each finished run.
+PlannerRuns RunEpisodes(
+    const std::string& planner,
+    const std::function<EpisodeResult(int, uint64_t, const std::atomic<bool>*)>& episode,
+    const ExperimentOptions& options);
+
 /// Runs `options.runs` closed-loop episodes of `planner` on `scenario`. Run i
 /// uses RunSeed(options.seed, i), so the results are the same for any
 /// thread count. Rethrows the first exception of a run (e.g. a failed first plan).

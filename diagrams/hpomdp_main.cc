@@ -14,6 +14,9 @@
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/experiment.h"
 #include "hpomdp/diagrams/experiment_summary.h"
+#include "hpomdp/diagrams/insertion_episode.h"
+#include "hpomdp/diagrams/insertion_figure.h"
+#include "hpomdp/diagrams/insertion_loop.h"
 #include "hpomdp/diagrams/interrupt.h"
 #include "hpomdp/diagrams/output_folder.h"
 #include "hpomdp/diagrams/run_progress.h"
@@ -87,6 +90,29 @@ void WriteFigure(const Scenario& scenario, const PlannerRuns& p, int figure_run,
   }
 }
 
+// The runs of a scenario whose plant is the Bullet insertion scene: each run's CSV log (with the
+// scene's columns) written as it finishes, atomically; the figure of run `figure_run` in the
+// wing's plane.
+PlannerRuns RunInsertion(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
+                         ExperimentOptions options, int figure_run,
+                         const std::filesystem::path& out_dir, RunProgress* progress) {
+  const InsertionTask task = MakeInsertionTask();
+  options.on_run = nullptr;
+  auto writer = [&](const std::string& name, int i, const EpisodeResult& r,
+                    const std::vector<InsertionStepInfo>& steps) {
+    WriteFileAtomically(out_dir / (name + "_run" + std::to_string(i) + ".csv"),
+                        InsertionTrajectoryCsv(scenario, r, steps));
+    progress->Finished(i, r);
+  };
+  InsertionPlannerRuns r = RunInsertionPlanner(scenario, task, std::move(planner), options, writer);
+  for (const EpisodeResult& run : r.runs.runs) {
+    if (run.run != figure_run) continue;
+    WriteFileAtomically(out_dir / (r.runs.planner + ".svg"),
+                        InsertionFigureSvg(scenario, task, r.runs.planner, run, r.steps[run.run]));
+  }
+  return std::move(r.runs);
+}
+
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
         int threads, std::string out_dir, ProgressStyle progress_style, bool overwrite,
         int figure_run, const std::string& command_line) {
@@ -126,6 +152,11 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
       continue;
     }
     progress.Start(planner->name(), runs);
+    if (scenario.plant_kind == PlantKind::kInsertion) {
+      results.push_back(RunInsertion(scenario, planner, options, figure_run, out_dir, &progress));
+      progress.Finish();
+      continue;
+    }
     results.push_back(RunPlanner(scenario, planner, options));
     progress.Finish();
     WriteFigure(scenario, results.back(), figure_run, out_dir);
@@ -371,6 +402,11 @@ int Main(int argc, char** argv) {
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {
       const Scenario s = ResolveScenario(scenario);
+      if (s.plant_kind == PlantKind::kInsertion) {
+        std::cout << BuildInsertionLoop(s, MakeInsertionTask(), MakeDirectPlanner(s))
+                         .diagram->GetGraphvizString();
+        return 0;
+      }
       std::cout << BuildClosedLoop(s, MakeDirectPlanner(s)).diagram->GetGraphvizString();
       return 0;
     }

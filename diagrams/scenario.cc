@@ -5,13 +5,19 @@
 #include <limits>
 #include <stdexcept>
 
+#include "hpomdp/diagrams/insertion_scenario.h"
+
 namespace hpomdp {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
+std::vector<std::string> CompiledScenarioNames() { return {"insertion", "insertion-paper-noise"}; }
+
 Scenario MakeScenario(const std::string& name) {
+  if (name == "insertion") return MakeInsertionScenario();
+  if (name == "insertion-paper-noise") return MakeInsertionScenario(kPaperProcessNoise);
   return LoadScenarioFile(FindBuiltInScenario(name));
 }
 

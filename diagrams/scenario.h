@@ -9,6 +9,10 @@
 
 namespace hpomdp {
 
+/// What simulates the true plant of a scenario: the hybrid model itself (HybridPlant, clamped
+/// to the domain), or the Bullet insertion scene (diagrams/insertion_loop.h).
+enum class PlantKind { kHybrid, kInsertion };
+
 /// Everything that defines a planning experiment: the model the estimator
 /// and planner use, the true plant, the start, the goal, the costs and the
 /// termination test. Read from a scenario file (diagrams/scenario_file.h, docs/scenario-format.md);
@@ -18,8 +22,10 @@ struct Scenario {
   std::string description;
   /// The model of the estimator and the planners.
   HybridModel model;
-  /// The model of the true plant (often the same as `model`).
+  /// The model of the true plant (often the same as `model`). For kInsertion, the model of
+  /// the sensor only (its observation noise in each contact state).
   HybridModel plant_model;
+  PlantKind plant_kind = PlantKind::kHybrid;
   /// Walls of the true plant: the state is clamped into this box.
   Eigen::VectorXd domain_lower{}, domain_upper{};
   /// Initial belief N(belief_mean, belief_covariance) and the true start.
@@ -56,11 +62,16 @@ struct Scenario {
 };
 
 /// The names of the built-in scenarios: the `<name>.yaml` files of the scenario search path
-/// (ScenarioSearchPath in scenario_file.h: the shipped `scenarios/` folder), sorted.
+/// (ScenarioSearchPath in scenario_file.h: the shipped `scenarios/` folder) and the
+/// CompiledScenarioNames(), sorted.
 std::vector<std::string> BuiltInScenarioNames();
 
-/// A built-in scenario by name, read from its shipped file `<name>.yaml` by the same loader as a
-/// user's file; throws std::invalid_argument listing the known names.
+/// The built-in scenarios built in code rather than read from a file: those whose true plant the
+/// file format cannot name yet (the Bullet insertion scene: `insertion`, `insertion-paper-noise`).
+std::vector<std::string> CompiledScenarioNames();
+
+/// A built-in scenario by name: a compiled one, or else read from its shipped file `<name>.yaml`
+/// by the same loader as a user's file; throws std::invalid_argument listing the known names.
 Scenario MakeScenario(const std::string& name);
 
 /// Domain I of the paper (section 5.1, appendix B.1) built in code; see docs/scenarios.md for how

@@ -488,6 +488,7 @@ std::vector<std::string> BuiltInScenarioNames() {
       if (entry.path().extension() == ".yaml") names.insert(entry.path().stem().string());
     }
   }
+  for (const std::string& name : CompiledScenarioNames()) names.insert(name);
   return {names.begin(), names.end()};
 }
 
@@ -505,7 +506,7 @@ std::string FindBuiltInScenario(const std::string& name) {
 
 Scenario ResolveScenario(const std::string& name_or_path) {
   if (LooksLikePath(name_or_path)) return LoadScenarioFile(name_or_path);
-  return LoadScenarioFile(FindBuiltInScenario(name_or_path));
+  return MakeScenario(name_or_path);
 }
 
 }  // namespace hpomdp

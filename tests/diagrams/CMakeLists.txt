@@ -55,3 +55,8 @@ hpomdp_add_test(fault_long_test SOURCES fault_long_test.cc LIBS hpomdp::diagrams
 # Scenario files: errors, the shipped walled files against the compiled scenario, the round trip.
 hpomdp_add_test(scenario_file_test SOURCES scenario_file_test.cc LIBS hpomdp::diagrams
   nlohmann_json::nlohmann_json)
+# The insertion scenario's closed loop with the Bullet scene as the plant.
+hpomdp_add_test(insertion_loop_test SOURCES insertion_loop_test.cc LIBS hpomdp::diagrams)
+# Ten hierarchical insertion runs on two threads (about 40 s of CPU): labelled long.
+hpomdp_add_test(insertion_experiment_test SOURCES insertion_experiment_test.cc
+  LIBS hpomdp::diagrams LABELS long)
