@@ -274,6 +274,17 @@ double HybridBeliefUpdate::UpdateMode(int q, const Eigen::VectorXd& mu,
   const double log_likelihood = GaussianLogLikelihood(LogLikelihoodForm::kNormalized, &ws->filter_);
   if (update) {
     JosephUpdate(mu, Sigma, *H, md.W, &ws->filter_, &ws->mode_means_[q], &ws->mode_covs_[q]);
+    // A measurement never increases a variance nor makes one negative. A covariance too
+    // ill-conditioned for double precision (condition number near 1e16 and beyond: the innovation
+    // factor is then round-off) can do either; that is reported, not handed on.
+    const double tol = 1e-6 * Sigma.cwiseAbs().maxCoeff();
+    for (Eigen::Index i = 0; i < Sigma.rows(); ++i) {
+      const double v = ws->mode_covs_[q](i, i);
+      if (!(v >= -tol && v <= Sigma(i, i) + tol)) {
+        throw std::runtime_error("HybridBeliefUpdate: the update of mode '" + model_.mode_name(q) +
+                                 "' lost all precision (covariance too ill-conditioned)");
+      }
+    }
   }
   return log_likelihood;
 }

@@ -160,6 +160,32 @@ TEST(NumericalSweep, OverflowAndZeroLikelihoodAreReportedAsRuntimeErrors) {
       std::runtime_error);
 }
 
+// Found by belief_update_fuzz: a near-singular covariance of scale 1e30 (condition number far past
+// 1e16) whose update gave a variance of -7e41 before the precision check; now a runtime_error.
+TEST(NumericalSweep, CovarianceBeyondDoublePrecisionIsReportedNotHandedOn) {
+  BeliefUpdateOptions options;
+  options.transition.mass.estimator = MassEstimator::kFixedSamples;
+  options.transition.mass.lattice_points = 64;
+  options.domain_lower = Eigen::Vector2d(-2, -2);
+  options.domain_upper = Eigen::Vector2d(15, 15);
+  const HybridBeliefUpdate update(testing::MakeWalledModel(), options);
+  auto ws = update.MakeWorkspace(2);
+  Eigen::Matrix2d huge;
+  huge << 2.70368009805679e+30, 2.80102863907814e+30, 2.80102863907814e+30, 2.90188230574131e+30;
+  const double p = 2.92258294684267e-16;
+  const HybridBelief b(Eigen::Vector2d(0.5, 0.5),
+                       {Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1e-12)},
+                       {Eigen::Matrix2d(Eigen::Vector2d(0, 1.00006103515625).asDiagonal()), huge},
+                       Eigen::Vector4d(p, p, p, 1 - 3 * p));
+  HybridBelief next;
+  try {
+    update.Update(b, Eigen::Vector2d(-2.0001220703125, 0), Eigen::Vector2d(0, 0), &ws, &next);
+    FAIL() << "an update that lost all precision returned a belief";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("lost all precision"), std::string::npos) << e.what();
+  }
+}
+
 TEST(NumericalSweep, NonFiniteInputsAreBadInput) {
   const HybridModel model = testing::MakeWalledModel();
   const HybridBeliefUpdate update(model);
