@@ -63,17 +63,43 @@ std::shared_ptr<const HierarchicalPlanner> MakeHierarchicalPlanner(const Scenari
                                                DirectOptions(scenario), scenario.hierarchical);
 }
 
+PlannerBlockOptions MakePlannerBlockOptions(const Scenario& scenario, double period) {
+  PlannerBlockOptions options;
+  options.period = period;
+  options.offset = 0.0;
+  options.goal = scenario.goal;
+  options.replan_threshold = scenario.replan_threshold;
+  options.goal_radius = scenario.goal_radius;
+  options.max_covariance = scenario.max_covariance;
+  return options;
+}
+
+BlqrControllerOptions MakeControllerOptions(const Scenario& scenario, double period) {
+  BlqrControllerOptions options;
+  options.period = period;
+  options.offset = 0.2 * period;
+  options.Q = scenario.Q;
+  options.R = scenario.R;
+  options.Q_final = scenario.Q;
+  options.u_lower = scenario.u_lower;
+  options.u_upper = scenario.u_upper;
+  return options;
+}
+
+HybridBeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, double period) {
+  HybridBeliefEstimatorOptions options;
+  options.period = period;
+  options.offset = 0.8 * period;
+  options.update.transition.epsilon = scenario.epsilon;
+  options.domain_lower = scenario.domain_lower;
+  options.domain_upper = scenario.domain_upper;
+  return options;
+}
+
 TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
                              const ClosedLoopFaults& faults) {
-  BlqrControllerOptions control;
-  control.period = kPeriod;
-  control.offset = 0.2 * kPeriod;
-  control.Q = scenario.Q;
-  control.R = scenario.R;
-  control.Q_final = scenario.Q;
-  control.u_lower = scenario.u_lower;
-  control.u_upper = scenario.u_upper;
-  auto* controller = builder->AddSystem(std::make_unique<BlqrController>(scenario.model, control));
+  auto* controller = builder->AddSystem(
+      std::make_unique<BlqrController>(scenario.model, MakeControllerOptions(scenario, kPeriod)));
   controller->set_name("blqr");
 
   HybridPlantOptions plant_options;
@@ -93,12 +119,7 @@ TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
       builder->AddSystem(std::make_unique<NoisySensor>(scenario.plant_model, sensor_options));
   sensor->set_name("sensor");
 
-  HybridBeliefEstimatorOptions estimator_options;
-  estimator_options.period = kPeriod;
-  estimator_options.offset = 0.8 * kPeriod;
-  estimator_options.update.transition.epsilon = scenario.epsilon;
-  estimator_options.domain_lower = scenario.domain_lower;
-  estimator_options.domain_upper = scenario.domain_upper;
+  HybridBeliefEstimatorOptions estimator_options = MakeEstimatorOptions(scenario, kPeriod);
   estimator_options.has_measurement_valid_input = !faults.sensor_dropout.empty();
   auto* estimator = builder->AddSystem(std::make_unique<HybridBeliefEstimator>(
       scenario.model, InitialBelief(scenario), estimator_options));
@@ -130,15 +151,8 @@ ClosedLoop BuildClosedLoop(const Scenario& scenario, std::shared_ptr<const Belie
   DiagramBuilder builder;
   ClosedLoop loop;
 
-  PlannerBlockOptions planner_options;
-  planner_options.period = kPeriod;
-  planner_options.offset = 0.0;
-  planner_options.goal = scenario.goal;
-  planner_options.replan_threshold = scenario.replan_threshold;
-  planner_options.goal_radius = scenario.goal_radius;
-  planner_options.max_covariance = scenario.max_covariance;
-  auto* planner_block =
-      builder.AddSystem(std::make_unique<PlannerBlock>(std::move(planner), n, Q, planner_options));
+  auto* planner_block = builder.AddSystem(std::make_unique<PlannerBlock>(
+      std::move(planner), n, Q, MakePlannerBlockOptions(scenario, kPeriod)));
   planner_block->set_name("planner");
 
   const TrackingLoop tracking = AddTrackingLoop(scenario, &builder, faults);

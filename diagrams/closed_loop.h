@@ -65,6 +65,13 @@ struct TrackingLoop {
   SensorDropout* sensor_dropout = nullptr;  ///< with ClosedLoopFaults::sensor_dropout only
 };
 
+/// The options of the closed loop's planner block, B-LQR controller and belief estimator from the
+/// scenario, for a step of `period` (s) with each block at its offset in the step (see
+/// ClosedLoop): one copy for every loop built from a Scenario (this one, the insertion loop).
+PlannerBlockOptions MakePlannerBlockOptions(const Scenario& scenario, double period);
+BlqrControllerOptions MakeControllerOptions(const Scenario& scenario, double period);
+HybridBeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, double period);
+
 /// Adds the TrackingLoop's blocks to *builder (named "blqr", "plant", "sensor", "estimator") and
 /// connects them to each other: controller -> plant -> sensor -> estimator -> controller. The
 /// controller's "plan" and "plan_step" inputs are left to the caller (BuildClosedLoop feeds them

@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <exception>
 
 #include "hpomdp/framework/simulator.h"
 
@@ -99,7 +100,13 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
     }
     const PlannerStatus before = loop.planner->GetStatus(planner_context);
     const double cpu_start = ThreadCpuSeconds();
-    const SimulatorStatus status = simulator.AdvanceTo(static_cast<double>(k + 1));
+    SimulatorStatus status;
+    try {
+      status = simulator.AdvanceTo(static_cast<double>(k + 1));
+    } catch (const std::exception& e) {
+      result.error = e.what();
+      break;
+    }
     RecordPlan(before, loop.planner->GetStatus(planner_context),
                loop.planner->GetPlan(planner_context), k, ThreadCpuSeconds() - cpu_start, &result);
     if (k == 0) {

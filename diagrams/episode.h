@@ -43,6 +43,10 @@ struct EpisodeResult {
   /// RunEpisode was asked to stop before the run ended: the other fields are those of the steps
   /// made so far, and the run is not a finished run.
   bool stopped = false;
+  /// A block failed during the run (for example a first plan whose solve failed, which leaves
+  /// no plan to follow): its message. The run ended at that step; the other fields are those of
+  /// the steps made before it. Empty otherwise.
+  std::string error;
   /// The paper's termination test held before the step limit.
   bool terminated = false;
   /// Terminated and the true state within the scenario's goal tolerance.
@@ -83,7 +87,8 @@ uint64_t MixSeed(uint64_t seed, uint64_t stream);
 
 /// Runs `loop` from the scenario's start until the termination test holds or
 /// max_steps pass. All noise comes from `seed`; the same seed gives the same
-/// run. Throws std::runtime_error if a block fails (e.g. a planner error).
+/// run. A block that fails during a step (a std::exception from the simulator, e.g. a first plan
+/// that did not solve) ends the run with EpisodeResult::error set, not the experiment.
 /// When `stop` is given and becomes true, the run ends before its next step with
 /// EpisodeResult::stopped set (a plan under way finishes first).
 EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed,

@@ -44,7 +44,11 @@ RunRecord Record(const EpisodeResult& r) {
   RunRecord record;
   record.run = r.run;
   record.seed = r.seed;
-  record.outcome = r.success ? "success" : (r.terminated ? "terminated_off_goal" : "step_limit");
+  record.outcome = !r.error.empty() ? "error"
+                   : r.success      ? "success"
+                   : r.terminated   ? "terminated_off_goal"
+                                    : "step_limit";
+  record.error = r.error;
   record.steps = r.steps;
   record.replans = r.replans;
   record.failed_replans = r.failed_replans;
@@ -74,6 +78,7 @@ PlannerSummary SummarizePlanner(const Scenario& scenario, const PlannerRuns& p) 
   for (const auto& r : runs) {
     s.successes += r.success ? 1 : 0;
     s.terminated += r.terminated ? 1 : 0;
+    s.errors += r.error.empty() ? 0 : 1;
     error_sum += r.final_error;
     if (!r.first_plan.hierarchical.mode_sequence.empty()) {
       s.chosen_sequences.push_back(r.first_plan.hierarchical.mode_sequence);
@@ -112,6 +117,7 @@ nlohmann::json RecordJson(const RunRecord& r) {
   return {{"run", r.run},
           {"seed", r.seed},
           {"outcome", r.outcome},
+          {"error", r.error},
           {"steps", r.steps},
           {"replans", r.replans},
           {"failed_replans", r.failed_replans},
@@ -131,6 +137,7 @@ nlohmann::json PlannerJson(const PlannerSummary& s) {
   pj["successes"] = s.successes;
   pj["success_rate"] = s.success_rate;
   pj["terminated"] = s.terminated;
+  pj["errors"] = s.errors;
   pj["plan_time_s"] = StatsJson(s.plan_time_s);
   pj["total_time_s"] = StatsJson(s.total_time_s);
   const Eigen::VectorXd& e = s.final_error_mean;

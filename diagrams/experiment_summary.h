@@ -28,8 +28,10 @@ struct RunRecord {
   int run = 0;
   uint64_t seed = 0;
   /// "success", "terminated_off_goal" (the termination test held, the true state not within
-  /// the goal tolerance) or "step_limit".
+  /// the goal tolerance), "step_limit" or "error" (a block failed and ended the run: `error`).
   std::string outcome;
+  /// EpisodeResult::error: what failed, empty unless outcome is "error".
+  std::string error;
   int steps = 0;
   int replans = 0;
   int failed_replans = 0;
@@ -53,6 +55,8 @@ struct PlannerSummary {
   double success_rate = 0.0;
   /// Runs in which the paper's termination test held before the step limit.
   int terminated = 0;
+  /// Runs that a failing block ended (outcome "error"); counted in `runs`, not in successes.
+  int errors = 0;
   /// Wall time of the first plan of a run, and of all planning in a run (s).
   SummaryStats plan_time_s;
   SummaryStats total_time_s;

@@ -113,6 +113,29 @@ PlannerRuns RunInsertion(const Scenario& scenario, std::shared_ptr<const BeliefP
   return std::move(r.runs);
 }
 
+// Runs that a failing block ended are results too (summary.json has them), but not a clean
+// experiment: says how many and the first, and gives exit status 1.
+int ReportErrors(const ExperimentSummary& summary) {
+  int errors = 0;
+  const RunRecord* first = nullptr;
+  const PlannerSummary* first_planner = nullptr;
+  for (const PlannerSummary& p : summary.planners) {
+    errors += p.errors;
+    for (const RunRecord& r : p.run_records) {
+      if (first == nullptr && !r.error.empty()) {
+        first = &r;
+        first_planner = &p;
+      }
+    }
+  }
+  if (first == nullptr) return 0;
+  std::fprintf(stderr,
+               "hpomdp: %d run(s) ended with an error (summary.json, outcome \"error\"); the "
+               "first, %s run %d: %s\n",
+               errors, first_planner->planner.c_str(), first->run, first->error.c_str());
+  return 1;
+}
+
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
         int threads, std::string out_dir, ProgressStyle progress_style, bool overwrite,
         int figure_run, const std::string& command_line) {
@@ -176,7 +199,7 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
                  summary.signal.c_str());
     return interrupt.exit_status();
   }
-  return 0;
+  return ReportErrors(summary);
 }
 
 std::string Join(const std::vector<std::string>& names, const char* separator) {

@@ -106,7 +106,13 @@ InsertionRun RunInsertionEpisode(const Scenario& scenario, const InsertionTask& 
       result.stopped = true;
       return run;
     }
-    const SimulatorStatus status = simulator.AdvanceTo((k + 1) * loop.period);
+    SimulatorStatus status;
+    try {
+      status = simulator.AdvanceTo((k + 1) * loop.period);
+    } catch (const std::exception& e) {
+      result.error = e.what();  // as RunEpisode: the run ends here, the experiment goes on
+      break;
+    }
     if (k == 0) {
       const Context& planner = d.GetSubsystemContext(*loop.planner, root);
       result.first_plan = loop.planner->GetPlan(planner);

@@ -33,36 +33,16 @@ struct Blocks {
 
 Blocks AddBeliefBlocks(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
                        double T, DiagramBuilder* builder) {
-  PlannerBlockOptions p;
-  p.period = T;
-  p.offset = 0.0;
-  p.goal = scenario.goal;
-  p.replan_threshold = scenario.replan_threshold;
-  p.goal_radius = scenario.goal_radius;
-  p.max_covariance = scenario.max_covariance;
   auto* planner_block = builder->AddSystem(std::make_unique<PlannerBlock>(
-      std::move(planner), scenario.model.num_states(), scenario.model.num_modes(), p));
+      std::move(planner), scenario.model.num_states(), scenario.model.num_modes(),
+      MakePlannerBlockOptions(scenario, T)));
   planner_block->set_name("planner");
-
-  BlqrControllerOptions c;
-  c.period = T;
-  c.offset = 0.2 * T;
-  c.Q = scenario.Q;
-  c.R = scenario.R;
-  c.Q_final = scenario.Q;
-  c.u_lower = scenario.u_lower;
-  c.u_upper = scenario.u_upper;
-  auto* controller = builder->AddSystem(std::make_unique<BlqrController>(scenario.model, c));
+  auto* controller = builder->AddSystem(
+      std::make_unique<BlqrController>(scenario.model, MakeControllerOptions(scenario, T)));
   controller->set_name("blqr");
-
-  HybridBeliefEstimatorOptions e;
-  e.period = T;
-  e.offset = 0.8 * T;
-  e.update.transition.epsilon = scenario.epsilon;
-  e.domain_lower = scenario.domain_lower;
-  e.domain_upper = scenario.domain_upper;
   auto* estimator = builder->AddSystem(std::make_unique<HybridBeliefEstimator>(
-      InsertionEstimatorModel(scenario), InitialBelief(scenario), e));
+      InsertionEstimatorModel(scenario), InitialBelief(scenario),
+      MakeEstimatorOptions(scenario, T)));
   estimator->set_name("estimator");
   return {planner_block, controller, estimator};
 }

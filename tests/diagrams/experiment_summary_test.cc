@@ -109,8 +109,9 @@ TEST(ExperimentSummaryTest, SummaryJsonHasTheDocumentedFields) {
   EXPECT_EQ(j["seed"], 7);
   EXPECT_EQ(j["runs"], 3);
   const auto& p = j["planners"]["direct"];
-  EXPECT_EQ(p.size(), 14u);  // the fields below, as in the golden summary.json
+  EXPECT_EQ(p.size(), 15u);  // the fields below, as in the golden summary.json
   EXPECT_EQ(p["runs"], 3);
+  EXPECT_EQ(p["errors"], 0);
   EXPECT_EQ(p["successes"], 2);
   EXPECT_EQ(p["terminated"], 2);
   EXPECT_EQ(p["success_rate"].get<double>(), s.success_rate);
@@ -276,6 +277,25 @@ TEST(ExperimentSummaryTest, RunRecordsCarryEachRunsValues) {
   EXPECT_EQ(r["plan_times_s"], nlohmann::json({0.2, 0.2}));
   EXPECT_EQ(r["plan_cpu_times_s"], nlohmann::json({0.05, 0.05}));
   EXPECT_EQ(r["wall_time_s"], 2.0);
+}
+
+// A run that a failing block ended is recorded with outcome "error" and the message, and counted
+// in `errors` (and in `runs`, not in successes).
+TEST(ExperimentSummaryTest, ARunEndedByAnErrorIsRecordedAsSuch) {
+  PlannerRuns runs = ThreeRuns("direct");
+  runs.runs[2].success = false;
+  runs.runs[2].terminated = false;
+  runs.runs[2].error = "planner: the first plan failed: Maximum_Iterations_Exceeded";
+  const ExperimentSummary summary = SummarizeExperiment(MakeWalledScenario(), 7, {runs});
+  EXPECT_EQ(summary.planners[0].errors, 1);
+  EXPECT_EQ(summary.planners[0].successes, 1);
+  const auto j = nlohmann::json::parse(SummaryJson(summary));
+  const auto& p = j["planners"]["direct"];
+  EXPECT_EQ(p["errors"], 1);
+  EXPECT_EQ(p["runs"], 3);
+  EXPECT_EQ(p["run_records"][0]["error"], "");
+  EXPECT_EQ(p["run_records"][2]["outcome"], "error");
+  EXPECT_EQ(p["run_records"][2]["error"], runs.runs[2].error);
 }
 
 // Quantiles by hand, numpy's linear interpolation: of 10, 11, 12 (steps) q10 = 10.2, q25 = 10.5,

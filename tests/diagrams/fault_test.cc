@@ -106,21 +106,31 @@ TEST(FaultTest, FailedReplansAreRecordedAndThePreviousPlanIsKept) {
   }
 }
 
-// The very first plan failing has no previous plan to keep: the run stops, with the solver's
-// status in the error.
-TEST(FaultTest, AFailedFirstPlanStopsTheRunWithTheSolverStatus) {
+// The very first plan failing has no previous plan to keep: the run ends at step 0 with the
+// solver's status in its error; in an experiment each run records it and the experiment goes on.
+TEST(FaultTest, AFailedFirstPlanEndsTheRunWithTheSolverStatus) {
   const Scenario scenario = MakeWalledScenario();
   DirectPlannerOptions options = MakeDirectPlannerOptions(scenario);
   options.max_iterations = 1;
-  const ClosedLoop loop = BuildClosedLoop(
-      scenario, std::make_shared<DirectPlanner>(MakePlanningDynamics(scenario), options));
-  try {
-    RunEpisode(scenario, loop, RunSeed(2024, 0));
-    FAIL() << "a first plan with 1 Ipopt iteration succeeded";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("the first plan failed"), std::string::npos) << what;
-    EXPECT_NE(what.find("Maximum_Iterations_Exceeded"), std::string::npos) << what;
+  const auto planner = std::make_shared<DirectPlanner>(MakePlanningDynamics(scenario), options);
+  const ClosedLoop loop = BuildClosedLoop(scenario, planner);
+  const EpisodeResult run = RunEpisode(scenario, loop, RunSeed(2024, 0));
+  EXPECT_NE(run.error.find("the first plan failed"), std::string::npos) << run.error;
+  EXPECT_NE(run.error.find("Maximum_Iterations_Exceeded"), std::string::npos) << run.error;
+  EXPECT_FALSE(run.success);
+  EXPECT_FALSE(run.terminated);
+  EXPECT_EQ(run.steps, 0);
+  ASSERT_EQ(run.trajectory.size(), 1u);  // the start only
+  EXPECT_EQ(run.final_error, scenario.true_start - scenario.goal);
+
+  ExperimentOptions experiment;
+  experiment.runs = 3;
+  experiment.seed = 2024;
+  const PlannerRuns runs = RunPlanner(scenario, planner, experiment);
+  ASSERT_EQ(runs.runs.size(), 3u);
+  EXPECT_TRUE(runs.missing.empty());
+  for (const EpisodeResult& r : runs.runs) {
+    EXPECT_NE(r.error.find("Maximum_Iterations_Exceeded"), std::string::npos) << r.run;
   }
 }
 

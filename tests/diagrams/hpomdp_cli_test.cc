@@ -55,7 +55,7 @@ TEST(HpomdpCliTest, ABadOutputFolderIsBadInputNamingThePath) {
 TEST(HpomdpCliTest, OtherBadInputs) {
   ExpectBadInput({"frobnicate"}, "unknown subcommand 'frobnicate' (run, plan,");
   ExpectBadInput({}, "A subcommand is required");
-  ExpectBadInput({"run", "nowhere"}, "unknown scenario 'nowhere' (built-in: walled");
+  ExpectBadInput({"run", "nowhere"}, "unknown scenario 'nowhere' (built-in: corridor, insertion,");
   ExpectBadInput({"run", "walled", "--runs", "0"}, "--runs must be at least 1");
   ExpectBadInput({"run", "walled", "--threads", "0"}, "--threads must be at least 1");
   ExpectBadInput({"run", "walled", "--runs", "many"}, "--runs");

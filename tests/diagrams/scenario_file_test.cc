@@ -290,6 +290,12 @@ std::string SummaryWithoutTimes(const Scenario& s, const std::vector<PlannerRuns
   for (auto& [name, planner] : j["planners"].items()) {
     planner.erase("plan_time_s");
     planner.erase("total_time_s");
+    for (auto& record : planner["run_records"]) {
+      for (const char* time : {"first_plan_time_s", "total_plan_time_s", "plan_times_s",
+                               "plan_cpu_times_s", "wall_time_s"}) {
+        record.erase(time);
+      }
+    }
   }
   return j.dump(1);
 }
