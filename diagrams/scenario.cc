@@ -13,12 +13,15 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-std::vector<std::string> CompiledScenarioNames() { return {"insertion", "insertion-paper-noise"}; }
-
 Scenario MakeScenario(const std::string& name) {
   if (name == "insertion") return MakeInsertionScenario();
   if (name == "insertion-paper-noise") return MakeInsertionScenario(kPaperProcessNoise);
   return LoadScenarioFile(FindBuiltInScenario(name));
+}
+
+Scenario ResolveScenario(const std::string& name_or_path) {
+  if (LooksLikeScenarioPath(name_or_path)) return LoadScenarioFile(name_or_path);
+  return MakeScenario(name_or_path);
 }
 
 Scenario MakeWalledScenario(bool constrained_walls) {

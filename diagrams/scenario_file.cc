@@ -451,17 +451,13 @@ Scenario LoadScenarioFile(const std::string& path) {
   return ParseScenario(text.str(), path);
 }
 
-namespace {
-
-bool LooksLikePath(const std::string& s) {
+bool LooksLikeScenarioPath(const std::string& s) {
   auto ends_with = [&](const std::string& tail) {
     return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
   };
   return s.find('/') != std::string::npos || ends_with(".yaml") || ends_with(".yml") ||
          std::filesystem::is_regular_file(s);
 }
-
-}  // namespace
 
 std::vector<std::string> ScenarioSearchPath() {
   std::vector<std::string> path;
@@ -504,9 +500,6 @@ std::string FindBuiltInScenario(const std::string& name) {
                               "; searched " + searched + "; or give a path to a .yaml file)");
 }
 
-Scenario ResolveScenario(const std::string& name_or_path) {
-  if (LooksLikePath(name_or_path)) return LoadScenarioFile(name_or_path);
-  return MakeScenario(name_or_path);
-}
+std::vector<std::string> CompiledScenarioNames() { return {"insertion", "insertion-paper-noise"}; }
 
 }  // namespace hpomdp

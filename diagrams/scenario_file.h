@@ -42,10 +42,16 @@ std::vector<std::string> ScenarioSearchPath();
 /// Throws std::invalid_argument listing the known names and the folders searched.
 std::string FindBuiltInScenario(const std::string& name);
 
-/// What `hpomdp run|plan|diagram SCENARIO` loads: a path to a file when `name_or_path` names an
-/// existing file or contains '/' or ends in ".yaml"/".yml"; otherwise the built-in scenario's file
-/// `<name>.yaml` in ScenarioSearchPath(). Throws std::invalid_argument for an unknown name
-/// (listing the built-in ones and the folders searched) or a bad file.
+/// True when `s` names a scenario file rather than a built-in name: it names an existing file,
+/// contains '/' or ends in ".yaml"/".yml".
+bool LooksLikeScenarioPath(const std::string& s);
+
+/// What `hpomdp run|plan|diagram SCENARIO` loads (defined in scenario.cc, beside MakeScenario, so
+/// that the loader's own sources do not depend on the compiled scenarios): a path to a file when
+/// `name_or_path` names an existing file or contains '/' or ends in ".yaml"/".yml"
+/// (LooksLikeScenarioPath); otherwise the built-in scenario MakeScenario(name_or_path). Throws
+/// std::invalid_argument for an unknown name (listing the built-in ones and the folders searched)
+/// or a bad file.
 Scenario ResolveScenario(const std::string& name_or_path);
 
 /// The short summary `hpomdp check` prints: dimensions, modes (region, default, goal), the
