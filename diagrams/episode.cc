@@ -59,6 +59,8 @@ EpisodeStep Record(const ClosedLoop& loop, const Context& root, int step) {
   return s;
 }
 
+}  // namespace
+
 double ThreadCpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
@@ -76,8 +78,6 @@ void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, const B
   result->plans.push_back(plan);
   result->plan_steps.push_back(step);
 }
-
-}  // namespace
 
 EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed,
                          const std::atomic<bool>* stop) {

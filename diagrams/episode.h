@@ -82,6 +82,16 @@ struct EpisodeResult {
   std::vector<std::string> mode_sequence;
 };
 
+/// CPU time of the calling thread (s).
+double ThreadCpuSeconds();
+
+/// Appends the plan made in the step just run (step `step`), if one was (after has a plan that
+/// before had not, or one more replan): to result->plans and plan_steps, its time (the growth of
+/// the planner's total) to plan_times_s, and `cpu_s` (the thread's CPU time over the step) to
+/// plan_cpu_times_s. Shared by the episode drivers (RunEpisode, RunInsertionEpisode).
+void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, const BeliefPlan& plan,
+                int step, double cpu_s, EpisodeResult* result);
+
 /// Mixes a run seed into independent stream seeds (SplitMix64).
 uint64_t MixSeed(uint64_t seed, uint64_t stream);
 

@@ -1,5 +1,6 @@
 #include "hpomdp/diagrams/insertion_episode.h"
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -99,6 +100,8 @@ InsertionRun RunInsertionEpisode(const Scenario& scenario, const InsertionTask& 
   InsertionRun run;
   EpisodeResult& result = run.result;
   result.seed = seed;
+  const auto start = std::chrono::steady_clock::now();
+  const Context& planner_context = d.GetSubsystemContext(*loop.planner, root);
   simulator.Initialize();
   RecordLoop(loop, root, 0, &run);
   for (int k = 0; k < scenario.max_steps; ++k) {
@@ -106,6 +109,8 @@ InsertionRun RunInsertionEpisode(const Scenario& scenario, const InsertionTask& 
       result.stopped = true;
       return run;
     }
+    const PlannerStatus before = loop.planner->GetStatus(planner_context);
+    const double cpu_start = ThreadCpuSeconds();
     SimulatorStatus status;
     try {
       status = simulator.AdvanceTo((k + 1) * loop.period);
@@ -113,10 +118,11 @@ InsertionRun RunInsertionEpisode(const Scenario& scenario, const InsertionTask& 
       result.error = e.what();  // as RunEpisode: the run ends here, the experiment goes on
       break;
     }
+    RecordPlan(before, loop.planner->GetStatus(planner_context),
+               loop.planner->GetPlan(planner_context), k, ThreadCpuSeconds() - cpu_start, &result);
     if (k == 0) {
-      const Context& planner = d.GetSubsystemContext(*loop.planner, root);
-      result.first_plan = loop.planner->GetPlan(planner);
-      result.first_plan_time_s = loop.planner->GetStatus(planner).first_plan_time_s;
+      result.first_plan = loop.planner->GetPlan(planner_context);
+      result.first_plan_time_s = loop.planner->GetStatus(planner_context).first_plan_time_s;
     }
     if (status.reached_termination()) {
       result.terminated = true;
@@ -125,8 +131,7 @@ InsertionRun RunInsertionEpisode(const Scenario& scenario, const InsertionTask& 
     run.localization_steps = k + 1;
     RecordLoop(loop, root, k + 1, &run);
   }
-  const PlannerStatus& planner =
-      loop.planner->GetStatus(d.GetSubsystemContext(*loop.planner, root));
+  const PlannerStatus& planner = loop.planner->GetStatus(planner_context);
   result.replans = planner.replans;
   result.failed_replans = planner.failed_replans;
   result.total_plan_time_s = planner.total_plan_time_s;
@@ -142,6 +147,8 @@ InsertionRun RunInsertionEpisode(const Scenario& scenario, const InsertionTask& 
   result.final_error = result.trajectory.back().true_state - task.scene.hole_center;
   result.success = result.terminated && run.steps.back().seated;
   result.mode_sequence = PlanModeSequence(result.first_plan);
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }
 
