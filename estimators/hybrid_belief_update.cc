@@ -65,6 +65,10 @@ BeliefUpdateWorkspace::BeliefUpdateWorkspace(int n, int m, int k, int Q, int L,
       F_x_(Eigen::MatrixXd::Zero(n, n)),
       F_u_(Eigen::MatrixXd::Zero(n, m)),
       H_(Eigen::MatrixXd::Zero(k, n)),
+      sigma_llt_(n),
+      sigma_eig_(n),
+      sigma_root_(Eigen::MatrixXd::Zero(n, n)),
+      root_map_(Eigen::MatrixXd::Zero(n, n)),
       mode_means_(Q, Eigen::VectorXd::Zero(n)),
       mode_covs_(Q, Eigen::MatrixXd::Zero(n, n)),
       mean_(Eigen::VectorXd::Zero(n)),
@@ -144,20 +148,51 @@ void HybridBeliefUpdate::CalcPrior(const HybridBelief& belief, const Eigen::Vect
   prior->mutable_mode_probabilities() = bq;
 }
 
+namespace {
+
+// R with R R' = Sigma into ws->sigma_root_: the Cholesky factor, or for a singular Sigma (a
+// coordinate pinned at a wall, V = 0) or one slightly indefinite by round-off
+// (HybridBelief::Validate accepts eigenvalues down to -1e-9 of the scale) U sqrt(max(D, 0)) from
+// Sigma = U D U'.
+void PsdSquareRoot(const Eigen::MatrixXd& Sigma, Eigen::LLT<Eigen::MatrixXd>* llt,
+                   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>* eig, Eigen::MatrixXd* root) {
+  llt->compute(Sigma);
+  if (llt->info() == Eigen::Success) {
+    *root = llt->matrixL();
+    return;
+  }
+  eig->compute(Sigma);
+  root->noalias() = eig->eigenvectors() * eig->eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+}
+
+// P = (F R)(F R)' + V: PSD by construction. The product F Sigma F' of a Sigma with a round-off
+// negative eigenvalue is not: a congruence keeps the eigenvalue's sign, not its smallness (an F
+// with entries near 1e300 turns -1e-13 into -1e305).
+void PredictFactoredCovariance(const Eigen::MatrixXd& F, const Eigen::MatrixXd& R,
+                               const Eigen::MatrixXd& V, Eigen::MatrixXd* FR, Eigen::MatrixXd* P) {
+  FR->noalias() = F.lazyProduct(R);
+  P->noalias() = FR->lazyProduct(FR->transpose());
+  *P += V;
+}
+
+}  // namespace
+
 void HybridBeliefUpdate::PredictComponent(const Eigen::VectorXd& mu, const Eigen::MatrixXd& Sigma,
                                           const Eigen::VectorXd& u, const Eigen::VectorXd& bq,
                                           BeliefUpdateWorkspace* ws) const {
-  // eq. (5): EKF prediction through every mode with non-zero weight ...
+  // eq. (5): EKF prediction through every mode with non-zero weight, in square-root form ...
+  PsdSquareRoot(Sigma, &ws->sigma_llt_, &ws->sigma_eig_, &ws->sigma_root_);
   for (int q = 0; q < model_.num_modes(); ++q) {
     if (SkipsWeight(ZeroWeightRule::kSkipNonPositive, bq(q))) continue;
     const ModeData& md = modes_[q];
     if (md.affine_dynamics) {
       PredictAffineMean(md.A, md.B, md.c, mu, u, &ws->mode_means_[q]);
-      PredictCovariance(md.A, Sigma, md.V, &ws->filter_, &ws->mode_covs_[q]);
+      PredictFactoredCovariance(md.A, ws->sigma_root_, md.V, &ws->root_map_, &ws->mode_covs_[q]);
     } else {
       model_.CalcDynamics(q, mu, u, &ws->mode_means_[q]);
       model_.CalcDynamicsJacobians(q, mu, u, &ws->F_x_, &ws->F_u_);
-      PredictCovariance(ws->F_x_, Sigma, md.V, &ws->filter_, &ws->mode_covs_[q]);
+      PredictFactoredCovariance(ws->F_x_, ws->sigma_root_, md.V, &ws->root_map_,
+                                &ws->mode_covs_[q]);
     }
   }
   // ... weighted by b_q and moment-matched into one Gaussian (L stays L).

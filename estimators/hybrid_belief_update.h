@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include "hpomdp/estimators/filter_math.h"
 #include "hpomdp/estimators/hybrid_belief.h"
@@ -64,10 +66,14 @@ class BeliefUpdateWorkspace {
 
   RegionMassWorkspace<double> mass_ws_;
   FilterWorkspace<double> filter_;
-  Eigen::VectorXd masses_l_;                 // Q: region masses of one component
-  Eigen::VectorXd mode_weights_;             // Q: weights of the per-mode posteriors
-  Eigen::VectorXd z_hat_;                    // k
-  Eigen::MatrixXd F_x_, F_u_, H_;            // Jacobians of a nonlinear mode
+  Eigen::VectorXd masses_l_;               // Q: region masses of one component
+  Eigen::VectorXd mode_weights_;           // Q: weights of the per-mode posteriors
+  Eigen::VectorXd z_hat_;                  // k
+  Eigen::MatrixXd F_x_, F_u_, H_;          // Jacobians of a nonlinear mode
+  Eigen::LLT<Eigen::MatrixXd> sigma_llt_;  // Cholesky factor of a component's covariance
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> sigma_eig_;  // its fallback (singular Sigma)
+  Eigen::MatrixXd sigma_root_;               // n x n: R with R R' = Sigma (PSD part)
+  Eigen::MatrixXd root_map_;                 // n x n: F R
   std::vector<Eigen::VectorXd> mode_means_;  // Q: per-mode predicted / updated means
   std::vector<Eigen::MatrixXd> mode_covs_;   // Q: per-mode predicted / updated covariances
   Eigen::VectorXd mean_;                     // n: moment-matched mean
@@ -96,8 +102,10 @@ class BeliefUpdateWorkspace {
 ///   alpha_l b_q_hat[q] N_lq is normalized in log space (log-sum-exp); b_q = its marginal over l
 ///   and alpha = its marginal over q. Far-away observations therefore never give 0/0; with L = 1
 ///   this is exactly eq. (7).
-/// Positive semi-definite covariances (V = 0, a coordinate pinned at a wall) are fine: only S (PD
-/// because W is PD) is factored.
+/// Positive semi-definite covariances (V = 0, a coordinate pinned at a wall) are fine. The
+/// prediction is in square-root form, (F_x R)(F_x R)' + V_q with R R' = Sigma_l (Cholesky, or for a
+/// singular Sigma_l the square root of its PSD part), so that it is PSD by construction even for a
+/// Sigma_l that is indefinite by round-off and an F_x of huge entries.
 class HybridBeliefUpdate {
  public:
   /// Copies the model. Throws std::invalid_argument for bad options.

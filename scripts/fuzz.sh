@@ -2,7 +2,10 @@
 # Builds the libFuzzer targets (tests/fuzz) with Debian's clang in a build directory of their own
 # and runs each one for a bounded time over a scratch copy of its committed seed corpus.
 #   bash scripts/fuzz.sh [TARGET...]      all targets listed by the build, or only these
-# Environment: HPOMDP_FUZZ_SECONDS (per target, default 45), HPOMDP_JOBS (default 2),
+# Environment: HPOMDP_FUZZ_SECONDS (per target, default 45), HPOMDP_FUZZ_SEED (libFuzzer's -seed,
+# default 1: every run mutates the same sequence of inputs, so a run that passed here passes on a
+# slower machine, which covers a prefix of that sequence; 0: libFuzzer picks a seed, for
+# exploratory runs outside CI), HPOMDP_JOBS (default 2),
 # HPOMDP_BUILD_DIR (default ./build; this script uses $HPOMDP_BUILD_DIR/fuzz).
 # Only the fuzz targets and the libraries they link are built: -O1 -g1, libFuzzer + ASan + UBSan
 # on the targets, fuzzer-no-link + ASan + UBSan on the libraries. A crash, a sanitizer report, an
@@ -13,6 +16,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${HPOMDP_BUILD_DIR:-$root/build}/fuzz
 seconds=${HPOMDP_FUZZ_SECONDS:-45}
+seed=${HPOMDP_FUZZ_SEED:-1}
 jobs=${HPOMDP_JOBS:-2}
 cxx=${HPOMDP_FUZZ_CXX:-clang++}
 launcher=()
@@ -43,7 +47,7 @@ for manifest in "${manifests[@]}"; do
   rm -rf "$scratch"; mkdir -p "$scratch"
   t0=$SECONDS
   # The first corpus folder receives the new inputs; the committed seeds are only read.
-  "$exe" "$scratch" "$seeds" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  "$exe" "$scratch" "$seeds" -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$build/artifacts/$name-" -print_final_stats=1 \
     >"$build/$name.log" 2>&1 || { tail -n 60 "$build/$name.log"; echo "fuzz: $name FAILED"; exit 1; }
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/$name.log")

@@ -161,8 +161,10 @@ TEST(NumericalSweep, OverflowAndZeroLikelihoodAreReportedAsRuntimeErrors) {
 }
 
 // Found by belief_update_fuzz: a near-singular covariance of scale 1e30 (condition number far past
-// 1e16) whose update gave a variance of -7e41 before the precision check; now a runtime_error.
-TEST(NumericalSweep, CovarianceBeyondDoublePrecisionIsReportedNotHandedOn) {
+// 1e16) whose update gave a variance of -7e41 when the prediction was F Sigma F' (then reported as
+// "lost all precision"). The square-root prediction keeps the prior PSD, and the measurement can
+// only shrink variances: the update now succeeds with a posterior inside the contract.
+TEST(NumericalSweep, NearSingularHugeCovarianceGivesAConsistentPosterior) {
   BeliefUpdateOptions options;
   options.transition.mass.estimator = MassEstimator::kFixedSamples;
   options.transition.mass.lattice_points = 64;
@@ -178,11 +180,15 @@ TEST(NumericalSweep, CovarianceBeyondDoublePrecisionIsReportedNotHandedOn) {
                        {Eigen::Matrix2d(Eigen::Vector2d(0, 1.00006103515625).asDiagonal()), huge},
                        Eigen::Vector4d(p, p, p, 1 - 3 * p));
   HybridBelief next;
-  try {
-    update.Update(b, Eigen::Vector2d(-2.0001220703125, 0), Eigen::Vector2d(0, 0), &ws, &next);
-    FAIL() << "an update that lost all precision returned a belief";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("lost all precision"), std::string::npos) << e.what();
+  ASSERT_NO_THROW(
+      update.Update(b, Eigen::Vector2d(-2.0001220703125, 0), Eigen::Vector2d(0, 0), &ws, &next));
+  ExpectFiniteValid(next, "near-singular");
+  for (int l = 0; l < 2; ++l) {
+    for (int i = 0; i < 2; ++i) {
+      const double prior = ws.prior.covariance(l)(i, i);
+      EXPECT_GE(next.covariance(l)(i, i), 0.0) << "component " << l << ", coordinate " << i;
+      EXPECT_LE(next.covariance(l)(i, i), prior * (1 + 1e-9)) << "component " << l << ", " << i;
+    }
   }
 }
 

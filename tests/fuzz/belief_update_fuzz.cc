@@ -158,6 +158,20 @@ HybridBelief FuzzedBelief(const HybridModel& model, ByteReader* in) {
   return HybridBelief(weights, means, covs, in->Distribution(model.num_modes()));
 }
 
+// With HPOMDP_FUZZ_VERBOSE set, the model's affine modes are printed.
+void PrintModel(const HybridModel& model) {
+  Eigen::IOFormat f(Eigen::FullPrecision, 0, ", ", "; ", "", "", "[", "]");
+  for (int q = 0; q < model.num_modes(); ++q) {
+    if (!model.is_affine(q)) continue;
+    const AffineDynamics& dyn = model.affine_dynamics(q);
+    const AffineObservation& obs = model.affine_observation(q);
+    std::fprintf(stderr, "mode %d: A %s, B %s, c %s\n  C %s, d %s, V %s, W %s\n", q,
+                 Str(dyn.A, f).c_str(), Str(dyn.B, f).c_str(), Str(dyn.c.transpose(), f).c_str(),
+                 Str(obs.C, f).c_str(), Str(obs.d.transpose(), f).c_str(),
+                 Str(model.mode(q).V, f).c_str(), Str(model.mode(q).W, f).c_str());
+  }
+}
+
 // With HPOMDP_FUZZ_VERBOSE set, every update's input is printed (to reproduce a failure:
 // HPOMDP_FUZZ_VERBOSE=1 belief_update_fuzz ARTIFACT).
 void Print(const char* what, const HybridBelief& b, const Eigen::VectorXd& u,
@@ -246,6 +260,7 @@ int RunOne(const std::uint8_t* data, std::size_t size) {
   } catch (const std::invalid_argument&) {
     return 0;  // HybridBelief's validation rejected it
   }
+  if (std::getenv("HPOMDP_FUZZ_VERBOSE") != nullptr) PrintModel(*model);
   const HybridBeliefUpdate update(*model, options);
   auto ws = update.MakeWorkspace(belief->num_components());
   const int steps = in.Int(1, 4);
