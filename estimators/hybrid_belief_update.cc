@@ -69,6 +69,9 @@ BeliefUpdateWorkspace::BeliefUpdateWorkspace(int n, int m, int k, int Q, int L,
       sigma_eig_(n),
       sigma_root_(Eigen::MatrixXd::Zero(n, n)),
       root_map_(Eigen::MatrixXd::Zero(n, n)),
+      posterior_llt_(n),
+      shifted_(Eigen::MatrixXd::Zero(n, n)),
+      h_post_(Eigen::MatrixXd::Zero(k, n)),
       mode_means_(Q, Eigen::VectorXd::Zero(n)),
       mode_covs_(Q, Eigen::MatrixXd::Zero(n, n)),
       mean_(Eigen::VectorXd::Zero(n)),
@@ -309,19 +312,41 @@ double HybridBeliefUpdate::UpdateMode(int q, const Eigen::VectorXd& mu,
   const double log_likelihood = GaussianLogLikelihood(LogLikelihoodForm::kNormalized, &ws->filter_);
   if (update) {
     JosephUpdate(mu, Sigma, *H, md.W, &ws->filter_, &ws->mode_means_[q], &ws->mode_covs_[q]);
-    // A measurement never increases a variance nor makes one negative. A covariance too
-    // ill-conditioned for double precision (condition number near 1e16 and beyond: the innovation
-    // factor is then round-off) can do either; that is reported, not handed on.
-    const double tol = 1e-6 * Sigma.cwiseAbs().maxCoeff();
-    for (Eigen::Index i = 0; i < Sigma.rows(); ++i) {
-      const double v = ws->mode_covs_[q](i, i);
-      if (!(v >= -tol && v <= Sigma(i, i) + tol)) {
-        throw std::runtime_error("HybridBeliefUpdate: the update of mode '" + model_.mode_name(q) +
-                                 "' lost all precision (covariance too ill-conditioned)");
-      }
-    }
+    CheckModePosterior(q, Sigma, *H, ws);
   }
   return log_likelihood;
+}
+
+void HybridBeliefUpdate::CheckModePosterior(int q, const Eigen::MatrixXd& Sigma,
+                                            const Eigen::MatrixXd& H,
+                                            BeliefUpdateWorkspace* ws) const {
+  // What a measurement can give: a posterior P that is PSD, no larger than the prior Sigma, and
+  // whose observed part H P H' = W - W S^-1 W is no larger than the noise W. A covariance too
+  // ill-conditioned for double precision (condition number near 1e16 and beyond: the innovation
+  // factor is then round-off) can break any of these; that is reported, not handed on. Checked to
+  // 1e-6 of the prior's scale (P, Sigma) and of the innovation covariance S's (H P H').
+  const Eigen::MatrixXd& P = ws->mode_covs_[q];
+  const Eigen::MatrixXd& W = modes_[q].W;
+  const double tol = 1e-6 * Sigma.cwiseAbs().maxCoeff();
+  bool ok = true;
+  for (Eigen::Index i = 0; i < Sigma.rows() && ok; ++i) {
+    ok = P(i, i) >= -tol && P(i, i) <= Sigma(i, i) + tol;
+  }
+  const double tol_s = 1e-6 * ws->filter_.S.cwiseAbs().maxCoeff();
+  ws->h_post_.noalias() = H.lazyProduct(P);
+  for (Eigen::Index j = 0; j < H.rows() && ok; ++j) {
+    ok = ws->h_post_.row(j).dot(H.row(j)) <= W(j, j) + tol_s;
+  }
+  if (ok) {
+    ws->shifted_ = P;
+    ws->shifted_.diagonal().array() += std::max(tol, std::numeric_limits<double>::min());
+    ws->posterior_llt_.compute(ws->shifted_);
+    ok = ws->posterior_llt_.info() == Eigen::Success;
+  }
+  if (!ok) {
+    throw std::runtime_error("HybridBeliefUpdate: the update of mode '" + model_.mode_name(q) +
+                             "' lost all precision (covariance too ill-conditioned)");
+  }
 }
 
 void HybridBeliefUpdate::CalcCombineWeights(int l, const Eigen::VectorXd& bq_hat,

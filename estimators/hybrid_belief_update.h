@@ -72,13 +72,16 @@ class BeliefUpdateWorkspace {
   Eigen::MatrixXd F_x_, F_u_, H_;          // Jacobians of a nonlinear mode
   Eigen::LLT<Eigen::MatrixXd> sigma_llt_;  // Cholesky factor of a component's covariance
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> sigma_eig_;  // its fallback (singular Sigma)
-  Eigen::MatrixXd sigma_root_;               // n x n: R with R R' = Sigma (PSD part)
-  Eigen::MatrixXd root_map_;                 // n x n: F R
-  std::vector<Eigen::VectorXd> mode_means_;  // Q: per-mode predicted / updated means
-  std::vector<Eigen::MatrixXd> mode_covs_;   // Q: per-mode predicted / updated covariances
-  Eigen::VectorXd mean_;                     // n: moment-matched mean
-  Eigen::MatrixXd cov_;                      // n x n: moment-matched covariance
-  Eigen::MatrixXd joint_;                    // L x Q: joint of component and mode
+  Eigen::MatrixXd sigma_root_;                 // n x n: R with R R' = Sigma (PSD part)
+  Eigen::MatrixXd root_map_;                   // n x n: F R
+  Eigen::LLT<Eigen::MatrixXd> posterior_llt_;  // PSD check of a mode's posterior
+  Eigen::MatrixXd shifted_;                    // n x n: that posterior plus a tolerance
+  Eigen::MatrixXd h_post_;                     // k x n: H P of that posterior
+  std::vector<Eigen::VectorXd> mode_means_;    // Q: per-mode predicted / updated means
+  std::vector<Eigen::MatrixXd> mode_covs_;     // Q: per-mode predicted / updated covariances
+  Eigen::VectorXd mean_;                       // n: moment-matched mean
+  Eigen::MatrixXd cov_;                        // n x n: moment-matched covariance
+  Eigen::MatrixXd joint_;                      // L x Q: joint of component and mode
 };
 
 /// The hybrid belief update of paper section 4.1, as a pure function of (belief, u, z).
@@ -174,6 +177,10 @@ class HybridBeliefUpdate {
   // Innovation and log N(z; H_q(mu), S) of mode q; with `update`, the Joseph update into the bank.
   double UpdateMode(int q, const Eigen::VectorXd& mu, const Eigen::MatrixXd& Sigma,
                     const Eigen::VectorXd& z, bool update, BeliefUpdateWorkspace* ws) const;
+  // Throws std::runtime_error naming mode q if its posterior ws->mode_covs_[q] is not what a
+  // measurement can give (see UpdateMode).
+  void CheckModePosterior(int q, const Eigen::MatrixXd& Sigma, const Eigen::MatrixXd& H,
+                          BeliefUpdateWorkspace* ws) const;
   // Weights w_q of component l's per-mode posteriors (BeliefUpdateOptions::combine).
   void CalcCombineWeights(int l, const Eigen::VectorXd& bq_hat, BeliefUpdateWorkspace* ws) const;
   // eq. (7) and the mixture weights from ws->log_likelihoods, in log space.
