@@ -32,6 +32,15 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Pagmo REQUIRED)
+# MPI (Debian's Open MPI: libopenmpi-dev, openmpi-bin): `mpirun -n K hpomdp run ...` shares the
+# runs over K processes (docs/scaling.md). Without it the tool runs on one process and refuses a
+# launch with K > 1 (diagrams/run_distribution_local.cc).
+find_package(MPI COMPONENTS CXX QUIET)
+option(HPOMDP_WITH_MPI "Share an experiment's runs over MPI ranks (default: on when MPI is found)"
+  ${MPI_CXX_FOUND})
+if(HPOMDP_WITH_MPI AND NOT MPI_CXX_FOUND)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 if(HPOMDP_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -8,6 +8,7 @@ hpomdp_add_library(diagrams
     interrupt.cc
     output_folder.cc
     run_progress.cc
+    run_message.cc
     insertion_episode.cc
     insertion_figure.cc
     insertion_loop.cc
@@ -31,7 +32,19 @@ target_compile_definitions(hpomdp_diagrams PRIVATE
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
   DESTINATION ${CMAKE_INSTALL_DATADIR}/hpomdp/scenarios FILES_MATCHING PATTERN "*.yaml")
 
-add_executable(hpomdp hpomdp_main.cc)
+# The runs over MPI ranks (docs/scaling.md) are the tool's, not the library's: the installed
+# package does not depend on MPI. Without HPOMDP_WITH_MPI, run_distribution_local.cc is the
+# one-process transport.
+if(HPOMDP_WITH_MPI)
+  set(hpomdp_transport run_distribution_mpi.cc)
+else()
+  set(hpomdp_transport run_distribution_local.cc)
+endif()
+add_executable(hpomdp hpomdp_main.cc distributed_runs.cc run_distribution.cc
+  ${hpomdp_transport})
 target_link_libraries(hpomdp PRIVATE hpomdp::diagrams nlohmann_json::nlohmann_json CLI11::CLI11
-  hpomdp_options)
+  Threads::Threads hpomdp_options)
+if(HPOMDP_WITH_MPI)
+  target_link_libraries(hpomdp PRIVATE MPI::MPI_CXX)
+endif()
 install(TARGETS hpomdp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

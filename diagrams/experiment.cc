@@ -15,6 +15,12 @@ uint64_t RunSeed(uint64_t seed, int run) {
   return MixSeed(seed, 1000 + static_cast<uint64_t>(run));
 }
 
+std::vector<int> RunsOfRank(int runs, int rank, int ranks) {
+  std::vector<int> held;
+  for (int i = rank; i < runs; i += ranks) held.push_back(i);
+  return held;
+}
+
 PlannerRuns RunEpisodes(
     const std::string& planner,
     const std::function<EpisodeResult(int, uint64_t, const std::atomic<bool>*)>& episode,
@@ -23,12 +29,15 @@ PlannerRuns RunEpisodes(
   result.planner = planner;
   std::vector<EpisodeResult> runs(options.runs);
   std::vector<char> finished(options.runs, 0);
+  const std::vector<int> held = RunsOfRank(options.runs, options.rank, std::max(1, options.ranks));
+  const int count = static_cast<int>(held.size());
   std::atomic<int> next{0};
   std::mutex report;
   std::exception_ptr failure;
   auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
   auto worker = [&]() {
-    for (int i = next++; i < options.runs && !stopped(); i = next++) {
+    for (int k = next++; k < count && !stopped(); k = next++) {
+      const int i = held[k];
       try {
         EpisodeResult r = episode(i, RunSeed(options.seed, i), options.stop);
         if (r.stopped) break;
@@ -40,17 +49,17 @@ PlannerRuns RunEpisodes(
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);
         if (!failure) failure = std::current_exception();
-        next = options.runs;
+        next = count;
       }
     }
   };
-  const int threads = std::max(1, std::min(options.threads, options.runs));
+  const int threads = std::max(1, std::min(options.threads, count));
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
-  for (int i = 0; i < options.runs; ++i) {
+  for (int i : held) {
     if (finished[i]) {
       result.runs.push_back(std::move(runs[i]));
     } else {

@@ -27,6 +27,11 @@ struct ExperimentOptions {
   uint64_t seed = 1;
   /// Runs execute on this many threads; results do not depend on it.
   int threads = 1;
+  /// This process's share when the runs are spread over `ranks` processes (docs/scaling.md): it
+  /// runs only the runs i with i % ranks == rank (RunsOfRank); the others are neither finished
+  /// nor missing in its PlannerRuns. 0 and 1: every run.
+  int rank = 0;
+  int ranks = 1;
   /// Called after each finished run with (planner, run index, result), one call at a time (the
   /// calls of different threads are serialized, in the order the runs finish).
   std::function<void(const std::string&, int, const EpisodeResult&)> on_run;
@@ -38,8 +43,13 @@ struct ExperimentOptions {
 /// The seed of run i of an experiment seeded with `seed`.
 uint64_t RunSeed(uint64_t seed, int run);
 
-/// Runs `options.runs` episodes named `planner`: run i is episode(i, RunSeed(options.seed, i),
-/// options.stop), on options.threads threads (episode must be safe to call from several at once).
+/// The runs of `runs` that rank `rank` of `ranks` holds, ascending: i = rank, rank + ranks, ...
+/// (a static assignment by run index, so that no result depends on the rank count or on timing).
+std::vector<int> RunsOfRank(int runs, int rank, int ranks);
+
+/// Runs `options.runs` episodes named `planner` (of them, RunsOfRank(options.runs, options.rank,
+/// options.ranks)): run i is episode(i, RunSeed(options.seed, i), options.stop), on
+/// options.threads threads (episode must be safe to call from several at once).
 /// An episode that returns with EpisodeResult::stopped, and every run not started once
 /// options.stop is set, is missing from the result; on_run is called for each finished run.
 PlannerRuns RunEpisodes(

@@ -194,6 +194,16 @@ std::string SummaryJson(const ExperimentSummary& summary) {
   j["threads"] = summary.threads;
   j["version"] = summary.version;
   j["command_line"] = summary.command_line;
+  if (summary.ranks > 1) {
+    j["ranks"] = summary.ranks;
+    j["failed_ranks"] = nlohmann::json::array();
+    for (const RankFailure& f : summary.failed_ranks) {
+      j["failed_ranks"].push_back({{"rank", f.rank},
+                                   {"planner", f.planner},
+                                   {"error", f.error},
+                                   {"missing_runs", f.missing_runs}});
+    }
+  }
   j["planners"] = nlohmann::json::object();
   for (const PlannerSummary& s : summary.planners) j["planners"][s.planner] = PlannerJson(s);
   return j.dump(2) + "\n";
@@ -280,6 +290,10 @@ std::string ResultsTable(const ExperimentSummary& summary) {
       out << (i ? ", " : "") << s.planner << " " << s.runs << " of " << summary.runs;
     }
     out << ")\n";
+  }
+  for (const RankFailure& f : summary.failed_ranks) {
+    out << "rank " << f.rank << " failed (" << f.planner << ", " << f.missing_runs.size()
+        << " runs missing): figures of the finished runs only\n";
   }
   return out.str();
 }

@@ -79,6 +79,16 @@ struct PlannerSummary {
   std::vector<RunRecord> run_records;
 };
 
+/// A process of a run over several (docs/scaling.md) whose share of a planner's runs ended with
+/// an exception: its runs that did not finish are missing.
+struct RankFailure {
+  int rank = 0;
+  std::string planner;
+  std::string error;
+  /// The rank's runs of that planner that did not finish, ascending.
+  std::vector<int> missing_runs;
+};
+
 /// The summary of an experiment, computed once by SummarizeExperiment; the
 /// printed results table and summary.json are both rendered from it.
 struct ExperimentSummary {
@@ -94,6 +104,10 @@ struct ExperimentSummary {
   /// Threads the runs ran on, and the command line (set by the caller; 1 and "" otherwise).
   int threads = 1;
   std::string command_line;
+  /// The processes the runs were shared over (docs/scaling.md; set by the caller), and those
+  /// that failed. summary.json has `ranks` and `failed_ranks` only when ranks > 1.
+  int ranks = 1;
+  std::vector<RankFailure> failed_ranks;
   /// The tool's version (hpomdp::Version()).
   std::string version;
   /// In the order the planners ran.

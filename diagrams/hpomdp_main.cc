@@ -12,6 +12,7 @@
 #include <string>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/distributed_runs.h"
 #include "hpomdp/diagrams/experiment.h"
 #include "hpomdp/diagrams/experiment_summary.h"
 #include "hpomdp/diagrams/insertion_episode.h"
@@ -19,6 +20,8 @@
 #include "hpomdp/diagrams/insertion_loop.h"
 #include "hpomdp/diagrams/interrupt.h"
 #include "hpomdp/diagrams/output_folder.h"
+#include "hpomdp/diagrams/run_distribution.h"
+#include "hpomdp/diagrams/run_message.h"
 #include "hpomdp/diagrams/run_progress.h"
 #include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/diagrams/scenario_file.h"
@@ -136,9 +139,102 @@ int ReportErrors(const ExperimentSummary& summary) {
   return 1;
 }
 
+// A rank's share of one planner's runs (docs/scaling.md): each finished run's record, CSV log
+// and, for run `figure_run` of a 2-D scenario, figure, rendered where the run ran.
+RankRuns MakeRankRuns(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
+                      int figure_run) {
+  return [&scenario, planner, figure_run](ExperimentOptions options, const EmitRun& emit) {
+    if (scenario.plant_kind == PlantKind::kInsertion) {
+      const InsertionTask task = MakeInsertionTask();
+      auto on_run = [&](const std::string& name, int i, const EpisodeResult& r,
+                        const std::vector<InsertionStepInfo>& steps) {
+        emit({0, RecordFields(r), InsertionTrajectoryCsv(scenario, r, steps),
+              i == figure_run ? InsertionFigureSvg(scenario, task, name, r, steps) : ""});
+      };
+      options.on_run = nullptr;
+      return RunInsertionPlanner(scenario, task, planner, options, on_run).runs;
+    }
+    options.on_run = [&](const std::string& name, int i, const EpisodeResult& r) {
+      const bool figure = i == figure_run && scenario.model.num_states() == 2;
+      emit({0, RecordFields(r), TrajectoryCsv(scenario, r),
+            figure ? TrajectoryFigureSvg(scenario, name, r) : ""});
+    };
+    return RunPlanner(scenario, planner, options);
+  };
+}
+
+// `hpomdp run` over the K > 1 ranks of an MPI job (docs/scaling.md): every rank runs its share,
+// rank 0 writes every output and the summary. The same outputs as one process, timings aside,
+// and summary.json's `ranks` and `failed_ranks`.
+int RunDistributed(RunDistribution& distribution, const Scenario& scenario,
+                   const std::vector<std::shared_ptr<const BeliefPlanner>>& planners,
+                   ExperimentOptions options, int figure_run, const std::filesystem::path& out_dir,
+                   ProgressStyle progress_style, const std::string& command_line) {
+  const bool writer = distribution.rank() == 0;
+  const InterruptCatcher interrupt;
+  options.stop = &interrupt.requested();
+  RunProgress progress(stderr, writer ? progress_style : ProgressStyle::kNone);
+  DistributedRuns runs(&distribution, options.stop);
+  std::vector<RankRuns> rank_runs;
+  std::vector<WriteRun> writers;
+  std::vector<PlannerRuns> results;
+  for (std::size_t k = 0; k < planners.size(); ++k) {
+    const std::string name = planners[k]->name();
+    if (interrupt.requested()) {
+      PlannerRuns none{name, {}, RunsOfRank(options.runs, 0, 1)};
+      results.push_back(std::move(none));
+      continue;
+    }
+    rank_runs.push_back(MakeRankRuns(scenario, planners[k], figure_run));
+    writers.push_back([name, &out_dir, &progress](const RunMessage& m) {
+      const int i = m.record.run;
+      WriteFileAtomically(out_dir / (name + "_run" + std::to_string(i) + ".csv"), m.csv);
+      if (!m.figure_svg.empty()) WriteFileAtomically(out_dir / (name + ".svg"), m.figure_svg);
+      progress.Finished(i, m.record);
+    });
+    progress.Start(name, options.runs);
+    results.push_back(
+        runs.Run(static_cast<int>(k), name, options, rank_runs.back(), writers.back()));
+    progress.Finish();
+  }
+  if (!writer) return 0;
+  ExperimentSummary summary = SummarizeExperiment(scenario, options.seed, results);
+  summary.interrupted = interrupt.requested();
+  summary.signal = interrupt.signal_name();
+  summary.threads = options.threads;
+  summary.command_line = command_line;
+  summary.ranks = distribution.size();
+  summary.failed_ranks = runs.failures();
+  WriteFileAtomically(out_dir / "summary.json", SummaryJson(summary));
+  std::cout << ResultsTable(summary);
+  std::cout << "wrote " << out_dir.string() << "/summary.json, per-run CSV logs and figures\n";
+  const GatherStats& g = runs.gather();
+  std::fprintf(stderr, "hpomdp: %d ranks; rank 0 gathered %d runs (%.3f MB) in %.4f s\n",
+               summary.ranks, g.messages, g.bytes / 1e6, g.seconds);
+  for (const RankFailure& f : summary.failed_ranks) {
+    std::string held;
+    for (int i : f.missing_runs) held += (held.empty() ? "" : ", ") + std::to_string(i);
+    std::fprintf(stderr, "hpomdp: rank %d failed in the %s runs: %s; its runs %s are missing\n",
+                 f.rank, f.planner.c_str(), f.error.c_str(), held.c_str());
+  }
+  if (summary.interrupted) {
+    std::string ranks;
+    for (int r : runs.unfinished_ranks()) ranks += (ranks.empty() ? "" : ", ") + std::to_string(r);
+    std::fprintf(stderr,
+                 "hpomdp: interrupted by %s: the finished runs are written, summary.json lists "
+                 "the missing ones; ranks not finished: %s; ending the MPI job\n",
+                 summary.signal.c_str(), ranks.c_str());
+    std::fflush(nullptr);
+    distribution.Abort(interrupt.exit_status());
+  }
+  if (!summary.failed_ranks.empty()) return 1;
+  return ReportErrors(summary);
+}
+
 int Run(const std::string& name, const std::string& planner_kind, int runs, uint64_t seed,
         int threads, std::string out_dir, ProgressStyle progress_style, bool overwrite,
         int figure_run, const std::string& command_line) {
+  RunDistribution distribution;
   const Scenario scenario = ResolveScenario(name);
   if (runs < 1) throw UsageError("--runs must be at least 1");
   if (threads < 1) throw UsageError("--threads must be at least 1");
@@ -153,9 +249,26 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
     kinds = {planner_kind};
   }
   if (out_dir.empty()) out_dir = "hpomdp-out/" + scenario.name;
-  PrepareOutputFolder(out_dir, overwrite);
+  if (distribution.rank() == 0) {
+    try {
+      PrepareOutputFolder(out_dir, overwrite);
+    } catch (...) {
+      distribution.Agree(false);
+      throw;
+    }
+  }
+  // Rank 0 alone writes: the others wait for its folder (and end, status 2, if it is refused).
+  if (!distribution.Agree(true)) throw UsageError("rank 0 refused the output folder");
   std::vector<std::shared_ptr<const BeliefPlanner>> planners;
   for (const auto& kind : kinds) planners.push_back(MakePlanner(scenario, kind));
+  if (distribution.size() > 1) {
+    ExperimentOptions options;
+    options.runs = runs;
+    options.seed = seed;
+    options.threads = threads;
+    return RunDistributed(distribution, scenario, planners, options, figure_run, out_dir,
+                          progress_style, command_line);
+  }
 
   const InterruptCatcher interrupt;
   ExperimentOptions options;
@@ -446,10 +559,15 @@ int Main(int argc, char** argv) {
       return 0;
     }
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "hpomdp: %s\n", e.what());
+    // Under mpirun every rank finds the same bad input: rank 0 says it.
+    if (LaunchRank() == 0) std::fprintf(stderr, "hpomdp: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hpomdp: internal error: %s\n", e.what());
+    if (LaunchSize() > 1) {
+      std::fprintf(stderr, "hpomdp (rank %d): internal error: %s\n", LaunchRank(), e.what());
+    } else {
+      std::fprintf(stderr, "hpomdp: internal error: %s\n", e.what());
+    }
     return 1;
   }
   return 1;
