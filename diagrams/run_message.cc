@@ -80,6 +80,7 @@ RunMessage DecodeRunMessage(const std::string& bytes) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("run message: not CBOR: ") + e.what());
   }
+  if (!j.is_object()) throw std::runtime_error("run message: not a CBOR map");
   RunMessage m;
   EpisodeResult& r = m.record;
   m.planner = Field<int>(j, "planner");

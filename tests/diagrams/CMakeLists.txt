@@ -60,3 +60,22 @@ hpomdp_add_test(insertion_loop_test SOURCES insertion_loop_test.cc LIBS hpomdp::
 # Ten hierarchical insertion runs on two threads (about 40 s of CPU): labelled long.
 hpomdp_add_test(insertion_experiment_test SOURCES insertion_experiment_test.cc
   LIBS hpomdp::diagrams LABELS long)
+# Runs over MPI ranks (docs/scaling.md). The message a rank sends, and the one-process transport
+# of a build without MPI: plain unit tests, no launch.
+hpomdp_add_test(mpi_run_message_test SOURCES mpi_run_message_test.cc LIBS hpomdp::diagrams
+  nlohmann_json::nlohmann_json)
+hpomdp_add_test(mpi_local_transport_test SOURCES mpi_local_transport_test.cc
+  ${PROJECT_SOURCE_DIR}/diagrams/run_distribution.cc
+  ${PROJECT_SOURCE_DIR}/diagrams/run_distribution_local.cc LIBS hpomdp::diagrams)
+# `mpirun --oversubscribe -n 2` and `-n 3` of the tool (6 runs of the golden experiment each, and
+# two fault-injected ones; about a minute in the release build). Label `mpi`, for the sanitizer
+# pass to exclude (docs/scaling.md): its ranks are instrumented hpomdp processes started by mpirun,
+# whose Open MPI allocations LeakSanitizer would judge, and one test aborts a rank on purpose.
+if(HPOMDP_WITH_MPI)
+  hpomdp_add_test(mpi_runs_test SOURCES mpi_runs_test.cc LIBS nlohmann_json::nlohmann_json
+    LABELS mpi)
+  target_compile_definitions(mpi_runs_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
+    HPOMDP_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+    HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1")
+  add_dependencies(mpi_runs_test hpomdp)
+endif()
