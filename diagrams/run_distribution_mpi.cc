@@ -20,6 +20,10 @@ namespace hpomdp {
 namespace {
 
 constexpr auto kPoll = std::chrono::milliseconds(2);
+// A send waits for rank 0 to take the message, and rank 0's receive of a large message waits on
+// the sender's next test: the sender tests more often (bench/diagrams/gather_bench.cc, 2 ranks,
+// load 7 on 2 cores: 3.1 ms of wall time per gathered run with 2 ms, 2.3 ms with 50 us).
+constexpr auto kSendPoll = std::chrono::microseconds(50);
 
 void Check(int code, const char* call) {
   if (code == MPI_SUCCESS) return;
@@ -29,12 +33,12 @@ void Check(int code, const char* call) {
   throw std::runtime_error(std::string("MPI: ") + call + ": " + std::string(text, length));
 }
 
-// Waits for `request` without spinning a core.
-void Wait(MPI_Request* request) {
+// Waits for `request` without spinning a core, testing every `poll`.
+void Wait(MPI_Request* request, std::chrono::microseconds poll) {
   for (int done = 0;;) {
     Check(MPI_Test(request, &done, MPI_STATUS_IGNORE), "MPI_Test");
     if (done) return;
-    std::this_thread::sleep_for(kPoll);
+    std::this_thread::sleep_for(poll);
   }
 }
 
@@ -70,7 +74,7 @@ bool RunDistribution::Agree(bool ok) {
   int value = ok ? 1 : 0;
   MPI_Request request;
   Check(MPI_Ibcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD, &request), "MPI_Ibcast");
-  Wait(&request);
+  Wait(&request, kPoll);
   return value != 0;
 }
 
@@ -82,7 +86,7 @@ void RunDistribution::Send(Tag tag, const std::string& bytes) {
   Check(MPI_Issend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD,
                    &request),
         "MPI_Issend");
-  Wait(&request);
+  Wait(&request, kSendPoll);
 }
 
 bool RunDistribution::Receive(Message* message) {

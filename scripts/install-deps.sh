@@ -18,6 +18,7 @@ packages=(
   nlohmann-json3-dev       # summary.json
   libpagmo-dev             # differential evolution (hierarchical planner)
   librsvg2-bin             # rsvg-convert: the test that the SVG figure renders
+  libopenmpi-dev openmpi-bin # MPI: runs shared over processes (docs/scaling.md, HPOMDP_WITH_MPI)
 )
 
 missing=()
