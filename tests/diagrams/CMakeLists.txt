@@ -60,10 +60,11 @@ hpomdp_add_test(insertion_loop_test SOURCES insertion_loop_test.cc LIBS hpomdp::
 # Ten hierarchical insertion runs on two threads (about 40 s of CPU): labelled long.
 hpomdp_add_test(insertion_experiment_test SOURCES insertion_experiment_test.cc
   LIBS hpomdp::diagrams LABELS long)
-# Runs over MPI ranks (docs/scaling.md). The message a rank sends, and the one-process transport
-# of a build without MPI: plain unit tests, no launch.
+# Runs over MPI ranks (docs/scaling.md). The message a rank sends, the runs a rank holds, and the
+# one-process transport of a build without MPI: plain unit tests, no launch.
 hpomdp_add_test(mpi_run_message_test SOURCES mpi_run_message_test.cc LIBS hpomdp::diagrams
   nlohmann_json::nlohmann_json)
+hpomdp_add_test(mpi_rank_share_test SOURCES mpi_rank_share_test.cc LIBS hpomdp::diagrams)
 hpomdp_add_test(mpi_local_transport_test SOURCES mpi_local_transport_test.cc
   ${PROJECT_SOURCE_DIR}/diagrams/run_distribution.cc
   ${PROJECT_SOURCE_DIR}/diagrams/run_distribution_local.cc LIBS hpomdp::diagrams)

@@ -235,8 +235,14 @@ TEST(ExperimentSummaryTest, SummaryJsonHasExactlyTheDocumentedFields) {
   summary.signal = "SIGTERM";
   summary.threads = 2;
   summary.command_line = "hpomdp run walled";
+  summary.ranks = 2;  // a run over MPI ranks (docs/scaling.md), one of which failed
+  summary.failed_ranks = {{1, "hierarchical", "fault", {3}}};
   const auto j = nlohmann::json::parse(SummaryJson(summary));
   EXPECT_EQ(Keys(j), test::DocumentedNames("### Top level"));
+  EXPECT_EQ(j["ranks"], 2);
+  ASSERT_EQ(j["failed_ranks"].size(), 1u);
+  EXPECT_EQ(Keys(j["failed_ranks"][0]), test::DocumentedNames("### `failed_ranks[]`"));
+  EXPECT_EQ(j["failed_ranks"][0]["missing_runs"], std::vector<int>{3});
   const auto& p = j["planners"]["hierarchical"];
   EXPECT_EQ(Keys(p), test::DocumentedNames("### `planners.<name>`"));
   const std::set<std::string> stats = test::DocumentedNames(

@@ -145,6 +145,32 @@ TEST(MpiRunsTest, TwoRanksGiveTheOneProcessOutputs) { ExpectSameAsOneProcess(2, 
 // Three ranks on 2 threads each (more processes than cores: --oversubscribe).
 TEST(MpiRunsTest, ThreeRanksOnTwoThreadsGiveTheOneProcessOutputs) { ExpectSameAsOneProcess(3, 2); }
 
+// Both planners, one run of each per rank: a rank that is done with the hierarchical runs sends
+// its direct run while rank 0 may still be on its hierarchical one, and rank 0 holds it back
+// until the direct runs start. (Seed 3: no golden; compared with one process.)
+TEST(MpiRunsTest, BothPlannersOnThreeRanksGiveTheOneProcessOutputs) {
+  const std::vector<std::string> args{"run", "walled", "--planner", "both",          "--runs",
+                                      "3",   "--seed", "3",         "--no-progress", "--out"};
+  auto with_out = [&](const fs::path& out) {
+    std::vector<std::string> a = args;
+    a.push_back(out.string());
+    return a;
+  };
+  const fs::path single = FreshFolder("mpi_both_single") / "out";
+  const ToolResult one = test::RunTool(with_out(single), "mpi_both_single");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const fs::path dir = FreshFolder("mpi_both");
+  const ToolResult three = MpiRun(3, with_out(dir / "out"), {}, dir);
+  ASSERT_EQ(three.status, 0) << three.err;
+  EXPECT_EQ(FileNames(dir / "out"), FileNames(single));
+  for (const std::string& name : FileNames(single)) {
+    if (name == "summary.json") continue;
+    EXPECT_EQ(ReadText(dir / "out" / name), ReadText(single / name)) << name << " differs";
+  }
+  EXPECT_EQ(WithoutTiming(nlohmann::json::parse(ReadText(dir / "out" / "summary.json"))),
+            WithoutTiming(nlohmann::json::parse(ReadText(single / "summary.json"))));
+}
+
 // Run 3 is rank 1's (3 % 2): with one thread rank 1 finishes run 1, then run 3 throws and its
 // share ends, so run 5 never starts. Rank 0's runs are unaffected.
 TEST(MpiRunsTest, ARankThatThrowsIsReportedWithItsMissingRuns) {
