@@ -68,8 +68,9 @@ hpomdp_add_test(mpi_rank_share_test SOURCES mpi_rank_share_test.cc LIBS hpomdp::
 hpomdp_add_test(mpi_local_transport_test SOURCES mpi_local_transport_test.cc
   ${PROJECT_SOURCE_DIR}/diagrams/run_distribution.cc
   ${PROJECT_SOURCE_DIR}/diagrams/run_distribution_local.cc LIBS hpomdp::diagrams)
-# `mpirun --oversubscribe -n 2` and `-n 3` of the tool (6 runs of the golden experiment each, and
-# two fault-injected ones; about a minute in the release build). Label `mpi`, for the sanitizer
+# `mpirun --oversubscribe -n 2` and `-n 3` of the tool (6 runs of the golden experiment each, 3
+# runs of both planners, and two fault-injected runs; about two minutes in the release build on
+# the loaded 2-core machine). Label `mpi`, for the sanitizer
 # pass to exclude (docs/scaling.md): its ranks are instrumented hpomdp processes started by mpirun,
 # whose Open MPI allocations LeakSanitizer would judge, and one test aborts a rank on purpose.
 if(HPOMDP_WITH_MPI)

@@ -210,11 +210,15 @@ TEST(MpiRunsTest, ARankThatThrowsIsReportedWithItsMissingRuns) {
 // The process that runs run 3 dies (SIGABRT). mpirun's default then ends the job: it names the
 // rank, and sends rank 0 SIGTERM, on which rank 0 writes the summary of the runs it has (as for
 // an interruption) before the job ends. Which of rank 0's runs finished by then depends on
-// timing; run 1 (rank 1's first) did, runs 3 and 5 did not.
+// timing; run 1 (rank 1's first) did, runs 3 and 5 did not. Rank 0 is given 10 s between
+// SIGTERM and SIGKILL rather than mpirun's 1 s, so that a loaded CI machine does not lose the
+// summary (docs/scaling.md).
 TEST(MpiRunsTest, ARankThatDiesLeavesAPartialSummary) {
   const fs::path dir = FreshFolder("mpi_crash");
   const fs::path out = dir / "out";
-  const ToolResult r = MpiRun(2, RunArgs(out, 1), {"HPOMDP_FAULT_RANK_CRASH_RUN=3"}, dir);
+  const ToolResult r =
+      MpiRun(2, RunArgs(out, 1),
+             {"HPOMDP_FAULT_RANK_CRASH_RUN=3", "OMPI_MCA_odls_base_sigkill_timeout=10"}, dir);
   EXPECT_NE(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("process rank 1"), std::string::npos) << "mpirun names the rank\n" << r.err;
   ASSERT_TRUE(fs::exists(out / "summary.json")) << r.err;
