@@ -484,7 +484,9 @@ int Main(int argc, char** argv) {
   run->add_option("--runs", runs, "number of runs per planner");
   run->add_option("--seed", seed_text, "seed of all randomness, 0 to 2^64 - 1")
       ->type_name("UINT64");
-  run->add_option("--threads", threads, "runs in parallel (results do not depend on it)");
+  run->add_option("--threads", threads,
+                  "runs in parallel (results do not depend on it); per rank under mpirun, "
+                  "which shares the runs over its ranks (docs/scaling.md)");
   run->add_option("--out", out, "output directory; empty: hpomdp-out/<scenario>");
   run->add_option("--figure-run", figure_run,
                   "the run drawn in <planner>.svg (2-D scenarios), 0 to runs - 1");
