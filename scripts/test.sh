@@ -5,7 +5,9 @@
 #      C++ file follows .clang-format (scripts/check-format.sh). A few seconds together.
 #   1. Release build, warnings as errors: all tests (ctest).
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer build: all tests again but those labelled
-#      `long` (the many-seed closed-loop runs and the golden-output check, run once above).
+#      `long` (the many-seed closed-loop runs and the golden-output check, run once above) and
+#      `mpi` (runs under mpirun: instrumented ranks would have LeakSanitizer judge Open MPI's own
+#      allocations, and one test kills a rank on purpose; the MPI code is only in the tool).
 #   3. Fuzzing (scripts/fuzz.sh): the libFuzzer targets of tests/fuzz built with clang in
 #      build/fuzz and run for a bounded time each (HPOMDP_FUZZ_SECONDS, default 45) over their
 #      committed seed corpora.
@@ -45,7 +47,7 @@ cmake --build "$build/asan" -j"$jobs"
 stamp "sanitizer tests"
 ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
 UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
-  ctest --test-dir "$build/asan" --output-on-failure -j"$jobs" --label-exclude long
+  ctest --test-dir "$build/asan" --output-on-failure -j"$jobs" --label-exclude 'long|mpi'
 asan_done=$SECONDS
 
 stamp "fuzz (libFuzzer + address, undefined; clang)"
