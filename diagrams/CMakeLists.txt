@@ -15,6 +15,7 @@ hpomdp_add_library(diagrams
     scenario.cc
     scenario_file.cc
     scenario_regions.cc
+    scenario_start.cc
     scenario_summary.cc
     scenario_writer.cc
     svg_figure.cc

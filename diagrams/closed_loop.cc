@@ -1,6 +1,8 @@
 #include "hpomdp/diagrams/closed_loop.h"
 
-#include "hpomdp/estimators/mode_transition.h"
+#include <tuple>
+
+#include "hpomdp/diagrams/scenario_start.h"
 #include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/hierarchical_planner.h"
@@ -12,20 +14,14 @@ namespace {
 constexpr double kPeriod = 1.0;
 }  // namespace
 
-HybridBelief InitialBelief(const Scenario& scenario) {
-  ModeTransition transition(scenario.model);
-  auto ws = transition.MakeWorkspace<double>();
-  Eigen::VectorXd masses(scenario.model.num_modes());
-  transition.CalcModeMasses<double>(scenario.belief_mean, scenario.belief_covariance, &ws, &masses);
-  masses /= masses.sum();
-  return HybridBelief::Gaussian(scenario.belief_mean, scenario.belief_covariance, masses);
-}
+HybridBelief InitialBelief(const Scenario& scenario) { return StartBelief(scenario); }
 
 namespace {
 
 std::shared_ptr<const BeliefDynamics> PlanningDynamics(const Scenario& scenario) {
   MloOptions mlo;
   mlo.transition.epsilon = scenario.epsilon;
+  mlo.transition.mass = scenario.planner_region_mass;
   return std::make_shared<HybridBeliefDynamics>(scenario.model, mlo);
 }
 
@@ -91,8 +87,8 @@ HybridBeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, doub
   options.period = period;
   options.offset = 0.8 * period;
   options.update.transition.epsilon = scenario.epsilon;
-  options.domain_lower = scenario.domain_lower;
-  options.domain_upper = scenario.domain_upper;
+  options.update.transition.mass = scenario.estimator_region_mass;
+  std::tie(options.domain_lower, options.domain_upper) = EstimatorLimits(scenario);
   return options;
 }
 
@@ -105,9 +101,11 @@ TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
   HybridPlantOptions plant_options;
   plant_options.period = kPeriod;
   plant_options.offset = 0.4 * kPeriod;
-  const bool own_walls = faults.plant_domain_lower.size() > 0;
-  plant_options.domain_lower = own_walls ? faults.plant_domain_lower : scenario.domain_lower;
-  plant_options.domain_upper = own_walls ? faults.plant_domain_upper : scenario.domain_upper;
+  std::tie(plant_options.domain_lower, plant_options.domain_upper) = PlantWalls(scenario);
+  if (faults.plant_domain_lower.size() > 0) {
+    plant_options.domain_lower = faults.plant_domain_lower;
+    plant_options.domain_upper = faults.plant_domain_upper;
+  }
   auto* plant = builder->AddSystem(
       std::make_unique<HybridPlant>(scenario.plant_model, scenario.true_start, plant_options));
   plant->set_name("plant");

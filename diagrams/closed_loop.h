@@ -50,8 +50,8 @@ struct ClosedLoopFaults {
   /// estimator updates at t = k + 0.8, so the window [k, k + j) drops the measurements of steps
   /// k .. k + j - 1).
   std::vector<TimeWindow> sensor_dropout;
-  /// The true plant's walls when they differ from the scenario's domain (model mismatch: the
-  /// estimator and planners keep scenario.domain_lower/upper); empty: the scenario's.
+  /// The true plant's walls when they differ from the scenario's (model mismatch: the estimator
+  /// and planners keep theirs); empty: the scenario's (PlantWalls, scenario_start.h).
   Eigen::VectorXd plant_domain_lower, plant_domain_upper;
 };
 
@@ -79,8 +79,8 @@ HybridBeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, doub
 TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
                              const ClosedLoopFaults& faults = {});
 
-/// The belief the scenario starts from: N(belief_mean, belief_covariance)
-/// with mode probabilities = its mass in each mode's region.
+/// The belief the scenario starts from: StartBelief (scenario_start.h), one Gaussian or a
+/// mixture, with the mode probabilities given in the scenario or its masses in the regions.
 HybridBelief InitialBelief(const Scenario& scenario);
 
 /// The direct planner's options from the scenario: horizon, segments, costs, control and state

@@ -5,7 +5,12 @@
 #include <chrono>
 #include <exception>
 
+#include <random>
+#include <stdexcept>
+
+#include "hpomdp/diagrams/scenario_start.h"
 #include "hpomdp/framework/simulator.h"
+#include "hpomdp/systems/random_source.h"
 
 namespace hpomdp {
 
@@ -61,6 +66,29 @@ EpisodeStep Record(const ClosedLoop& loop, const Context& root, int step) {
 
 }  // namespace
 
+Eigen::VectorXd RunTrueStart(const Scenario& scenario, uint64_t seed) {
+  if (!scenario.draw_true_start) return scenario.true_start;
+  const HybridBelief belief = StartBelief(scenario);
+  const auto [lower, upper] = PlantWalls(scenario);
+  std::mt19937_64 generator(MixSeed(seed, 3));
+  Eigen::VectorXd z(belief.num_states());
+  for (int draw = 0; draw < 10000; ++draw) {
+    // The component: the first whose cumulative weight exceeds a uniform on [0, 1).
+    const double u = static_cast<double>(generator() >> 11) * 0x1.0p-53;
+    int l = 0;
+    for (double cumulative = belief.weight(0);
+         l + 1 < belief.num_components() && u >= cumulative;) {
+      cumulative += belief.weight(++l);
+    }
+    DrawStandardNormals(&generator, z);
+    const Eigen::VectorXd x =
+        belief.mean(l) + Eigen::LLT<Eigen::MatrixXd>(belief.covariance(l)).matrixL() * z;
+    if ((x.array() >= lower.array()).all() && (x.array() <= upper.array()).all()) return x;
+  }
+  throw std::runtime_error("scenario '" + scenario.name +
+                           "': 10000 draws of the true start all fell outside the plant's walls");
+}
+
 double ThreadCpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
@@ -86,6 +114,15 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
   Context& root = simulator.get_mutable_context();
   loop.plant->SetSeed(&d.GetMutableSubsystemContext(*loop.plant, &root), MixSeed(seed, 1));
   loop.sensor->SetSeed(&d.GetMutableSubsystemContext(*loop.sensor, &root), MixSeed(seed, 2));
+  if (scenario.draw_true_start) {
+    loop.plant->SetState(&d.GetMutableSubsystemContext(*loop.plant, &root),
+                         RunTrueStart(scenario, seed));
+  }
+  // The estimator's generator (its abstract state 1, used by the Monte-Carlo region masses only)
+  // from the run's own stream, so that runs draw independently of each other and of the threads.
+  d.GetMutableSubsystemContext(*loop.estimator, &root)
+      .get_mutable_abstract_state<std::mt19937_64>(1)
+      .seed(MixSeed(seed, 4));
 
   EpisodeResult result;
   result.seed = seed;

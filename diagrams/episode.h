@@ -95,10 +95,21 @@ void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, const B
 /// Mixes a run seed into independent stream seeds (SplitMix64).
 uint64_t MixSeed(uint64_t seed, uint64_t stream);
 
+/// The true start of the run with seed `seed`: scenario.true_start, or with
+/// scenario.draw_true_start a draw from the start belief (StartBelief) conditioned on the plant's
+/// walls (PlantWalls): a component chosen by its weight, then its Gaussian, redrawn while the
+/// point is outside the walls, all from the generator std::mt19937_64(MixSeed(seed, 3)) (normals
+/// by DrawStandardNormals), so that a run's start depends on its seed alone. Throws
+/// std::runtime_error when 10000 draws all fall outside the walls (the loader refuses a start
+/// belief with less than 1% of its mass inside them).
+Eigen::VectorXd RunTrueStart(const Scenario& scenario, uint64_t seed);
+
 /// Runs `loop` from the scenario's start until the termination test holds or
 /// max_steps pass. All noise comes from `seed`; the same seed gives the same
-/// run. A block that fails during a step (a std::exception from the simulator, e.g. a first plan
-/// that did not solve) ends the run with EpisodeResult::error set, not the experiment.
+/// run: the plant's noise from MixSeed(seed, 1), the sensor's from MixSeed(seed, 2), a drawn true
+/// start from MixSeed(seed, 3) (RunTrueStart), the estimator's Monte-Carlo region masses from
+/// MixSeed(seed, 4). A block that fails during a step (a std::exception from the simulator, e.g. a
+/// first plan that did not solve) ends the run with EpisodeResult::error set, not the experiment.
 /// When `stop` is given and becomes true, the run ends before its next step with
 /// EpisodeResult::stopped set (a plan under way finishes first).
 EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed,

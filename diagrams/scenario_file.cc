@@ -13,7 +13,7 @@
 #include <utility>
 
 #include "hpomdp/diagrams/scenario_regions.h"
-#include "hpomdp/estimators/mode_transition.h"
+#include "hpomdp/diagrams/scenario_start.h"
 
 namespace hpomdp {
 
@@ -24,6 +24,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // file must not allocate without bound.
 constexpr int kMaxDimension = 64;
 constexpr int kMaxModes = 64;
+constexpr int kMaxComponents = 64;
+// Samples and lattice points of a region-mass estimator (each mass evaluation costs this many).
+constexpr int kMaxSamples = 100000;
+// Weights and given mode probabilities sum to 1 to this tolerance.
+constexpr double kSumTolerance = 1e-6;
+// A drawn true start needs the start belief to have this much mass inside the plant's walls.
+constexpr double kMinDrawMass = 0.01;
 
 // The scenario's name when the file gives none: the file name without folder and extension.
 std::string ScenarioNameOf(const std::string& file) {
@@ -227,7 +234,7 @@ HybridModel MakeModel(const YamlField& modes, const Dimensions& d, std::vector<M
 HybridModel ReadPlant(const std::optional<YamlField>& f, const Dimensions& d,
                       const HybridModel& model) {
   if (!f) return model;
-  f->ExpectKeys({"kind", "modes"});
+  f->ExpectKeys({"kind", "walls", "modes"});
   const YamlField kind = f->Get("kind");
   if (kind.String() != "hybrid") {
     kind.Fail("unknown plant kind '" + kind.String() + "' (known: hybrid)");
@@ -253,8 +260,54 @@ HybridModel ReadPlant(const std::optional<YamlField>& f, const Dimensions& d,
   return MakeModel(*f, d, std::move(modes));
 }
 
+// A region-mass estimator: `method` (default exact) and the options that method uses; an option
+// of another method is an error. `planning`: Monte Carlo is refused (the planners' belief
+// dynamics must be deterministic and differentiable).
+RegionMassOptions ReadRegionMass(const YamlField& f, bool planning) {
+  f.ExpectKeys({"method", "samples", "seed", "lattice_points"});
+  RegionMassOptions o;
+  std::string method = "exact";
+  if (const auto v = f.Find("method")) {
+    method = v->String();
+    if (method == "exact") {
+      o.estimator = MassEstimator::kExact;
+    } else if (method == "fixed_samples") {
+      o.estimator = MassEstimator::kFixedSamples;
+    } else if (method == "monte_carlo" && !planning) {
+      o.estimator = MassEstimator::kMonteCarlo;
+    } else if (method == "monte_carlo") {
+      v->Fail(
+          "the planners need a deterministic estimator: exact or fixed_samples (monte_carlo "
+          "is for the estimator only)");
+    } else {
+      v->Fail("unknown method '" + method + "' (exact, fixed_samples" +
+              (planning ? "" : ", monte_carlo") + ")");
+    }
+  }
+  auto option = [&](const char* key, bool used, const char* methods) -> std::optional<YamlField> {
+    const auto v = f.Find(key);
+    if (v && !used) v->Fail(std::string("used by method ") + methods + " only, not " + method);
+    return v;
+  };
+  auto count = [&](const YamlField& v) {
+    const int c = ReadIntAtLeast(v, 1);
+    if (c > kMaxSamples) v.Fail("at most " + std::to_string(kMaxSamples) + " supported");
+    return c;
+  };
+  const bool sampled = o.estimator != MassEstimator::kExact;
+  if (const auto v = option("samples", sampled, "fixed_samples or monte_carlo")) {
+    o.num_samples = count(*v);
+  }
+  if (const auto v = option("seed", o.estimator == MassEstimator::kFixedSamples, "fixed_samples")) {
+    o.base_seed = ReadSeed(*v);
+  }
+  if (const auto v = option("lattice_points", !sampled, "exact")) o.lattice_points = count(*v);
+  return o;
+}
+
 void ReadPlanner(const YamlField& f, Scenario* s) {
-  f.ExpectKeys({"Q", "R", "Q_T", "Lambda", "horizon", "segments", "replan_threshold", "epsilon"});
+  f.ExpectKeys({"Q", "R", "Q_T", "Lambda", "horizon", "segments", "replan_threshold", "epsilon",
+                "region_mass"});
   const int n = s->model.num_states(), m = s->model.num_inputs();
   s->Q = ReadCovariance(f.Get("Q"), n, false);
   s->R = ReadCovariance(f.Get("R"), m, true);
@@ -271,6 +324,7 @@ void ReadPlanner(const YamlField& f, Scenario* s) {
     s->epsilon = ReadNonNegative(*v);
     if (s->epsilon >= 1) v->Fail("must be below 1");
   }
+  if (const auto v = f.Find("region_mass")) s->planner_region_mass = ReadRegionMass(*v, true);
 }
 
 void ReadModeGoals(const YamlField& f, const Scenario& s, ModeGoalOptions* g) {
@@ -357,57 +411,169 @@ void ReadGoal(const YamlField& f, Scenario* s) {
   if (const auto v = f.Find("max_steps")) s->max_steps = ReadIntAtLeast(*v, 1);
 }
 
+bool InBox(const Eigen::VectorXd& x, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  return (x.array() >= lower.array()).all() && (x.array() <= upper.array()).all();
+}
+
 void CheckInDomain(const YamlField& f, const Scenario& s, const Eigen::VectorXd& x,
                    const char* what) {
-  if ((x.array() < s.domain_lower.array()).any() || (x.array() > s.domain_upper.array()).any()) {
+  if (!InBox(x, s.domain_lower, s.domain_upper)) {
     f.Fail(std::string(what) + " " + FormatVector(x) + " is outside the domain");
+  }
+  const auto [lower, upper] = EstimatorLimits(s);
+  if (!InBox(x, lower, upper)) {
+    f.Fail(std::string(what) + " " + FormatVector(x) + " is outside the estimator's limits");
   }
 }
 
-// The mode of largest mass under the start belief: the most likely mode of InitialBelief
-// (closed_loop.h), which the hierarchical planner starts from.
-int MostLikelyStartMode(const Scenario& s) {
-  ModeTransition transition(s.model);
-  auto ws = transition.MakeWorkspace<double>();
-  Eigen::VectorXd masses(s.model.num_modes());
-  transition.CalcModeMasses<double>(s.belief_mean, s.belief_covariance, &ws, &masses);
-  Eigen::Index q = 0;
-  masses.maxCoeff(&q);
-  return static_cast<int>(q);
+// One Gaussian of the start belief: `mean` inside the domain, `covariance` positive definite.
+StartComponent ReadComponent(const YamlField& f, const Scenario& s, bool weighted) {
+  f.ExpectKeys(weighted ? std::vector<std::string>{"weight", "mean", "covariance"}
+                        : std::vector<std::string>{"mean", "covariance", "components",
+                                                   "mode_probabilities"});
+  const int n = s.model.num_states();
+  StartComponent c;
+  if (weighted) c.weight = ReadPositive(f.Get("weight"));
+  c.mean = f.Get("mean").Vector(n);
+  CheckInDomain(f.Get("mean"), s, c.mean, "the belief mean");
+  c.covariance = ReadCovariance(f.Get("covariance"), n, true);
+  return c;
 }
 
-// The start belief and the true start; the start may not already be in the goal mode.
-void ReadStart(const YamlField& f, Scenario* s) {
-  f.ExpectKeys({"belief", "true_state"});
-  const int n = s->model.num_states();
-  const YamlField belief = f.Get("belief");
-  belief.ExpectKeys({"mean", "covariance"});
-  s->belief_mean = belief.Get("mean").Vector(n);
-  CheckInDomain(belief.Get("mean"), *s, s->belief_mean, "the belief mean");
-  s->belief_covariance = ReadCovariance(belief.Get("covariance"), n, true);
-  const YamlField truth = f.Get("true_state");
-  s->true_start = truth.Vector(n);
-  CheckInDomain(truth, *s, s->true_start, "the true start");
+// A mixture's components; belief_mean and belief_covariance become the mixture's moments.
+void ReadComponents(const YamlField& list, Scenario* s) {
+  const int count = list.Size();
+  if (count < 1 || count > kMaxComponents) {
+    list.Fail("expected 1 to " + std::to_string(kMaxComponents) + " components, got " +
+              std::to_string(count));
+  }
+  double sum = 0;
+  for (int l = 0; l < count; ++l) {
+    s->belief_components.push_back(ReadComponent(list.Item(l), *s, true));
+    sum += s->belief_components.back().weight;
+  }
+  if (std::abs(sum - 1) > kSumTolerance) {
+    list.Fail("the weights sum to " + FormatNumber(sum) + ", not 1");
+  }
+  const HybridBelief mixture = StartBelief(*s);
+  s->belief_mean = mixture.MixtureMean();
+  s->belief_covariance = mixture.MixtureCovariance();
+}
+
+// `derived`, or a map from mode names to probabilities (modes not named: 0) that sum to 1.
+void ReadModeProbabilities(const YamlField& f, Scenario* s) {
+  if (f.is_scalar() && f.String() == "derived") return;
+  if (!f.is_map()) f.Fail("expected 'derived' or a map from mode names to probabilities");
+  std::vector<std::string> names;
+  for (int q = 0; q < s->model.num_modes(); ++q) names.push_back(s->model.mode_name(q));
+  f.ExpectKeys(names);
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(s->model.num_modes());
+  for (const std::string& name : f.Keys())
+    p(s->model.FindMode(name)) = ReadNonNegative(f.Get(name));
+  if (std::abs(p.sum() - 1) > kSumTolerance) {
+    f.Fail("the mode probabilities sum to " + FormatNumber(p.sum()) + ", not 1");
+  }
+  s->start_mode_probabilities = p;
+}
+
+// The start belief: {mean, covariance} or {components}, and its mode probabilities; its most
+// likely mode may not be the goal mode.
+void ReadStartBelief(const YamlField& f, Scenario* s) {
+  if (const auto list = f.Find("components")) {
+    f.ExpectKeys({"components", "mode_probabilities"});
+    ReadComponents(*list, s);
+  } else {
+    const StartComponent c = ReadComponent(f, *s, false);
+    s->belief_mean = c.mean;
+    s->belief_covariance = c.covariance;
+  }
+  const auto given = f.Find("mode_probabilities");
+  if (given) ReadModeProbabilities(*given, s);
   const int goal = s->model.FindMode(s->hierarchical.goal_mode);
-  const int most_likely = MostLikelyStartMode(*s);
-  if (most_likely == goal) {
-    belief.Fail("the start belief's most likely mode is the goal mode '" +
-                s->hierarchical.goal_mode + "'");
+  if (StartBelief(*s).MostLikelyMode() == goal) {
+    (s->start_mode_probabilities.size() > 0 ? *given : f)
+        .Fail("the start belief's most likely mode is the goal mode '" + s->hierarchical.goal_mode +
+              "'");
+  }
+}
+
+// The true start: a point (inside the domain and the plant's walls, not in the goal mode), or
+// `drawn` per run from the start belief (which needs enough mass inside the walls).
+void ReadTrueStart(const YamlField& f, Scenario* s) {
+  const int n = s->model.num_states();
+  const auto [lower, upper] = PlantWalls(*s);
+  if (f.is_scalar() && f.String() == "drawn") {
+    s->draw_true_start = true;
+    // The plant's state before each run draws its own.
+    s->true_start = s->belief_mean.cwiseMax(lower).cwiseMin(upper);
+    const double mass = StartMassInBox(*s, lower, upper);
+    if (!(mass >= kMinDrawMass)) {
+      f.Fail("the start belief has " + FormatNumber(mass) +
+             " of its mass inside the plant's walls; drawing a true start needs at least " +
+             FormatNumber(kMinDrawMass));
+    }
+    return;
+  }
+  try {
+    s->true_start = f.Vector(n);
+  } catch (const YamlFileError&) {
+    if (f.is_scalar()) {
+      f.Fail("expected a list of " + std::to_string(n) + " numbers or 'drawn', got '" + f.String() +
+             "'");
+    }
+    throw;
+  }
+  if (!InBox(s->true_start, s->domain_lower, s->domain_upper)) {
+    f.Fail("the true start " + FormatVector(s->true_start) + " is outside the domain");
+  }
+  if (!InBox(s->true_start, lower, upper)) {
+    f.Fail("the true start " + FormatVector(s->true_start) + " is outside the plant's walls");
   }
   int true_mode = -1;
   try {
     true_mode = s->model.ActiveMode(s->true_start);
   } catch (const std::runtime_error&) {
-    truth.Fail("the true start is in no mode's region and there is no default mode");
+    f.Fail("the true start is in no mode's region and there is no default mode");
   }
-  if (true_mode == goal) {
-    truth.Fail("the true start is in the goal mode '" + s->hierarchical.goal_mode + "'");
+  if (true_mode == s->model.FindMode(s->hierarchical.goal_mode)) {
+    f.Fail("the true start is in the goal mode '" + s->hierarchical.goal_mode + "'");
   }
+}
+
+void ReadStart(const YamlField& f, Scenario* s) {
+  f.ExpectKeys({"belief", "true_state"});
+  ReadStartBelief(f.Get("belief"), s);
+  ReadTrueStart(f.Get("true_state"), s);
+}
+
+// The true plant's walls (default: the domain). Walls reaching outside the domain need a default
+// mode: the regions are only checked to cover the domain.
+void ReadWalls(const YamlField& f, Scenario* s) {
+  const int n = s->model.num_states();
+  std::tie(s->plant_lower, s->plant_upper) = ReadBounds(f, n, /*allow_infinite=*/true, true);
+  const bool inside = (s->plant_lower.array() >= s->domain_lower.array()).all() &&
+                      (s->plant_upper.array() <= s->domain_upper.array()).all();
+  if (!inside && s->model.default_mode() < 0) {
+    f.Fail(
+        "the walls reach outside the domain, where no mode is checked to hold: give walls "
+        "inside the domain or a default mode");
+  }
+}
+
+// The estimator: its hard limits (default: the domain) and its region-mass estimator.
+void ReadEstimator(const std::optional<YamlField>& f, Scenario* s) {
+  if (!f) return;
+  f->ExpectKeys({"limits", "region_mass"});
+  if (const auto v = f->Find("limits")) {
+    std::tie(s->estimator_lower, s->estimator_upper) =
+        ReadBounds(*v, s->model.num_states(), /*allow_infinite=*/true, true);
+  }
+  if (const auto v = f->Find("region_mass")) s->estimator_region_mass = ReadRegionMass(*v, false);
 }
 
 Scenario ReadScenario(const YamlField& root, const std::string& file) {
   root.ExpectKeys({"version", "name", "description", "dimensions", "domain", "controls", "modes",
-                   "plant", "start", "goal", "planner", "hierarchical"});
+                   "plant", "estimator", "start", "goal", "planner", "hierarchical"});
   if (const auto v = root.Find("version"); v && v->Int() != kScenarioFormatVersion) {
     v->Fail("this hpomdp reads version " + std::to_string(kScenarioFormatVersion));
   }
@@ -428,6 +594,10 @@ Scenario ReadScenario(const YamlField& root, const std::string& file) {
   if (const auto c = root.Find("controls")) {
     std::tie(s.u_lower, s.u_upper) = ReadBounds(*c, d.m, /*allow_infinite=*/true, false);
   }
+  if (const auto plant = root.Find("plant"); plant && plant->Has("walls")) {
+    ReadWalls(plant->Get("walls"), &s);
+  }
+  ReadEstimator(root.Find("estimator"), &s);
   ReadGoal(root.Get("goal"), &s);
   ReadStart(root.Get("start"), &s);
   ReadPlanner(root.Get("planner"), &s);

@@ -3,6 +3,7 @@
 
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/scenario_file.h"
+#include "hpomdp/diagrams/scenario_start.h"
 #include "hpomdp/planners/mode_sequences.h"
 
 namespace hpomdp {
@@ -13,6 +14,18 @@ std::string Join(const std::vector<std::string>& names, const char* separator) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : separator) + n;
   return out;
+}
+
+std::string MassName(const RegionMassOptions& o) {
+  switch (o.estimator) {
+    case MassEstimator::kExact:
+      return "exact";
+    case MassEstimator::kFixedSamples:
+      return "fixed_samples (" + std::to_string(o.num_samples) + ")";
+    case MassEstimator::kMonteCarlo:
+      return "monte_carlo (" + std::to_string(o.num_samples) + ")";
+  }
+  return "?";
 }
 
 }  // namespace
@@ -40,9 +53,24 @@ std::string ScenarioSummary(const Scenario& s) {
   const int start = b0.MostLikelyMode();
   const ModeSequenceSet candidates =
       EnumerateModeSequences(ModeGraph::Of(model), start, goal, s.hierarchical.sequences);
-  out << "start: belief mean " << FormatVector(s.belief_mean) << ", most likely mode "
-      << model.mode_name(start) << "; true start " << FormatVector(s.true_start) << " in mode "
-      << model.mode_name(model.ActiveMode(s.true_start)) << "\n";
+  out << "start: belief mean " << FormatVector(s.belief_mean);
+  if (b0.num_components() > 1) out << " (a mixture of " << b0.num_components() << ")";
+  out << ", most likely mode " << model.mode_name(start)
+      << (s.start_mode_probabilities.size() > 0 ? " (mode probabilities given)" : "")
+      << "; true start ";
+  if (s.draw_true_start) {
+    out << "drawn per run from the start belief\n";
+  } else {
+    out << FormatVector(s.true_start) << " in mode "
+        << model.mode_name(model.ActiveMode(s.true_start)) << "\n";
+  }
+  const auto [walls_lower, walls_upper] = PlantWalls(s);
+  const auto [limits_lower, limits_upper] = EstimatorLimits(s);
+  out << "plant walls " << FormatVector(walls_lower) << " to " << FormatVector(walls_upper)
+      << "; estimator limits " << FormatVector(limits_lower) << " to " << FormatVector(limits_upper)
+      << "\n";
+  out << "region masses: planner " << MassName(s.planner_region_mass) << ", estimator "
+      << MassName(s.estimator_region_mass) << "\n";
   out << "goal: " << FormatVector(s.goal) << " in mode " << s.hierarchical.goal_mode << ", radius "
       << FormatNumber(s.goal_radius) << ", max covariance " << FormatNumber(s.max_covariance)
       << ", at most " << s.max_steps << " steps\n";

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "hpomdp/diagrams/scenario_file.h"
+#include "hpomdp/diagrams/scenario_start.h"
 
 namespace hpomdp {
 
@@ -90,9 +91,18 @@ void Modes(YAML::Emitter& out, const HybridModel& model) {
   out << YAML::EndSeq;
 }
 
+void Bounds(YAML::Emitter& out, const char* key, const Eigen::VectorXd& lower,
+            const Eigen::VectorXd& upper) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "lower" << YAML::Value;
+  Vector(out, lower) << YAML::Key << "upper" << YAML::Value;
+  Vector(out, upper) << YAML::EndMap;
+}
+
 void Plant(YAML::Emitter& out, const Scenario& s) {
   out << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "kind" << YAML::Value << "hybrid";
+  const auto [lower, upper] = PlantWalls(s);
+  Bounds(out, "walls", lower, upper);
   bool any = false;
   for (int q = 0; q < s.model.num_modes(); ++q) {
     YAML::Emitter fields;
@@ -110,13 +120,6 @@ void Plant(YAML::Emitter& out, const Scenario& s) {
   out << YAML::EndMap;
 }
 
-void Bounds(YAML::Emitter& out, const char* key, const Eigen::VectorXd& lower,
-            const Eigen::VectorXd& upper) {
-  out << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "lower" << YAML::Value;
-  Vector(out, lower) << YAML::Key << "upper" << YAML::Value;
-  Vector(out, upper) << YAML::EndMap;
-}
-
 template <class T>
 void Entry(YAML::Emitter& out, const char* key, const T& value) {
   out << YAML::Key << key << YAML::Value << value;
@@ -124,6 +127,66 @@ void Entry(YAML::Emitter& out, const char* key, const T& value) {
 void Real(YAML::Emitter& out, const char* key, double value) {
   out << YAML::Key << key << YAML::Value;
   Number(out, value);
+}
+
+// The estimator's options that its method uses, the method first.
+void RegionMass(YAML::Emitter& out, const RegionMassOptions& o) {
+  out << YAML::Key << "region_mass" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  switch (o.estimator) {
+    case MassEstimator::kExact:
+      Entry(out, "method", "exact");
+      Entry(out, "lattice_points", o.lattice_points);
+      break;
+    case MassEstimator::kFixedSamples:
+      Entry(out, "method", "fixed_samples");
+      Entry(out, "samples", o.num_samples);
+      Entry(out, "seed", o.base_seed);
+      break;
+    case MassEstimator::kMonteCarlo:
+      Entry(out, "method", "monte_carlo");
+      Entry(out, "samples", o.num_samples);
+      break;
+  }
+  out << YAML::EndMap;
+}
+
+void Estimator(YAML::Emitter& out, const Scenario& s) {
+  out << YAML::Key << "estimator" << YAML::Value << YAML::BeginMap;
+  const auto [lower, upper] = EstimatorLimits(s);
+  Bounds(out, "limits", lower, upper);
+  RegionMass(out, s.estimator_region_mass);
+  out << YAML::EndMap;
+}
+
+// The start belief (one Gaussian or its components) and its mode probabilities.
+void StartBeliefFields(YAML::Emitter& out, const Scenario& s) {
+  out << YAML::Key << "belief" << YAML::Value << YAML::BeginMap;
+  if (s.belief_components.empty()) {
+    Vector(out << YAML::Key << "mean" << YAML::Value, s.belief_mean);
+    Matrix(out << YAML::Key << "covariance" << YAML::Value, s.belief_covariance);
+  } else {
+    out << YAML::Key << "components" << YAML::Value << YAML::BeginSeq;
+    for (const StartComponent& c : s.belief_components) {
+      out << YAML::Flow << YAML::BeginMap;
+      Real(out, "weight", c.weight);
+      Vector(out << YAML::Key << "mean" << YAML::Value, c.mean);
+      Matrix(out << YAML::Key << "covariance" << YAML::Value, c.covariance) << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  out << YAML::Key << "mode_probabilities" << YAML::Value;
+  if (s.start_mode_probabilities.size() == 0) {
+    out << "derived";
+  } else {
+    out << YAML::Flow << YAML::BeginMap;
+    for (int q = 0; q < s.model.num_modes(); ++q) {
+      if (s.start_mode_probabilities(q) != 0) {
+        Real(out, s.model.mode_name(q).c_str(), s.start_mode_probabilities(q));
+      }
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
 }
 
 void ModeGoals(YAML::Emitter& out, const Scenario& s) {
@@ -169,11 +232,14 @@ void Hierarchical(YAML::Emitter& out, const Scenario& s) {
 
 void StartGoalPlanner(YAML::Emitter& out, const Scenario& s) {
   out << YAML::Key << "start" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "belief" << YAML::Value << YAML::BeginMap << YAML::Key << "mean"
-      << YAML::Value;
-  Vector(out, s.belief_mean) << YAML::Key << "covariance" << YAML::Value;
-  Matrix(out, s.belief_covariance) << YAML::EndMap << YAML::Key << "true_state" << YAML::Value;
-  Vector(out, s.true_start) << YAML::EndMap;
+  StartBeliefFields(out, s);
+  out << YAML::Key << "true_state" << YAML::Value;
+  if (s.draw_true_start) {
+    out << "drawn";
+  } else {
+    Vector(out, s.true_start);
+  }
+  out << YAML::EndMap;
 
   out << YAML::Key << "goal" << YAML::Value << YAML::BeginMap << YAML::Key << "point"
       << YAML::Value;
@@ -194,6 +260,7 @@ void StartGoalPlanner(YAML::Emitter& out, const Scenario& s) {
   Entry(out, "segments", s.num_segments);
   Real(out, "replan_threshold", s.replan_threshold);
   Real(out, "epsilon", s.epsilon);
+  RegionMass(out, s.planner_region_mass);
   out << YAML::EndMap;
 }
 
@@ -214,6 +281,7 @@ std::string WriteScenario(const Scenario& s) {
   if (s.u_lower.size() > 0) Bounds(out, "controls", s.u_lower, s.u_upper);
   Modes(out, s.model);
   Plant(out, s);
+  Estimator(out, s);
   StartGoalPlanner(out, s);
   Hierarchical(out, s);
   out << YAML::EndMap;

@@ -47,7 +47,6 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> FitView(const Scenario& scenario,
     lo = lo.cwiseMin(p.head<2>());
     hi = hi.cwiseMax(p.head<2>());
   };
-  add(scenario.true_start);
   for (const auto& s : run.trajectory) {
     add(s.true_state);
     add(s.belief_mean);
@@ -189,8 +188,11 @@ void Trajectories(std::ostream& out, const Canvas& c, const Scenario& scenario,
   Path(out, c, truth, std::string("stroke='") + kTruth + "' stroke-width='2'");
   out << "<circle cx='" << c.X(scenario.goal(0)) << "' cy='" << c.Y(scenario.goal(1)) << "' r='"
       << scenario.goal_radius * c.scale() << "' fill='none' stroke='black' stroke-width='1.5'/>\n";
-  out << "<circle cx='" << c.X(scenario.true_start(0)) << "' cy='" << c.Y(scenario.true_start(1))
-      << "' r='4' fill='" << kTruth << "'/>\n";
+  // The run's own true start (a scenario may draw one per run).
+  const Eigen::VectorXd& start =
+      run.trajectory.empty() ? scenario.true_start : run.trajectory.front().true_state;
+  out << "<circle cx='" << c.X(start(0)) << "' cy='" << c.Y(start(1)) << "' r='4' fill='" << kTruth
+      << "'/>\n";
 }
 
 // The legend, in its column right of the plot: one line per kind of mark, then the regions.

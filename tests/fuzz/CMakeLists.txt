@@ -57,6 +57,7 @@ add_library(hpomdp_fuzz_scenario_loader STATIC
   ${PROJECT_SOURCE_DIR}/diagrams/yaml_field.cc
   ${PROJECT_SOURCE_DIR}/diagrams/scenario_file.cc
   ${PROJECT_SOURCE_DIR}/diagrams/scenario_regions.cc
+  ${PROJECT_SOURCE_DIR}/diagrams/scenario_start.cc
   ${PROJECT_SOURCE_DIR}/diagrams/scenario_writer.cc)
 target_compile_definitions(hpomdp_fuzz_scenario_loader PRIVATE
   HPOMDP_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
