@@ -55,6 +55,9 @@ hpomdp_add_test(fault_long_test SOURCES fault_long_test.cc LIBS hpomdp::diagrams
 # Scenario files: errors, the shipped walled files against the compiled scenario, the round trip.
 hpomdp_add_test(scenario_file_test SOURCES scenario_file_test.cc LIBS hpomdp::diagrams
   nlohmann_json::nlohmann_json)
+# Scenario fields the closed loop uses: mixture start, drawn true start, region-mass estimators,
+# plant walls apart from the estimator's limits.
+hpomdp_add_test(scenario_start_test SOURCES scenario_start_test.cc LIBS hpomdp::diagrams)
 # The insertion scenario's closed loop with the Bullet scene as the plant.
 hpomdp_add_test(insertion_loop_test SOURCES insertion_loop_test.cc LIBS hpomdp::diagrams)
 # Ten hierarchical insertion runs on two threads (about 40 s of CPU): labelled long.

@@ -13,6 +13,7 @@
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/experiment.h"
 #include "hpomdp/diagrams/experiment_summary.h"
+#include "hpomdp/diagrams/scenario_start.h"
 
 namespace hpomdp {
 namespace {
@@ -198,6 +199,116 @@ TEST(ScenarioFileTest, OptionsOutOfRange) {
               "upper[1] = -2 is not above lower[1] = -2");
 }
 
+TEST(ScenarioFileTest, MixtureStartErrors) {
+  const std::string w = WalledText();
+  const std::string single = "belief: {mean: [5, 5], covariance: 11.5}";
+  auto mixture = [&](const std::string& components) {
+    return Replace(w, single, "belief: {components: [" + components + "]}");
+  };
+  const std::string a = "{weight: 0.5, mean: [5, 5], covariance: 1}";
+  ExpectError(mixture(a + ", {weight: 0.4, mean: [6, 6], covariance: 1}"), "[{weight",
+              "start.belief.components", "the weights sum to 0.9, not 1");
+  ExpectError(mixture(a + ", {weight: 0, mean: [6, 6], covariance: 1}"), "0, mean: [6",
+              "start.belief.components[1].weight", "must be > 0");
+  ExpectError(mixture(a + ", {weight: 0.5, mean: [6, 16], covariance: 1}"), "[6, 16]",
+              "start.belief.components[1].mean", "the belief mean [6, 16] is outside the domain");
+  ExpectError(mixture(a + ", {weight: 0.5, mean: [6, 6], covariance: [1, -1]}"), "[1, -1]",
+              "start.belief.components[1].covariance", "not positive definite");
+  ExpectError(mixture(a + ", {weight: 0.5, mean: [6, 6], covariance: 1, mode: free}"), "mode: free",
+              "start.belief.components[1].mode", "unknown key 'mode'");
+  ExpectError(mixture(""), "[]}", "start.belief.components", "expected 1 to 64 components, got 0");
+  ExpectError(Replace(w, single, "belief: {mean: [5, 5], components: [" + a + "]}"),
+              "mean: [5, 5], c", "start.belief.mean",
+              "unknown key 'mean' (expected one of: components, mode_probabilities)");
+}
+
+TEST(ScenarioFileTest, ModeProbabilityErrors) {
+  const std::string w = WalledText();
+  auto given = [&](const std::string& p) {
+    return Replace(w, "covariance: 11.5}", "covariance: 11.5, mode_probabilities: " + p + "}");
+  };
+  EXPECT_NO_THROW(ParseScenario(given("derived"), "test.yaml"));
+  ExpectError(given("{fre: 1}"), "fre: 1", "start.belief.mode_probabilities.fre",
+              "unknown key 'fre' (expected one of: free, wall_left, wall_bottom, goal)");
+  ExpectError(given("{free: 0.5, wall_left: 0.4}"), "{free: 0.5", "start.belief.mode_probabilities",
+              "the mode probabilities sum to 0.9, not 1");
+  ExpectError(given("{free: 1.5, wall_left: -0.5}"), "-0.5",
+              "start.belief.mode_probabilities.wall_left", "must be >= 0");
+  ExpectError(given("{goal: 0.9, free: 0.1}"), "{goal: 0.9", "start.belief.mode_probabilities",
+              "the start belief's most likely mode is the goal mode 'goal'");
+  ExpectError(given("maybe"), "maybe", "start.belief.mode_probabilities",
+              "expected 'derived' or a map from mode names to probabilities");
+}
+
+TEST(ScenarioFileTest, TrueStartErrors) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "true_state: [3.5, 2.0]", "true_state: drawm"), "drawm",
+              "start.true_state", "expected a list of 2 numbers or 'drawn', got 'drawm'");
+  // A start belief with almost nothing inside the plant's walls cannot be drawn from.
+  ExpectError(
+      Replace(Replace(w, "true_state: [3.5, 2.0]", "true_state: drawn"), "plant: {kind: hybrid}",
+              "plant: {kind: hybrid, walls: {lower: [10, 10], upper: [15, 15]}}"),
+      "drawn", "start.true_state", "drawing a true start needs at least 0.01");
+  ExpectError(Replace(w, "plant: {kind: hybrid}",
+                      "plant: {kind: hybrid, walls: {lower: [4, -2], upper: [15, 15]}}"),
+              "[3.5, 2.0]", "start.true_state",
+              "the true start [3.5, 2] is outside the plant's walls");
+}
+
+TEST(ScenarioFileTest, RegionMassErrors) {
+  const std::string w = WalledText();
+  auto planner = [&](const std::string& mass) {
+    return Replace(w, "  horizon: 20", "  region_mass: " + mass + "\n  horizon: 20");
+  };
+  auto estimator = [&](const std::string& mass) {
+    return Replace(w, "plant: {kind: hybrid}",
+                   "plant: {kind: hybrid}\nestimator: {region_mass: " + mass + "}");
+  };
+  EXPECT_NO_THROW(ParseScenario(planner("{method: fixed_samples, samples: 50}"), "test.yaml"));
+  EXPECT_NO_THROW(ParseScenario(estimator("{method: monte_carlo, samples: 50}"), "test.yaml"));
+  ExpectError(planner("{method: monte_carlo}"), "monte_carlo", "planner.region_mass.method",
+              "the planners need a deterministic estimator");
+  ExpectError(estimator("{method: exakt}"), "exakt", "estimator.region_mass.method",
+              "unknown method 'exakt' (exact, fixed_samples, monte_carlo)");
+  ExpectError(estimator("{samples: 50}"), "50}", "estimator.region_mass.samples",
+              "used by method fixed_samples or monte_carlo only, not exact");
+  ExpectError(estimator("{method: monte_carlo, seed: 4}"), "4}", "estimator.region_mass.seed",
+              "used by method fixed_samples only, not monte_carlo");
+  ExpectError(estimator("{method: fixed_samples, samples: 0}"), "0}",
+              "estimator.region_mass.samples", "must be >= 1");
+  ExpectError(planner("{method: fixed_samples, samples: 200000}"), "200000",
+              "planner.region_mass.samples", "at most 100000 supported");
+  ExpectError(estimator("{method: exact, lattice: 9}"), "lattice:", "estimator.region_mass.lattice",
+              "unknown key 'lattice'");
+}
+
+TEST(ScenarioFileTest, WallsAndLimitsErrors) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "plant: {kind: hybrid}",
+                      "plant: {kind: hybrid, walls: {lower: [-2, -2], upper: [15, -3]}}"),
+              "[15, -3]", "plant.walls.upper", "upper[1] = -3 is not above lower[1] = -2");
+  ExpectError(Replace(w, "plant: {kind: hybrid}",
+                      "plant: {kind: hybrid}\nestimator: {limits: {lower: [6, -2]}}"),
+              "[5, 5], covariance: 11.5", "start.belief.mean",
+              "the belief mean [5, 5] is outside the estimator's limits");
+  ExpectError(Replace(w, "plant: {kind: hybrid}", "plant: {kind: hybrid}\nestimator: {limit: 1}"),
+              "limit:", "estimator.limit",
+              "unknown key 'limit' (expected one of: limits, region_mass)");
+  // Without a default mode, walls that let the plant leave the domain are refused.
+  const std::string two_modes = R"(dimensions: {states: 1, inputs: 1, outputs: 1}
+domain: {lower: [0], upper: [10]}
+modes:
+  - {name: a, W: 1, region: {box: {upper: [5]}}}
+  - {name: b, W: 1, region: {box: {lower: [5]}}}
+plant: {kind: hybrid, walls: {lower: [-1], upper: [10]}}
+start: {belief: {mean: [1], covariance: 1}, true_state: [1]}
+goal: {point: [8], mode: b}
+planner: {Q: 1, R: 1}
+)";
+  ExpectError(two_modes, "{lower: [-1]", "plant.walls", "the walls reach outside the domain");
+  EXPECT_NO_THROW(ParseScenario(Replace(two_modes, "[-1]", "[0]"), "test.yaml"));
+}
+
 // Field by field, independently of the writer: the models (every mode's matrices and region, the
 // mode graph), the start, the goal and every planner option a file can set.
 void ExpectSameModel(const HybridModel& a, const HybridModel& b) {
@@ -244,9 +355,26 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   }
   EXPECT_EQ(a.domain_lower, b.domain_lower);
   EXPECT_EQ(a.domain_upper, b.domain_upper);
+  EXPECT_EQ(PlantWalls(a), PlantWalls(b));
+  EXPECT_EQ(EstimatorLimits(a), EstimatorLimits(b));
   EXPECT_EQ(a.belief_mean, b.belief_mean);
   EXPECT_EQ(a.belief_covariance, b.belief_covariance);
+  ASSERT_EQ(a.belief_components.size(), b.belief_components.size());
+  for (std::size_t l = 0; l < a.belief_components.size(); ++l) {
+    EXPECT_EQ(a.belief_components[l].weight, b.belief_components[l].weight) << l;
+    EXPECT_EQ(a.belief_components[l].mean, b.belief_components[l].mean) << l;
+    EXPECT_EQ(a.belief_components[l].covariance, b.belief_components[l].covariance) << l;
+  }
+  EXPECT_EQ(a.start_mode_probabilities, b.start_mode_probabilities);
+  EXPECT_EQ(a.draw_true_start, b.draw_true_start);
   EXPECT_EQ(a.true_start, b.true_start);
+  for (const auto& [x, y] : {std::pair(a.planner_region_mass, b.planner_region_mass),
+                             std::pair(a.estimator_region_mass, b.estimator_region_mass)}) {
+    EXPECT_EQ(x.estimator, y.estimator);
+    EXPECT_EQ(x.num_samples, y.num_samples);
+    EXPECT_EQ(x.base_seed, y.base_seed);
+    EXPECT_EQ(x.lattice_points, y.lattice_points);
+  }
   EXPECT_EQ(a.goal, b.goal);
   EXPECT_EQ(a.Q, b.Q);
   EXPECT_EQ(a.R, b.R);
@@ -352,6 +480,62 @@ TEST(ScenarioFileTest, RoundTrip) {
   }
 }
 
+// Every field beyond version 1's first form: a mixture start with given mode probabilities, a
+// drawn true start, the plant's walls, the estimator's limits and both region-mass estimators.
+const char* kEveryNewField = R"(dimensions: {states: 2, inputs: 2, outputs: 2}
+domain: {lower: [-2, -2], upper: [15, 15]}
+modes:
+  - name: free
+    W: 15
+  - name: wall_left
+    W: [0.01, 15]
+    region: {box: {lower: [-.inf, -.inf], upper: [-1.9, .inf]}}
+  - name: goal
+    W: 15
+    region: {box: {lower: [-0.2, -0.2], upper: [0.2, 0.2]}}
+plant:
+  kind: hybrid
+  walls: {lower: [-1, -.inf], upper: [14, 14]}
+estimator:
+  limits: {lower: [-3, -3]}
+  region_mass: {method: monte_carlo, samples: 250}
+start:
+  belief:
+    components:
+      - {weight: 0.3, mean: [5, 5], covariance: [[2, 0.5], [0.5, 1]]}
+      - {weight: 0.7, mean: [8, 1.5], covariance: 0.1}
+    mode_probabilities: {free: 0.9, wall_left: 0.1}
+  true_state: drawn
+goal: {point: [0, 0], mode: goal}
+planner:
+  Q: 0.5
+  R: 10
+  region_mass: {method: fixed_samples, samples: 40, seed: 9}
+)";
+
+TEST(ScenarioFileTest, RoundTripOfEveryNewField) {
+  const Scenario first = ParseScenario(kEveryNewField, "every.yaml");
+  EXPECT_EQ(first.belief_components.size(), 2u);
+  EXPECT_TRUE(first.draw_true_start);
+  EXPECT_EQ(first.start_mode_probabilities, Eigen::Vector3d(0.9, 0.1, 0));
+  EXPECT_EQ(first.estimator_region_mass.estimator, MassEstimator::kMonteCarlo);
+  EXPECT_EQ(first.estimator_region_mass.num_samples, 250);
+  EXPECT_EQ(first.planner_region_mass.base_seed, 9u);
+  EXPECT_EQ(first.plant_lower(0), -1);
+  EXPECT_TRUE(std::isinf(first.plant_lower(1)));
+  EXPECT_TRUE(std::isinf(first.estimator_upper(0)));
+  const std::string text = WriteScenario(first);
+  const Scenario second = ParseScenario(text, "every.written.yaml");
+  ExpectSameScenario(first, second);
+  EXPECT_EQ(WriteScenario(second), text);
+  for (const char* line :
+       {"  true_state: drawn\n", "    mode_probabilities: {free: 0.9, wall_left: 0.1}\n",
+        "  region_mass: {method: monte_carlo, samples: 250}\n",
+        "  region_mass: {method: fixed_samples, samples: 40, seed: 9}\n"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << " not in\n" << text;
+  }
+}
+
 // The writer makes the documented defaults visible: a minimal file, written out, shows them.
 TEST(ScenarioFileTest, WriterShowsTheDefaults) {
   const std::string minimal = R"(dimensions: {states: 1, inputs: 1, outputs: 1}
@@ -373,7 +557,9 @@ planner: {Q: 1, R: 1}
        {"    A: 1\n", "    c: [0]\n", "    V: 0\n", "  horizon: 20\n", "  segments: 5\n",
         "  Q_T: 10000\n", "  Lambda: 1e+07\n", "  max_steps: 200\n", "  radius: 0.2\n",
         "  max_candidates: 128\n", "    confidence_covariance: 1\n", "    tie_break_point: [5]\n",
-        "  epsilon: 1e-06\n"}) {
+        "  epsilon: 1e-06\n", "    mode_probabilities: derived\n",
+        "  region_mass: {method: exact, lattice_points: 4096}\n", "  walls:\n    lower: [0]\n",
+        "  limits:\n    lower: [0]\n    upper: [10]\n"}) {
     EXPECT_NE(text.find(line), std::string::npos) << line << " not in\n" << text;
   }
   EXPECT_EQ(s.plant_model.mode(1).W, s.model.mode(1).W);
