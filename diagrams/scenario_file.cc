@@ -24,9 +24,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // file must not allocate without bound.
 constexpr int kMaxDimension = 64;
 constexpr int kMaxModes = 64;
-constexpr int kMaxComponents = 64;
-// Samples and lattice points of a region-mass estimator (each mass evaluation costs this many).
-constexpr int kMaxSamples = 100000;
+constexpr int kMaxComponents = 16;
+// Samples and lattice points of a region-mass estimator: each mass evaluation costs this many, and
+// the loader evaluates the start belief's (components x modes) masses.
+constexpr int kMaxSamples = 10000;
 // Weights and given mode probabilities sum to 1 to this tolerance.
 constexpr double kSumTolerance = 1e-6;
 // A drawn true start needs the start belief to have this much mass inside the plant's walls.
@@ -455,7 +456,7 @@ void ReadComponents(const YamlField& list, Scenario* s) {
   if (std::abs(sum - 1) > kSumTolerance) {
     list.Fail("the weights sum to " + FormatNumber(sum) + ", not 1");
   }
-  const HybridBelief mixture = StartBelief(*s);
+  const HybridBelief mixture = StartComponents(*s);
   s->belief_mean = mixture.MixtureMean();
   s->belief_covariance = mixture.MixtureCovariance();
 }

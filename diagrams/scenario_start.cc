@@ -16,8 +16,9 @@ std::pair<Eigen::VectorXd, Eigen::VectorXd> BoxOr(const Scenario& s, const Eigen
   return {lower, upper};
 }
 
-// The start belief's components, weights divided by their sum, and uniform mode probabilities.
-HybridBelief StartMixture(const Scenario& s) {
+}  // namespace
+
+HybridBelief StartComponents(const Scenario& s) {
   std::vector<Eigen::VectorXd> means;
   std::vector<Eigen::MatrixXd> covariances;
   Eigen::VectorXd weights;
@@ -39,8 +40,6 @@ HybridBelief StartMixture(const Scenario& s) {
                       Eigen::VectorXd::Constant(Q, 1.0 / Q));
 }
 
-}  // namespace
-
 std::pair<Eigen::VectorXd, Eigen::VectorXd> PlantWalls(const Scenario& scenario) {
   return BoxOr(scenario, scenario.plant_lower, scenario.plant_upper);
 }
@@ -50,7 +49,7 @@ std::pair<Eigen::VectorXd, Eigen::VectorXd> EstimatorLimits(const Scenario& scen
 }
 
 HybridBelief StartBelief(const Scenario& scenario) {
-  HybridBelief belief = StartMixture(scenario);
+  HybridBelief belief = StartComponents(scenario);
   Eigen::VectorXd& p = belief.mutable_mode_probabilities();
   if (scenario.start_mode_probabilities.size() > 0) {
     p = scenario.start_mode_probabilities;
@@ -77,7 +76,7 @@ HybridBelief StartBelief(const Scenario& scenario) {
 
 double StartMassInBox(const Scenario& scenario, const Eigen::VectorXd& lower,
                       const Eigen::VectorXd& upper) {
-  const HybridBelief belief = StartMixture(scenario);
+  const HybridBelief belief = StartComponents(scenario);
   const GaussianRegionMass mass(scenario.model.num_states());
   auto ws = mass.MakeWorkspace<double>();
   const GuardSet box = GuardSet::Box(lower, upper);

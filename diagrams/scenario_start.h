@@ -20,6 +20,11 @@ std::pair<Eigen::VectorXd, Eigen::VectorXd> PlantWalls(const Scenario& scenario)
 /// The estimator's hard limits: scenario.estimator_lower/upper, or the domain when empty.
 std::pair<Eigen::VectorXd, Eigen::VectorXd> EstimatorLimits(const Scenario& scenario);
 
+/// The start belief's components: belief_components with their weights divided by their sum, or
+/// the one Gaussian N(belief_mean, belief_covariance); uniform mode probabilities (a placeholder:
+/// StartBelief sets them). Cheap: no region masses.
+HybridBelief StartComponents(const Scenario& scenario);
+
 /// The start belief: the components (belief_components with their weights divided by their sum,
 /// or the one Gaussian N(belief_mean, belief_covariance)) and the mode probabilities:
 /// start_mode_probabilities divided by their sum when given, else derived: the mixture's masses

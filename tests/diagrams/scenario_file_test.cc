@@ -216,7 +216,7 @@ TEST(ScenarioFileTest, MixtureStartErrors) {
               "start.belief.components[1].covariance", "not positive definite");
   ExpectError(mixture(a + ", {weight: 0.5, mean: [6, 6], covariance: 1, mode: free}"), "mode: free",
               "start.belief.components[1].mode", "unknown key 'mode'");
-  ExpectError(mixture(""), "[]}", "start.belief.components", "expected 1 to 64 components, got 0");
+  ExpectError(mixture(""), "[]}", "start.belief.components", "expected 1 to 16 components, got 0");
   ExpectError(Replace(w, single, "belief: {mean: [5, 5], components: [" + a + "]}"),
               "mean: [5, 5], c", "start.belief.mean",
               "unknown key 'mean' (expected one of: components, mode_probabilities)");
@@ -276,8 +276,13 @@ TEST(ScenarioFileTest, RegionMassErrors) {
               "used by method fixed_samples only, not monte_carlo");
   ExpectError(estimator("{method: fixed_samples, samples: 0}"), "0}",
               "estimator.region_mass.samples", "must be >= 1");
-  ExpectError(planner("{method: fixed_samples, samples: 200000}"), "200000",
-              "planner.region_mass.samples", "at most 100000 supported");
+  ExpectError(planner("{method: fixed_samples, samples: 20000}"), "20000",
+              "planner.region_mass.samples", "at most 10000 supported");
+  ExpectError(estimator("{method: fixed_samples, lattice_points: 64}"), "64}",
+              "estimator.region_mass.lattice_points",
+              "used by method exact only, not fixed_samples");
+  ExpectError(planner("{lattice_points: 0.5}"), "0.5}", "planner.region_mass.lattice_points",
+              "expected an integer");
   ExpectError(estimator("{method: exact, lattice: 9}"), "lattice:", "estimator.region_mass.lattice",
               "unknown key 'lattice'");
 }
@@ -291,6 +296,9 @@ TEST(ScenarioFileTest, WallsAndLimitsErrors) {
                       "plant: {kind: hybrid}\nestimator: {limits: {lower: [6, -2]}}"),
               "[5, 5], covariance: 11.5", "start.belief.mean",
               "the belief mean [5, 5] is outside the estimator's limits");
+  ExpectError(Replace(w, "plant: {kind: hybrid}",
+                      "plant: {kind: hybrid}\nestimator: {limits: {lower: [.inf, -2]}}"),
+              "{lower: [.inf", "estimator.limits", "upper[0] = .inf is not above lower[0] = .inf");
   ExpectError(Replace(w, "plant: {kind: hybrid}", "plant: {kind: hybrid}\nestimator: {limit: 1}"),
               "limit:", "estimator.limit",
               "unknown key 'limit' (expected one of: limits, region_mass)");
@@ -515,6 +523,13 @@ planner:
 
 TEST(ScenarioFileTest, RoundTripOfEveryNewField) {
   const Scenario first = ParseScenario(kEveryNewField, "every.yaml");
+  const std::string summary = ScenarioSummary(first);
+  for (const char* part :
+       {"(a mixture of 2)", "(mode probabilities given)", "true start drawn per run",
+        "plant walls [-1, -.inf] to [14, 14]; estimator limits [-3, -3] to [.inf, .inf]",
+        "region masses: planner fixed_samples (40), estimator monte_carlo (250)"}) {
+    EXPECT_NE(summary.find(part), std::string::npos) << part << " not in\n" << summary;
+  }
   EXPECT_EQ(first.belief_components.size(), 2u);
   EXPECT_TRUE(first.draw_true_start);
   EXPECT_EQ(first.start_mode_probabilities, Eigen::Vector3d(0.9, 0.1, 0));
