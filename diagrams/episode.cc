@@ -68,7 +68,7 @@ EpisodeStep Record(const ClosedLoop& loop, const Context& root, int step) {
 
 Eigen::VectorXd RunTrueStart(const Scenario& scenario, uint64_t seed) {
   if (!scenario.draw_true_start) return scenario.true_start;
-  const HybridBelief belief = StartBelief(scenario);
+  const HybridBelief belief = StartComponents(scenario);
   const auto [lower, upper] = PlantWalls(scenario);
   std::mt19937_64 generator(MixSeed(seed, 3));
   Eigen::VectorXd z(belief.num_states());

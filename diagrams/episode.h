@@ -96,10 +96,10 @@ void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, const B
 uint64_t MixSeed(uint64_t seed, uint64_t stream);
 
 /// The true start of the run with seed `seed`: scenario.true_start, or with
-/// scenario.draw_true_start a draw from the start belief (StartBelief) conditioned on the plant's
-/// walls (PlantWalls): a component chosen by its weight, then its Gaussian, redrawn while the
-/// point is outside the walls, all from the generator std::mt19937_64(MixSeed(seed, 3)) (normals
-/// by DrawStandardNormals), so that a run's start depends on its seed alone. Throws
+/// scenario.draw_true_start a draw from the start belief (StartComponents) conditioned on the
+/// plant's walls (PlantWalls): a component chosen by its weight, then its Gaussian, redrawn while
+/// the point is outside the walls, all from the generator std::mt19937_64(MixSeed(seed, 3))
+/// (normals by DrawStandardNormals), so that a run's start depends on its seed alone. Throws
 /// std::runtime_error when 10000 draws all fall outside the walls (the loader refuses a start
 /// belief with less than 1% of its mass inside them).
 Eigen::VectorXd RunTrueStart(const Scenario& scenario, uint64_t seed);
