@@ -491,7 +491,13 @@ void ReadStartBelief(const YamlField& f, Scenario* s) {
   const auto given = f.Find("mode_probabilities");
   if (given) ReadModeProbabilities(*given, s);
   const int goal = s->model.FindMode(s->hierarchical.goal_mode);
-  if (StartBelief(*s).MostLikelyMode() == goal) {
+  int most_likely = 0;
+  try {
+    most_likely = StartBelief(*s).MostLikelyMode();
+  } catch (const std::invalid_argument& e) {
+    f.Fail(e.what());
+  }
+  if (most_likely == goal) {
     (s->start_mode_probabilities.size() > 0 ? *given : f)
         .Fail("the start belief's most likely mode is the goal mode '" + s->hierarchical.goal_mode +
               "'");
