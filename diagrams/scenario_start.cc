@@ -54,9 +54,9 @@ HybridBelief StartBelief(const Scenario& scenario) {
   if (scenario.start_mode_probabilities.size() > 0) {
     p = scenario.start_mode_probabilities;
   } else {
-    TransitionOptions options;
-    options.mass = scenario.estimator_region_mass;
-    const ModeTransition transition(scenario.model, options);
+    // Exact masses (the default options), whatever the estimator's choice: the start belief is
+    // defined once, not estimated, and loading a file stays cheap.
+    const ModeTransition transition(scenario.model);
     auto ws = transition.MakeWorkspace<double>();
     Eigen::VectorXd masses(scenario.model.num_modes());
     p.setZero();

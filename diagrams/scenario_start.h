@@ -28,10 +28,9 @@ HybridBelief StartComponents(const Scenario& scenario);
 /// The start belief: the components (belief_components with their weights divided by their sum,
 /// or the one Gaussian N(belief_mean, belief_covariance)) and the mode probabilities:
 /// start_mode_probabilities divided by their sum when given, else derived: the mixture's masses
-/// in the mode regions, sum_l alpha_l m_q(l), divided by their sum, taken with the estimator's
-/// region-mass estimator (its fixed-sample form for Monte Carlo, so that the start is the same in
-/// every run) and without the estimator's limits. Throws std::invalid_argument when the
-/// probabilities do not have a positive sum.
+/// in the mode regions, sum_l alpha_l m_q(l), divided by their sum, taken with the exact
+/// region-mass estimator (whatever the estimator's own choice) and without the estimator's limits.
+/// Throws std::invalid_argument when the probabilities do not have a positive sum.
 HybridBelief StartBelief(const Scenario& scenario);
 
 /// The Gaussian mass of the start belief inside the box [lower, upper] (exact region masses).
