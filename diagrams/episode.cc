@@ -118,11 +118,9 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
     loop.plant->SetState(&d.GetMutableSubsystemContext(*loop.plant, &root),
                          RunTrueStart(scenario, seed));
   }
-  // The estimator's generator (its abstract state 1, used by the Monte-Carlo region masses only)
-  // from the run's own stream, so that runs draw independently of each other and of the threads.
-  d.GetMutableSubsystemContext(*loop.estimator, &root)
-      .get_mutable_abstract_state<std::mt19937_64>(1)
-      .seed(MixSeed(seed, 4));
+  // The estimator's generator (used by the Monte-Carlo region masses only) from the run's own
+  // stream, so that runs draw independently of each other and of the threads.
+  loop.estimator->SetSeed(&d.GetMutableSubsystemContext(*loop.estimator, &root), MixSeed(seed, 4));
 
   EpisodeResult result;
   result.seed = seed;

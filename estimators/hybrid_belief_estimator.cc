@@ -76,6 +76,11 @@ void HybridBeliefEstimator::SetBelief(Context* context, const HybridBelief& beli
   context->get_mutable_abstract_state<HybridBelief>(0) = belief;
 }
 
+void HybridBeliefEstimator::SetSeed(Context* context, uint64_t seed) const {
+  ValidateContext(*context);
+  context->get_mutable_abstract_state<std::mt19937_64>(1).seed(seed);
+}
+
 EventStatus HybridBeliefEstimator::Update(const Context& context, State* state) const {
   const HybridBelief& belief = context.get_abstract_state<HybridBelief>(0);
   auto& workspace = get_mutable_cache_value<BeliefUpdateWorkspace>(context, workspace_index_);

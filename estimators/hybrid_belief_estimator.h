@@ -55,6 +55,8 @@ class HybridBeliefEstimator final : public LeafSystem {
   const HybridBelief& GetBelief(const Context& context) const;
   /// Replaces the belief in `context` (validated against the model).
   void SetBelief(Context* context, const HybridBelief& belief) const;
+  /// Restarts the generator of `context` (used by the Monte-Carlo region masses only) from `seed`.
+  void SetSeed(Context* context, uint64_t seed) const;
 
  private:
   EventStatus Update(const Context& context, State* state) const;

@@ -11,6 +11,7 @@
 
 #include "hpomdp/framework/simulator.h"
 #include "tests/estimators/truncated_moments.h"
+#include "tests/estimators/walled_domain.h"
 
 namespace hpomdp {
 namespace {
@@ -205,6 +206,31 @@ TEST(HybridBeliefEstimatorTest, DomainLimitsTruncateTheBelief) {
   HybridBeliefEstimatorOptions bad = options;
   bad.domain_upper = Eigen::VectorXd::Ones(2);
   EXPECT_THROW(HybridBeliefEstimator(model, start, bad), std::invalid_argument);
+}
+
+// The Monte-Carlo region masses draw from the context's generator: SetSeed(s) gives the update of
+// an estimator constructed with seed s, another seed another update.
+TEST(HybridBeliefEstimatorTest, SetSeedRestartsTheMonteCarloGenerator) {
+  auto belief_after_one_update = [](uint64_t constructed, const uint64_t* reseed) {
+    HybridBeliefEstimatorOptions options;
+    options.update.transition.mass.estimator = MassEstimator::kMonteCarlo;
+    options.update.transition.mass.num_samples = 50;
+    options.seed = constructed;
+    const HybridBelief start = HybridBelief::Gaussian(
+        Eigen::Vector2d(-1.8, 3.0), Eigen::Matrix2d::Identity(), Eigen::Vector4d(1, 0, 0, 0));
+    HybridBeliefEstimator estimator(testing::MakeWalledModel(), start, options);
+    Simulator simulator(estimator);
+    Context* context = &simulator.get_mutable_context();
+    if (reseed != nullptr) estimator.SetSeed(context, *reseed);
+    estimator.control_input().FixValue(context, Eigen::Vector2d(-0.2, 0.0));
+    estimator.measurement_input().FixValue(context, Eigen::Vector2d(-1.9, 3.0));
+    simulator.AdvanceTo(0.5);
+    return estimator.GetBelief(simulator.get_context()).mode_probabilities();
+  };
+  const uint64_t seven = 7, eight = 8;
+  const Eigen::VectorXd reference = belief_after_one_update(7, nullptr);
+  EXPECT_EQ(belief_after_one_update(0, &seven), reference);
+  EXPECT_NE(belief_after_one_update(0, &eight), reference);
 }
 
 }  // namespace
