@@ -167,6 +167,7 @@ void JosephUpdate(const VectorX<Scalar>& mu, const MatrixX<Scalar>& Sigma, const
 
 HPOMDP_INSTANTIATE_FILTER_MATH(double)
 HPOMDP_INSTANTIATE_FILTER_MATH(AutoDiff)
+HPOMDP_INSTANTIATE_FILTER_MATH(SecondOrderAutoDiff)
 #undef HPOMDP_INSTANTIATE_FILTER_MATH
 
 }  // namespace hpomdp

@@ -436,6 +436,7 @@ void GaussianRegionMass::MonteCarloMasses(const std::vector<std::optional<GuardS
 
 HPOMDP_INSTANTIATE(double)
 HPOMDP_INSTANTIATE(AutoDiff)
+HPOMDP_INSTANTIATE(SecondOrderAutoDiff)
 #undef HPOMDP_INSTANTIATE
 
 }  // namespace hpomdp

@@ -13,6 +13,8 @@ namespace {
 // Model constants carry zero derivatives of the current size (their values never change).
 inline void DropAndResize(double*, int) {}
 inline void DropAndResize(AutoDiff* x, int D) { x->derivatives().setZero(D); }
+// SecondOrderAutoDiff constants stay without directions (they combine with any size).
+inline void DropAndResize(SecondOrderAutoDiff*, int) {}
 
 TransitionOptions CheckedTransitionOptions(const MloOptions& options) {
   if (options.transition.mass.estimator == MassEstimator::kMonteCarlo) {
@@ -208,12 +210,20 @@ void MloBeliefStep::CalcModePosterior(double max_ll, MloWorkspace<Scalar>* ws) c
 
 template class MloWorkspace<double>;
 template class MloWorkspace<AutoDiff>;
+template class MloWorkspace<SecondOrderAutoDiff>;
 template MloWorkspace<double> MloBeliefStep::MakeWorkspace<double>() const;
 template MloWorkspace<AutoDiff> MloBeliefStep::MakeWorkspace<AutoDiff>() const;
+template MloWorkspace<SecondOrderAutoDiff> MloBeliefStep::MakeWorkspace<SecondOrderAutoDiff>()
+    const;
 template void MloBeliefStep::Calc<double>(const VectorX<double>&, const MatrixX<double>&,
                                           const VectorX<double>&, MloWorkspace<double>*) const;
 template void MloBeliefStep::Calc<AutoDiff>(const VectorX<AutoDiff>&, const MatrixX<AutoDiff>&,
                                             const VectorX<AutoDiff>&,
                                             MloWorkspace<AutoDiff>*) const;
+
+template void MloBeliefStep::Calc<SecondOrderAutoDiff>(const VectorX<SecondOrderAutoDiff>&,
+                                                       const MatrixX<SecondOrderAutoDiff>&,
+                                                       const VectorX<SecondOrderAutoDiff>&,
+                                                       MloWorkspace<SecondOrderAutoDiff>*) const;
 
 }  // namespace hpomdp

@@ -2,7 +2,8 @@
 
 /// @file
 /// One step of the hybrid belief dynamics under the maximum-likely observation (MLO), for planning.
-/// Templated on the scalar (double and AutoDiff instantiated), affine modes, one Gaussian (L = 1).
+/// Templated on the scalar (double, AutoDiff and SecondOrderAutoDiff instantiated: values, exact
+/// Jacobians, exact Hessians), affine modes, one Gaussian (L = 1).
 
 #include <vector>
 
@@ -24,8 +25,8 @@ struct MloOptions {
 
 class MloBeliefStep;
 
-/// Outputs of MloBeliefStep::Calc for one scalar type (double or AutoDiff), and its private buffers
-/// (the model data cast to Scalar, the per-mode bank); made by
+/// Outputs of MloBeliefStep::Calc for one scalar type (double, AutoDiff or SecondOrderAutoDiff),
+/// and its private buffers (the model data cast to Scalar, the per-mode bank); made by
 /// MloBeliefStep::MakeWorkspace<Scalar>() and sized there, a copyable value. After Calc the public
 /// members describe the last step.
 template <class Scalar>
@@ -75,14 +76,14 @@ class MloBeliefStep {
   const MloOptions& options() const { return options_; }
   const ModeTransition& transition() const { return transition_; }
 
-  /// Workspace with the model data cast to Scalar (double or AutoDiff).
+  /// Workspace with the model data cast to Scalar (double, AutoDiff or SecondOrderAutoDiff).
   template <class Scalar>
   MloWorkspace<Scalar> MakeWorkspace() const;
 
   /// One MLO step; outputs in ws. mean (n), cov (n x n, symmetric PSD), u (m). Sizes are checked
   /// (std::invalid_argument). With AutoDiff the derivatives of the inputs (at most 32 directions)
-  /// propagate to every output. Nothing is allocated for double; for AutoDiff nothing either (the
-  /// derivative vectors live inline).
+  /// propagate to every output; with SecondOrderAutoDiff the first and second derivatives (at most
+  /// 8 directions). Nothing is allocated for any of the three (derivatives live inline).
   template <class Scalar>
   void Calc(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov, const VectorX<Scalar>& u,
             MloWorkspace<Scalar>* ws) const;

@@ -82,6 +82,7 @@ int ModeTransition::CalcTransitionMatrix(const VectorX<Scalar>& masses, MatrixX<
 
 HPOMDP_INSTANTIATE(double)
 HPOMDP_INSTANTIATE(AutoDiff)
+HPOMDP_INSTANTIATE(SecondOrderAutoDiff)
 #undef HPOMDP_INSTANTIATE
 
 }  // namespace hpomdp

@@ -295,3 +295,72 @@ AutoDiff BivariateNormalCdfWithValue(const AutoDiff& h, const AutoDiff& k, const
 }
 
 }  // namespace hpomdp
+
+namespace hpomdp {
+
+SecondOrderAutoDiff NormalPdf(const SecondOrderAutoDiff& x) {
+  const double v = NormalPdf(x.value()), xv = x.value();
+  return SecondOrderAutoDiff::Chain(v, -xv * v, (xv * xv - 1.0) * v, x);
+}
+
+SecondOrderAutoDiff NormalCdf(const SecondOrderAutoDiff& x) {
+  const double pdf = NormalPdf(x.value());
+  return SecondOrderAutoDiff::Chain(NormalCdf(x.value()), pdf, -x.value() * pdf, x);
+}
+
+namespace {
+
+// x = Phi^{-1}(p) with d x / dp = 1 / phi(x), d2 x / dp2 = x / phi(x)^2 (0 where phi(x) = 0: the
+// callers clamp p away from {0, 1}).
+SecondOrderAutoDiff QuantileChain(double x, const SecondOrderAutoDiff& p) {
+  const double pdf = std::isfinite(x) ? NormalPdf(x) : 0.0;
+  if (!(pdf > 0.0)) return SecondOrderAutoDiff::Chain(x, 0.0, 0.0, p);
+  const double inv = 1.0 / pdf;
+  return SecondOrderAutoDiff::Chain(x, inv, x * inv * inv, p);
+}
+
+}  // namespace
+
+SecondOrderAutoDiff NormalQuantileFast(const SecondOrderAutoDiff& p) {
+  return QuantileChain(NormalQuantileFast(p.value()), p);
+}
+
+SecondOrderAutoDiff NormalQuantile(const SecondOrderAutoDiff& p) {
+  return QuantileChain(NormalQuantile(p.value()), p);
+}
+
+void BivariateNormalCdfDerivatives(double h, double k, double rho, double grad[3],
+                                   double hess[3][3]) {
+  const double om = (1.0 - rho) * (1.0 + rho);
+  const double s = om > 0.0 ? std::sqrt(om) : 0.0;
+  auto conditional = [s](double num) {  // Phi(num / s), with its limit at s = 0
+    if (s > 0.0) return NormalCdf(num / s);
+    return num > 0.0 ? 1.0 : (num < 0.0 ? 0.0 : 0.5);
+  };
+  const bool h_finite = std::isfinite(h), k_finite = std::isfinite(k);
+  const double ph = h_finite ? NormalPdf(h) : 0.0, pk = k_finite ? NormalPdf(k) : 0.0;
+  const double cdf_a = h_finite ? conditional(k - rho * h) : 0.0;
+  const double cdf_c = k_finite ? conditional(h - rho * k) : 0.0;
+  const double p2 = (s > 0.0 && h_finite && k_finite) ? BivariateNormalPdf(h, k, rho) : 0.0;
+  const double a = p2 > 0.0 ? (k - rho * h) / s : 0.0;
+  const double c = p2 > 0.0 ? (h - rho * k) / s : 0.0;
+  grad[0] = ph * cdf_a;
+  grad[1] = pk * cdf_c;
+  grad[2] = p2;
+  hess[0][0] = h_finite ? -h * ph * cdf_a - rho * p2 : 0.0;
+  hess[1][1] = k_finite ? -k * pk * cdf_c - rho * p2 : 0.0;
+  hess[0][1] = hess[1][0] = p2;
+  hess[0][2] = hess[2][0] = p2 > 0.0 ? -p2 * c / s : 0.0;
+  hess[1][2] = hess[2][1] = p2 > 0.0 ? -p2 * a / s : 0.0;
+  hess[2][2] = p2 > 0.0 ? p2 * (rho + a * c) / om : 0.0;
+}
+
+SecondOrderAutoDiff BivariateNormalCdfTable::Cdf(const SecondOrderAutoDiff& h,
+                                                 const SecondOrderAutoDiff& k,
+                                                 const SecondOrderAutoDiff& rho) const {
+  double grad[3], hess[3][3];
+  BivariateNormalCdfDerivatives(h.value(), k.value(), rho.value(), grad, hess);
+  return SecondOrderAutoDiff::Chain3(Cdf(h.value(), k.value()), grad, hess, h, k, rho);
+}
+
+}  // namespace hpomdp

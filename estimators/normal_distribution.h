@@ -13,11 +13,15 @@ namespace hpomdp {
 double NormalPdf(double x);
 /// Standard normal density; derivative -x phi(x).
 AutoDiff NormalPdf(const AutoDiff& x);
+/// Standard normal density with exact first and second derivatives (-x phi, (x^2 - 1) phi).
+SecondOrderAutoDiff NormalPdf(const SecondOrderAutoDiff& x);
 
 /// Standard normal CDF Phi(x) (via std::erfc, full double accuracy, Phi(-inf) = 0, Phi(inf) = 1).
 double NormalCdf(double x);
 /// Standard normal CDF; derivative phi(x).
 AutoDiff NormalCdf(const AutoDiff& x);
+/// Standard normal CDF with exact first and second derivatives (phi, -x phi).
+SecondOrderAutoDiff NormalCdf(const SecondOrderAutoDiff& x);
 
 /// log Phi(x), accurate in the far lower tail (asymptotic series below x = -37).
 double LogNormalCdf(double x);
@@ -28,6 +32,8 @@ double LogNormalCdf(double x);
 double NormalQuantile(double p);
 /// Inverse normal CDF; derivative 1 / phi(Phi^{-1}(p)).
 AutoDiff NormalQuantile(const AutoDiff& p);
+/// Inverse normal CDF; derivatives 1 / phi(x) and x / phi(x)^2 at x = Phi^{-1}(p).
+SecondOrderAutoDiff NormalQuantile(const SecondOrderAutoDiff& p);
 
 /// Inverse normal CDF without the refinement step: Acklam's approximation, relative error 1.15e-9,
 /// about 3x cheaper. Used inside the separation-of-variables integrals, whose sampling error is
@@ -35,6 +41,8 @@ AutoDiff NormalQuantile(const AutoDiff& p);
 double NormalQuantileFast(double p);
 /// Fast inverse normal CDF; derivative 1 / phi(x) at the returned x.
 AutoDiff NormalQuantileFast(const AutoDiff& p);
+/// Fast inverse normal CDF; derivatives 1 / phi(x) and x / phi(x)^2 at the returned x.
+SecondOrderAutoDiff NormalQuantileFast(const SecondOrderAutoDiff& p);
 
 /// Bivariate standard normal CDF Phi2(h, k; rho) = P(X <= h, Y <= k) for unit-variance X, Y with
 /// correlation rho in [-1, 1] (Drezner-Wesolowsky as refined by Genz, Gauss-Legendre 6/12/20
@@ -65,6 +73,10 @@ class BivariateNormalCdfTable {
   double Cdf(double h, double k, double /*rho*/) const { return Cdf(h, k); }
   /// Phi2 with analytic derivatives; rho.value() must equal rho().
   AutoDiff Cdf(const AutoDiff& h, const AutoDiff& k, const AutoDiff& rho) const;
+  /// Phi2 with exact first and second derivatives in (h, k, rho) (BivariateNormalCdfHessian);
+  /// rho.value() must equal rho().
+  SecondOrderAutoDiff Cdf(const SecondOrderAutoDiff& h, const SecondOrderAutoDiff& k,
+                          const SecondOrderAutoDiff& rho) const;
 
   int num_nodes() const { return num_nodes_; }
   double weight(int i) const { return weight_[i]; }
@@ -83,5 +95,14 @@ class BivariateNormalCdfTable {
 
 /// Bivariate standard normal density phi2(h, k; rho), |rho| < 1.
 double BivariateNormalPdf(double h, double k, double rho);
+
+/// Gradient and Hessian of Phi2(h, k; rho) in (h, k, rho): with s = sqrt(1 - rho^2),
+/// a = (k - rho h) / s, c = (h - rho k) / s and phi2 = phi2(h, k; rho): d/dh = phi(h) Phi(a),
+/// d/dk = phi(k) Phi(c), d/drho = phi2; d2/dh2 = -h phi(h) Phi(a) - rho phi2, d2/dk2 likewise,
+/// d2/dh dk = phi2, d2/dh drho = -phi2 c / s, d2/dk drho = -phi2 a / s, d2/drho2 =
+/// phi2 (rho / s^2 + a c / s^2) (with a c = (hk(1 + rho^2) - rho(h^2 + k^2)) / s^2). Infinite h
+/// or k give zero rows; at |rho| = 1 the rho terms are 0 and the h/k terms their one-sided limits.
+void BivariateNormalCdfDerivatives(double h, double k, double rho, double grad[3],
+                                   double hess[3][3]);
 
 }  // namespace hpomdp

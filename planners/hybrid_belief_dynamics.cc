@@ -22,7 +22,8 @@ int CheckedStateSize(const HybridModel& model) {
 }  // namespace
 
 // The model's buffers in its workspaces: the MLO step's workspaces (double for values, AutoDiff
-// for Jacobians) and its unpacked inputs, sized by the constructor.
+// for Jacobians, SecondOrderAutoDiff for Hessians) and its unpacked inputs, sized by the
+// constructor.
 struct HybridBeliefDynamics::Buffers {
   Buffers(const MloBeliefStep& step, int nd)
       : mlo(step.MakeWorkspace<double>()),
@@ -32,7 +33,11 @@ struct HybridBeliefDynamics::Buffers {
         cov(step.num_states(), step.num_states()),
         mean_ad(VectorX<AutoDiff>::Constant(step.num_states(), Zero(nd))),
         u_ad(VectorX<AutoDiff>::Constant(step.num_inputs(), Zero(nd))),
-        cov_ad(MatrixX<AutoDiff>::Constant(step.num_states(), step.num_states(), Zero(nd))) {}
+        cov_ad(MatrixX<AutoDiff>::Constant(step.num_states(), step.num_states(), Zero(nd))),
+        mlo_so(step.MakeWorkspace<SecondOrderAutoDiff>()),
+        mean_so(step.num_states()),
+        u_so(step.num_inputs()),
+        cov_so(step.num_states(), step.num_states()) {}
   static AutoDiff Zero(int nd) { return AutoDiff(0.0, AutoDiffDerivatives::Zero(nd)); }
 
   MloWorkspace<double> mlo;
@@ -41,6 +46,9 @@ struct HybridBeliefDynamics::Buffers {
   MatrixX<double> cov;
   VectorX<AutoDiff> mean_ad, u_ad;
   MatrixX<AutoDiff> cov_ad;
+  MloWorkspace<SecondOrderAutoDiff> mlo_so;
+  VectorX<SecondOrderAutoDiff> mean_so, u_so;
+  MatrixX<SecondOrderAutoDiff> cov_so;
 };
 
 HybridBeliefDynamics::HybridBeliefDynamics(const HybridModel& model, MloOptions options)
@@ -111,6 +119,48 @@ void HybridBeliefDynamics::DoCalcDiff(const Eigen::Ref<const Eigen::VectorXd>& b
     }
   }
   for (int q = 0; q < num_modes(); ++q) ws->mode_weights(q) = buf.mlo_ad.mode_posterior(q).value();
+}
+
+bool HybridBeliefDynamics::has_exact_hessian() const {
+  return belief_size() + control_size() <= kMaxSecondOrderDirections;
+}
+
+void HybridBeliefDynamics::DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                                 const Eigen::Ref<const Eigen::VectorXd>& u,
+                                                 const Eigen::Ref<const Eigen::VectorXd>& w,
+                                                 BeliefDynamicsWorkspace* ws) const {
+  if (!has_exact_hessian()) {
+    BeliefDynamics::DoCalcWeightedHessian(b, u, w, ws);  // forward differences
+    return;
+  }
+  Buffers& buf = buffers<Buffers>(ws);
+  const int n = state_size(), m = control_size(), nb = belief_size(), nz = nb + m;
+  // One second-order pass seeded as in DoCalcDiff: every output carries its exact Hessian.
+  using Jet = SecondOrderAutoDiff;
+  for (int i = 0; i < n; ++i) buf.mean_so(i) = Jet::Variable(b(i), nz, i);
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      const int k = n + CovarianceEntryIndex(n, i, j);
+      buf.cov_so(i, j) = Jet::Variable(b(k), nz, k);
+      buf.cov_so(j, i) = buf.cov_so(i, j);
+    }
+  }
+  for (int j = 0; j < m; ++j) buf.u_so(j) = Jet::Variable(u(j), nz, nb + j);
+  step_.Calc(buf.mean_so, buf.cov_so, buf.u_so, &buf.mlo_so);
+  // hessian = sum_rows w(row) d^2 next(row): lower triangle, then mirrored.
+  ws->hessian.setZero();
+  auto add = [&](double weight, const Jet& y) {
+    if (weight == 0.0 || y.size() == 0) return;
+    for (int c = 0; c < nz; ++c)
+      for (int r = c; r < nz; ++r) ws->hessian(r, c) += weight * y.hessian(r, c);
+  };
+  for (int i = 0; i < n; ++i) add(w(i), buf.mlo_so.next_mean(i));
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      add(w(n + CovarianceEntryIndex(n, i, j)), buf.mlo_so.next_covariance(i, j));
+    }
+  }
+  ws->hessian.triangularView<Eigen::StrictlyUpper>() = ws->hessian.transpose();
 }
 
 void HybridBeliefDynamics::DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,

@@ -17,7 +17,10 @@ namespace hpomdp {
 /// seeded with the nb + m input directions (exact to round-off, needs
 /// nb + m <= 32). ws->mode_weights is the mode posterior of eq. (7) after the
 /// step; CalcModeWeights(b) is the region masses of N(mu, Sigma), the b_q the
-/// step itself uses for belief b.
+/// step itself uses for belief b. CalcWeightedHessian is exact: one pass of the
+/// SecondOrderAutoDiff instantiation (value, gradient and Hessian of every output)
+/// when nb + m <= 8 (kMaxSecondOrderDirections; the walled model has 7), else the
+/// forward differences of the base class.
 class HybridBeliefDynamics final : public BeliefDynamics {
  public:
   /// Throws std::invalid_argument for a nonlinear mode (from MloBeliefStep) or
@@ -26,6 +29,8 @@ class HybridBeliefDynamics final : public BeliefDynamics {
 
   const MloBeliefStep& step() const { return step_; }
   std::string mode_name(int q) const override;
+  /// True when nb + m <= kMaxSecondOrderDirections (the exact second-order pass).
+  bool has_exact_hessian() const override;
 
  private:
   struct Buffers;
@@ -39,6 +44,10 @@ class HybridBeliefDynamics final : public BeliefDynamics {
                   BeliefDynamicsWorkspace* ws) const override;
   void DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,
                          Eigen::VectorXd* w) const override;
+  void DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                             const Eigen::Ref<const Eigen::VectorXd>& u,
+                             const Eigen::Ref<const Eigen::VectorXd>& w,
+                             BeliefDynamicsWorkspace* ws) const override;
 
   MloBeliefStep step_;
   std::vector<std::string> mode_names_;

@@ -3,7 +3,8 @@
 /// @file
 /// The automatic-differentiation scalar used across hpomdp, and small helpers to move between it
 /// and double. The derivative vector has a fixed capacity of 32 directions and lives inline (no
-/// heap allocation per scalar).
+/// heap allocation per scalar). Including it also brings SecondOrderAutoDiff (exact second
+/// derivatives, second_order_autodiff.h) and its overloads of the helpers below.
 
 #include <algorithm>
 #include <stdexcept>
@@ -11,6 +12,8 @@
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
+
+#include "hpomdp/framework/math/second_order_autodiff.h"
 
 namespace hpomdp {
 

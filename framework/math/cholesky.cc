@@ -77,6 +77,7 @@ Eigen::MatrixXd CovarianceFactor(const Eigen::MatrixXd& S) {
 
 HPOMDP_INSTANTIATE(double)
 HPOMDP_INSTANTIATE(AutoDiff)
+HPOMDP_INSTANTIATE(SecondOrderAutoDiff)
 #undef HPOMDP_INSTANTIATE
 
 }  // namespace hpomdp

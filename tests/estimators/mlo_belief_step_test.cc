@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <type_traits>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <Eigen/LU>
@@ -196,6 +198,101 @@ TEST(MloBeliefStep, AutoDiffMatchesCentralDifferencesExact) {
 
 TEST(MloBeliefStep, AutoDiffMatchesCentralDifferencesFixedSamples) {
   CheckDerivatives(MassEstimator::kFixedSamples, 1e-6);
+}
+
+// The SecondOrderAutoDiff step against the AutoDiff step, on the walled model at beliefs in and
+// near the walls with correlated covariances (so the bivariate normal CDF's second derivatives are
+// exercised): values equal to the double step's, gradients equal to the AutoDiff Jacobian (both
+// exact: 1e-12 relative), and every output's Hessian against central differences (h = 1e-6) of the
+// AutoDiff Jacobian, worst entry below 1e-6 of the largest |entry| + 1 (the differences' own error
+// is O(h^2) + O(eps / h), about 1e-9 here).
+void CheckSecondOrder(MassEstimator est) {
+  const HybridModel model = testing::MakeWalledModel();
+  MloOptions opt;
+  opt.transition.mass.estimator = est;
+  const MloBeliefStep step(model, opt);
+  auto wd = step.MakeWorkspace<double>();
+  auto wa = step.MakeWorkspace<AutoDiff>();
+  auto wj = step.MakeWorkspace<SecondOrderAutoDiff>();
+  const int D = 7;
+  // Outputs: next mean (2), next covariance (4 entries), mode posterior (4), mode prior (4).
+  auto outputs = [](auto& ws) {
+    using S = std::decay_t<decltype(ws.next_mean(0))>;
+    std::vector<const S*> out;
+    for (int r = 0; r < 2; ++r) out.push_back(&ws.next_mean(r));
+    for (int r = 0; r < 4; ++r) out.push_back(&ws.next_covariance.data()[r]);
+    for (int r = 0; r < 4; ++r) out.push_back(&ws.mode_posterior(r));
+    for (int r = 0; r < 4; ++r) out.push_back(&ws.mode_prior(r));
+    return out;
+  };
+  // Jacobian (outputs x D) of the AutoDiff step at p = [mu; cov00, cov01, cov11; u].
+  auto jacobian = [&](const Eigen::VectorXd& p) {
+    VectorX<AutoDiff> mu(2), u(2);
+    MatrixX<AutoDiff> cov(2, 2);
+    for (int i = 0; i < 2; ++i) mu(i) = AutoDiff(p(i), D, i);
+    cov(0, 0) = AutoDiff(p(2), D, 2);
+    cov(0, 1) = cov(1, 0) = AutoDiff(p(3), D, 3);
+    cov(1, 1) = AutoDiff(p(4), D, 4);
+    for (int i = 0; i < 2; ++i) u(i) = AutoDiff(p(5 + i), D, 5 + i);
+    step.Calc<AutoDiff>(mu, cov, u, &wa);
+    const auto out = outputs(wa);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(out.size(), D);
+    for (size_t r = 0; r < out.size(); ++r) {
+      if (out[r]->derivatives().size() > 0) J.row(r) = out[r]->derivatives().transpose();
+    }
+    return J;
+  };
+  const Eigen::Vector2d means[3] = {{-1.6, -1.2}, {-1.8, 0.4}, {0.1, -0.15}};
+  const Eigen::Vector3d covs[3] = {{0.3, 0.05, 0.4}, {0.2, -0.08, 0.9}, {0.05, 0.01, 0.03}};
+  const Eigen::Vector2d controls[3] = {{-0.3, -0.4}, {0.2, -0.5}, {0.1, 0.05}};
+  for (int t = 0; t < 3; ++t) {
+    Eigen::VectorXd p0(D);
+    p0 << means[t], covs[t], controls[t];
+    VectorX<SecondOrderAutoDiff> mu(2), u(2);
+    MatrixX<SecondOrderAutoDiff> cov(2, 2);
+    for (int i = 0; i < 2; ++i) mu(i) = SecondOrderAutoDiff::Variable(p0(i), D, i);
+    cov(0, 0) = SecondOrderAutoDiff::Variable(p0(2), D, 2);
+    cov(0, 1) = cov(1, 0) = SecondOrderAutoDiff::Variable(p0(3), D, 3);
+    cov(1, 1) = SecondOrderAutoDiff::Variable(p0(4), D, 4);
+    for (int i = 0; i < 2; ++i) u(i) = SecondOrderAutoDiff::Variable(p0(5 + i), D, 5 + i);
+    step.Calc<SecondOrderAutoDiff>(mu, cov, u, &wj);
+    Eigen::MatrixXd cd(2, 2);
+    cd << p0(2), p0(3), p0(3), p0(4);
+    step.Calc<double>(p0.head(2), cd, p0.tail(2), &wd);
+    const auto jet = outputs(wj);
+    const auto val = outputs(wd);
+    const Eigen::MatrixXd J = jacobian(p0);
+    const double h = 1e-6;
+    std::vector<Eigen::MatrixXd> Hfd(jet.size(), Eigen::MatrixXd::Zero(D, D));
+    for (int j = 0; j < D; ++j) {
+      Eigen::VectorXd pp = p0, pm = p0;
+      pp(j) += h;
+      pm(j) -= h;
+      const Eigen::MatrixXd dJ = (jacobian(pp) - jacobian(pm)) / (2 * h);
+      for (size_t r = 0; r < jet.size(); ++r) Hfd[r].col(j) = dJ.row(r).transpose();
+    }
+    for (size_t r = 0; r < jet.size(); ++r) {
+      EXPECT_NEAR(jet[r]->value(), *val[r], 1e-12 * (1 + std::abs(*val[r]))) << t << " " << r;
+      Eigen::MatrixXd H = Eigen::MatrixXd::Zero(D, D);
+      for (int i = 0; i < D; ++i) {
+        const double g = jet[r]->size() > 0 ? jet[r]->gradient(i) : 0.0;
+        EXPECT_NEAR(g, J(r, i), 1e-12 * (1 + std::abs(J(r, i)))) << t << " " << r << " " << i;
+        for (int k = 0; k < D; ++k) H(i, k) = jet[r]->size() > 0 ? jet[r]->hessian(i, k) : 0.0;
+      }
+      EXPECT_LT((H - Hfd[r]).cwiseAbs().maxCoeff(), 1e-6 * (1 + Hfd[r].cwiseAbs().maxCoeff()))
+          << "point " << t << " output " << r << "\n"
+          << H << "\n\n"
+          << Hfd[r];
+    }
+  }
+}
+
+TEST(MloBeliefStep, SecondOrderMatchesAutoDiffAndCentralDifferencesExact) {
+  CheckSecondOrder(MassEstimator::kExact);
+}
+
+TEST(MloBeliefStep, SecondOrderMatchesAutoDiffAndCentralDifferencesFixedSamples) {
+  CheckSecondOrder(MassEstimator::kFixedSamples);
 }
 
 TEST(MloBeliefStep, RejectsNonlinearModesAndMonteCarlo) {

@@ -163,6 +163,31 @@ TEST(DirectPlanner, SecondOrderSolvesTheLinearQuadraticProblemInOneOrTwoIteratio
   }
 }
 
+// The same linear-quadratic problem through the hybrid path: a one-mode HybridModel of the same
+// system in HybridBeliefDynamics, whose Hessian is the exact SecondOrderAutoDiff pass of the MLO
+// step (not the closed form of LinearGaussianBeliefDynamics): one or two iterations as well, and
+// the normal equations' optimum.
+TEST(DirectPlanner, SecondOrderSolvesTheLinearQuadraticProblemThroughTheHybridStep) {
+  auto hybrid = testing::MakeLinear2dHybrid();
+  ASSERT_TRUE(hybrid->has_exact_hessian());
+  for (const auto& [T, M] : {std::pair{12, 3}, std::pair{24, 4}, std::pair{24, 12}}) {
+    DirectPlannerOptions o = Options2d(T, M);
+    o.hessian = DirectPlannerHessian::kSecondOrder;
+    o.ipopt_options = "mu_init 1e-11\n";
+    DirectPlanner planner(hybrid, o);
+    const Eigen::Vector2d mu0(5.0, 4.0), goal(0.0, -1.0);
+    const Eigen::Matrix2d P0 = Eigen::Vector2d(11.5, 6.0).asDiagonal();
+    const BeliefPlan plan = planner.Plan(mu0, P0, goal);
+    const LqOptimum ref = SolveLinearQuadratic(*MakeLinear2d(), o, mu0, P0, goal);
+    EXPECT_EQ(plan.stats.status, "Solve_Succeeded");
+    EXPECT_LE(plan.stats.iterations, 2) << "T " << T << " M " << M;
+    for (int i = 0; i < M; ++i) {
+      EXPECT_LT((plan.segment_controls[i] - ref.u[i]).norm(), 1e-6) << "segment " << i;
+    }
+    EXPECT_NEAR(plan.cost, ref.cost, 1e-9 * ref.cost);
+  }
+}
+
 // 1-D: x+ = x + u, one segment of one step, cost (Q + Q_T) (x1 - g)^2 + R u^2.
 // Unconstrained u* = (Q + Q_T)(g - x0) / (R + Q + Q_T); with |u| <= 0.5 below
 // that, the convex 1-D optimum is the bound.

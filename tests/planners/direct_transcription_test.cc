@@ -127,14 +127,15 @@ TEST(DirectTranscription, LinearGaussianLagrangianHessianMatchesCentralDifferenc
 }
 
 // The walled model (the paper's wall dynamics), knots in and near the walls: the step Hessian is
-// itself central differences of the AutoDiff Jacobians, so the bound is looser: below 1e-6 of the
-// largest entry (measured 2.2e-7 with the forward differences).
+// the exact SecondOrderAutoDiff pass (HybridBeliefDynamics::has_exact_hessian()), so what is left
+// is the central differences' own error: below 1e-8 of the largest entry (measured 5.1e-10; it
+// was 2.2e-7 with the forward differences of the Jacobians the exact pass replaced).
 TEST(DirectTranscription, WalledLagrangianHessianMatchesCentralDifferences) {
   DirectTranscription problem(std::make_shared<HybridBeliefDynamics>(MakeWalledModel()),
                               Options(8, 2, 3.0));
   const Eigen::VectorXd b0 = MakeBeliefVector(
       Eigen::Vector2d(-1.0, 0.5), Eigen::Matrix2d(Eigen::Vector2d(1.0, 0.8).asDiagonal()));
-  EXPECT_LT(WorstRelativeError(problem, b0, -2.5, 2.0, 0.5, 1e-5, 4), 1e-6);
+  EXPECT_LT(WorstRelativeError(problem, b0, -2.5, 2.0, 0.5, 1e-5, 4), 1e-8);
 }
 
 }  // namespace

@@ -92,13 +92,13 @@ TEST(HybridBeliefDynamics, WalledJacobiansMatchCentralDifferences) {
   }
 }
 
-// The walled step's weighted Hessian (forward differences of the AutoDiff gradient) against
-// second differences of the double values w' f (independent of the AutoDiff path), at random
-// beliefs in and near the walls: largest entry error below 1e-4 of the largest entry (the second
-// differences' own error at h = 1e-4 is about 1e-6 relative).
+// The walled step's weighted Hessian (the exact SecondOrderAutoDiff pass) against second
+// differences of the double values w' f (independent of both AutoDiff paths), at random beliefs in
+// and near the walls: largest entry error below 1e-5 of the largest entry (measured 0.7e-7 to
+// 3.5e-7: the second differences' own error at h = 1e-4).
 TEST(HybridBeliefDynamics, WalledWeightedHessianMatchesSecondDifferencesOfTheValues) {
   HybridBeliefDynamics dyn(MakeWalledModel());
-  EXPECT_FALSE(dyn.has_exact_hessian());
+  EXPECT_TRUE(dyn.has_exact_hessian());
   auto ws = dyn.MakeWorkspace();
   auto wf = dyn.MakeWorkspace();
   std::mt19937_64 rng(2019);
@@ -129,7 +129,7 @@ TEST(HybridBeliefDynamics, WalledWeightedHessianMatchesSecondDifferencesOfTheVal
             (4 * h * h);
       }
     }
-    EXPECT_LT((ws.hessian - Hfd).cwiseAbs().maxCoeff(), 1e-4 * Hfd.cwiseAbs().maxCoeff())
+    EXPECT_LT((ws.hessian - Hfd).cwiseAbs().maxCoeff() / Hfd.cwiseAbs().maxCoeff(), 1e-5)
         << "trial " << trial << "\n"
         << ws.hessian << "\n\n"
         << Hfd;
