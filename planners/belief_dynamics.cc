@@ -32,11 +32,13 @@ BeliefDynamicsWorkspace::BeliefDynamicsWorkspace(int belief_size, int control_si
       Fu(Eigen::MatrixXd::Zero(belief_size, control_size)),
       mode_weights(Eigen::VectorXd::Zero(num_modes)),
       hessian(Eigen::MatrixXd::Zero(belief_size + control_size, belief_size + control_size)),
+      output_hessians(belief_size, hessian),
       buffers_(std::move(buffers)),
       fd_b_(Eigen::VectorXd::Zero(belief_size)),
       fd_u_(Eigen::VectorXd::Zero(control_size)),
       fd_grad_(Eigen::VectorXd::Zero(belief_size + control_size)),
-      fd_center_(Eigen::VectorXd::Zero(belief_size + control_size)) {}
+      fd_center_(Eigen::VectorXd::Zero(belief_size + control_size)),
+      unit_(Eigen::VectorXd::Zero(belief_size)) {}
 
 BeliefDynamicsWorkspace BeliefDynamics::MakeWorkspace() const {
   return BeliefDynamicsWorkspace(nb_, m_, num_modes_, DoMakeBuffers());
@@ -98,6 +100,24 @@ void BeliefDynamics::CalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>
                                 ")");
   }
   DoCalcWeightedHessian(b, u, w, ws);
+}
+
+void BeliefDynamics::CalcSecondOrder(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                     const Eigen::Ref<const Eigen::VectorXd>& u,
+                                     BeliefDynamicsWorkspace* ws) const {
+  CheckSizes("CalcSecondOrder", b, u, ws);
+  DoCalcSecondOrder(b, u, ws);
+}
+
+void BeliefDynamics::DoCalcSecondOrder(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                       const Eigen::Ref<const Eigen::VectorXd>& u,
+                                       BeliefDynamicsWorkspace* ws) const {
+  for (int r = 0; r < nb_; ++r) {
+    ws->unit_.setUnit(r);
+    DoCalcWeightedHessian(b, u, ws->unit_, ws);
+    ws->output_hessians[r] = ws->hessian;
+  }
+  DoCalcDiff(b, u, ws);
 }
 
 void BeliefDynamics::DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,

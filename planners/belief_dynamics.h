@@ -3,6 +3,7 @@
 #include <any>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -29,6 +30,9 @@ class BeliefDynamicsWorkspace {
   /// d^2 (w' b_{t+1}) / d(b_t, u_t)^2 of the last CalcWeightedHessian, symmetric, (belief_size() +
   /// control_size()) squared; the variables in the order [b_t; u_t].
   Eigen::MatrixXd hessian;
+  /// d^2 b_{t+1}(r) / d(b_t, u_t)^2 for every entry r of the next belief (belief_size() matrices,
+  /// each as hessian), from the last CalcSecondOrder.
+  std::vector<Eigen::MatrixXd> output_hessians;
 
   /// An empty workspace, to be assigned from MakeWorkspace() before use (a call with it throws
   /// std::logic_error).
@@ -40,7 +44,7 @@ class BeliefDynamicsWorkspace {
 
   std::any buffers_;  // the making model's buffers (its own type), sized by DoMakeBuffers
   // Scratch of the default DoCalcWeightedHessian (forward differences).
-  Eigen::VectorXd fd_b_, fd_u_, fd_grad_, fd_center_;
+  Eigen::VectorXd fd_b_, fd_u_, fd_grad_, fd_center_, unit_;
 };
 
 /// One step of belief dynamics b_{t+1} = f(b_t, u_t) under the maximum-likely
@@ -90,6 +94,14 @@ class BeliefDynamics {
                            const Eigen::Ref<const Eigen::VectorXd>& w,
                            BeliefDynamicsWorkspace* ws) const;
 
+  /// One pass for everything a Newton step needs: what CalcDiff writes (ws->next, ws->Fb, ws->Fu,
+  /// ws->mode_weights) and ws->output_hessians, the Hessian of every entry of the next belief (so
+  /// that any weighted Hessian is a sum of them, without another call). Leaves ws->hessian
+  /// unspecified. Throws std::invalid_argument on bad sizes.
+  void CalcSecondOrder(const Eigen::Ref<const Eigen::VectorXd>& b,
+                       const Eigen::Ref<const Eigen::VectorXd>& u,
+                       BeliefDynamicsWorkspace* ws) const;
+
   /// True when CalcWeightedHessian is exact to round-off (a closed form); false when it is the
   /// default, forward differences of the exact Jacobians (see DoCalcWeightedHessian).
   virtual bool has_exact_hessian() const { return false; }
@@ -130,6 +142,11 @@ class BeliefDynamics {
                                      const Eigen::Ref<const Eigen::VectorXd>& u,
                                      const Eigen::Ref<const Eigen::VectorXd>& w,
                                      BeliefDynamicsWorkspace* ws) const;
+  /// Default: DoCalcWeightedHessian with each unit weight (belief_size() calls), then DoCalcDiff. A
+  /// model with a one-pass second-order evaluation overrides it.
+  virtual void DoCalcSecondOrder(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                 const Eigen::Ref<const Eigen::VectorXd>& u,
+                                 BeliefDynamicsWorkspace* ws) const;
 
  private:
   void CheckSizes(const char* what, const Eigen::Ref<const Eigen::VectorXd>& b,

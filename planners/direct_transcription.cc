@@ -136,13 +136,18 @@ DirectTranscriptionWorkspace::DirectTranscriptionWorkspace(const DirectTranscrip
   tmp_u_ = Eigen::MatrixXd::Zero(nb, m);
   const int d = problem.steps_per_segment(), nz = nb + m;
   segment_hessian = Eigen::MatrixXd::Zero(nz, nz);
-  step_b_.assign(d, Eigen::VectorXd::Zero(nb));
-  step_J_.assign(d, Eigen::MatrixXd::Zero(nz, nz));
-  step_Fb_.assign(d, Eigen::MatrixXd::Zero(nb, nb));
+  step_b_.assign(M * d, Eigen::VectorXd::Zero(nb));
+  step_J_.assign(M * d, Eigen::MatrixXd::Zero(nz, nz));
+  step_Fb_.assign(M * d, Eigen::MatrixXd::Zero(nb, nb));
+  if (problem.dynamics().has_exact_hessian()) {
+    step_H_.assign(M * d, std::vector<Eigen::MatrixXd>(nb, Eigen::MatrixXd::Zero(nz, nz)));
+  }
   adjoint_ = Eigen::VectorXd::Zero(nb);
   adjoint_tmp_ = Eigen::VectorXd::Zero(nb);
   HJ_ = Eigen::MatrixXd::Zero(nz, nz);
   block_ = Eigen::MatrixXd::Zero(nz, nz);
+  weighted_ = Eigen::MatrixXd::Zero(nz, nz);
+  second_order_x_ = Eigen::VectorXd::Zero(problem.num_variables());
 }
 
 DirectTranscription::Workspace DirectTranscription::MakeWorkspace(
@@ -232,13 +237,28 @@ void DirectTranscription::CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b
   }
 }
 
+bool DirectTranscription::shares_second_order_pass() const {
+  return options_.hessian == DirectPlannerHessian::kSecondOrder && dynamics_->has_exact_hessian();
+}
+
+bool DirectTranscription::SecondOrderDataAt(const double* x, const Workspace& ws) const {
+  return ws.second_order_valid_ &&
+         ws.second_order_x_ == Eigen::Map<const Eigen::VectorXd>(x, num_variables());
+}
+
 void DirectTranscription::CalcSegments(const double* x, bool derivatives, Workspace* ws) const {
   const Clock::time_point start = Clock::now();
+  const bool second_order = derivatives && shares_second_order_pass();
+  if (second_order) ws->second_order_valid_ = false;
   try {
     for (int i = 0; i < M_; ++i) {
       Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
       Eigen::Map<const Eigen::VectorXd> b(i == 0 ? ws->b0_.data() : x + knot_index(i), nb_);
-      CalcSegment(b, u, derivatives, ws);
+      if (second_order) {
+        ForwardSecondOrder(b, u, i * steps_per_segment_, ws);
+      } else {
+        CalcSegment(b, u, derivatives, ws);
+      }
       ws->phi[i] = ws->segment;
       if (derivatives) {
         ws->phi_b[i] = ws->segment_b;
@@ -248,6 +268,10 @@ void DirectTranscription::CalcSegments(const double* x, bool derivatives, Worksp
   } catch (...) {
     (derivatives ? ws->derivatives_time_s : ws->dynamics_time_s) += Seconds(Clock::now() - start);
     throw;
+  }
+  if (second_order) {
+    ws->second_order_x_ = Eigen::Map<const Eigen::VectorXd>(x, num_variables());
+    ws->second_order_valid_ = true;
   }
   (derivatives ? ws->derivatives_time_s : ws->dynamics_time_s) += Seconds(Clock::now() - start);
 }
@@ -348,10 +372,51 @@ void DirectTranscription::FillObjectiveHessian(double obj_factor, double* values
       });
 }
 
+void DirectTranscription::ForwardSecondOrder(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                             const Eigen::Ref<const Eigen::VectorXd>& u, int slot,
+                                             Workspace* ws) const {
+  ws->segment = b;
+  ws->block_.setIdentity();
+  for (int k = 0; k < steps_per_segment_; ++k) {
+    ws->step_J_[slot + k] = ws->block_;
+    dynamics_->CalcSecondOrder(ws->segment, u, &ws->step_);
+    ws->step_Fb_[slot + k] = ws->step_.Fb;
+    for (int r = 0; r < nb_; ++r) ws->step_H_[slot + k][r] = ws->step_.output_hessians[r];
+    ws->HJ_.topRows(nb_).noalias() = ws->step_.Fb * ws->block_.topRows(nb_);
+    ws->HJ_.topRightCorner(nb_, m_) += ws->step_.Fu;
+    ws->block_.topRows(nb_) = ws->HJ_.topRows(nb_);
+    ws->segment = ws->step_.next;
+  }
+  ws->segment_b = ws->block_.topLeftCorner(nb_, nb_);
+  ws->segment_u = ws->block_.topRightCorner(nb_, m_);
+}
+
+void DirectTranscription::BackwardSecondOrder(const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                              int slot, Workspace* ws) const {
+  ws->segment_hessian.setZero();
+  ws->adjoint_ = lambda;
+  for (int k = steps_per_segment_ - 1; k >= 0; --k) {
+    ws->weighted_.setZero();  // d^2 (a_{k+1}' f) = sum_r a_{k+1}(r) d^2 f_r
+    for (int r = 0; r < nb_; ++r) {
+      if (ws->adjoint_(r) != 0.0) ws->weighted_ += ws->adjoint_(r) * ws->step_H_[slot + k][r];
+    }
+    ws->HJ_.noalias() = ws->weighted_ * ws->step_J_[slot + k];
+    ws->segment_hessian.noalias() += ws->step_J_[slot + k].transpose() * ws->HJ_;
+    ws->adjoint_tmp_.noalias() = ws->step_Fb_[slot + k].transpose() * ws->adjoint_;
+    ws->adjoint_ = ws->adjoint_tmp_;
+  }
+}
+
 void DirectTranscription::CalcSegmentHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
                                              const Eigen::Ref<const Eigen::VectorXd>& u,
                                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                              Workspace* ws) const {
+  if (dynamics_->has_exact_hessian()) {
+    ws->second_order_valid_ = false;  // slot 0 .. d - 1 now hold this segment
+    ForwardSecondOrder(b, u, 0, ws);
+    BackwardSecondOrder(lambda, 0, ws);
+    return;
+  }
   // Forward: b_k, J_k = [[d b_k / d b, d b_k / d u], [0, I]] and Fb_k of every step.
   ws->segment = b;
   ws->block_.setIdentity();
@@ -416,10 +481,21 @@ void DirectTranscription::FillLagrangianHessian(const double* x, double obj_fact
     ForEachLowerEntry(static_cast<int>(B.rows()), [&](int r, int c) { values[k++] = B(r, c); });
   };
   try {
+    // With exact dynamics every segment's forward pass goes to its own slots (reused when the
+    // last CalcSegments with derivatives was at this x).
+    const bool exact = dynamics_->has_exact_hessian();
+    const bool reuse = exact && SecondOrderDataAt(x, *ws);
+    if (exact && !reuse) ws->second_order_valid_ = false;
     for (int i = 0; i < M_; ++i) {  // block [b_i; u_i]: -d2(lambda_i' Phi) + objective
       Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
       Eigen::Map<const Eigen::VectorXd> b(i == 0 ? ws->b0_.data() : x + knot_index(i), nb_);
-      CalcSegmentHessian(b, u, Eigen::Map<const Eigen::VectorXd>(lambda + i * nb_, nb_), ws);
+      Eigen::Map<const Eigen::VectorXd> lambda_i(lambda + i * nb_, nb_);
+      if (exact) {
+        if (!reuse) ForwardSecondOrder(b, u, i * steps_per_segment_, ws);
+        BackwardSecondOrder(lambda_i, i * steps_per_segment_, ws);
+      } else {
+        CalcSegmentHessian(b, u, lambda_i, ws);
+      }
       ws->block_ = -ws->segment_hessian;
       ws->block_.bottomRightCorner(m_, m_) += (2.0 * obj_factor) * options_.R;
       if (i == 0) {
@@ -432,6 +508,10 @@ void DirectTranscription::FillLagrangianHessian(const double* x, double obj_fact
   } catch (...) {
     ws->hessian_time_s += Seconds(Clock::now() - start);
     throw;
+  }
+  if (dynamics_->has_exact_hessian() && !ws->second_order_valid_) {
+    ws->second_order_x_ = Eigen::Map<const Eigen::VectorXd>(x, num_variables());
+    ws->second_order_valid_ = true;
   }
   ws->block_.setZero();  // b_M: objective only
   ws->block_.topLeftCorner(n_, n_) = (2.0 * obj_factor) * (options_.Q + Q_T_);

@@ -47,12 +47,19 @@ class DirectTranscriptionWorkspace {
   BeliefDynamicsWorkspace step_;
   Eigen::VectorXd error_;
   Eigen::MatrixXd tmp_b_, tmp_u_;
-  // CalcSegmentHessian: per step k of the segment the belief b_k, d b_k / d(b, u) as an (nb + m)
-  // square [[db_k/db, db_k/du], [0, I]], the step's Fb; the adjoint, a product, one dense block.
+  // Per step of every segment (slot i * steps_per_segment + k): the belief b_k, d b_k / d(b, u) as
+  // an (nb + m) square [[db_k/db, db_k/du], [0, I]], the step's Fb and (second-order pass) the
+  // Hessians of its outputs; the adjoint, a product, one dense block, a weighted step Hessian.
   std::vector<Eigen::VectorXd> step_b_;
   std::vector<Eigen::MatrixXd> step_J_, step_Fb_;
+  std::vector<std::vector<Eigen::MatrixXd>> step_H_;
   Eigen::VectorXd adjoint_, adjoint_tmp_;
-  Eigen::MatrixXd HJ_, block_;
+  Eigen::MatrixXd HJ_, block_, weighted_;
+  // The x whose second-order data fill every slot (valid: the last CalcSegments with derivatives,
+  // or FillLagrangianHessian, computed them there), so that the Hessian at the Jacobian's point
+  // needs no further dynamics call.
+  Eigen::VectorXd second_order_x_;
+  bool second_order_valid_ = false;
 };
 
 /// The nonlinear program of the direct transcription over M segments (paper
@@ -106,7 +113,10 @@ class DirectTranscription {
 
   /// Fills ws->phi (and with derivatives ws->phi_b, ws->phi_u) for every
   /// segment at x, adding the time spent to ws's counters. Exceptions of the
-  /// belief dynamics pass through.
+  /// belief dynamics pass through. With derivatives, the kSecondOrder Hessian and exact dynamics
+  /// the steps are BeliefDynamics::CalcSecondOrder passes, kept in ws, so that
+  /// FillLagrangianHessian at the same x (Ipopt evaluates the Jacobian and then the Hessian at
+  /// each iterate) only sums them (their time counts as derivatives).
   void CalcSegments(const double* x, bool derivatives, Workspace* ws) const;
 
   /// g from the segment values last computed by CalcSegments at the same x.
@@ -127,8 +137,10 @@ class DirectTranscription {
 
   /// d^2 (lambda' Phi(b, u)) / d(b, u)^2 into ws->segment_hessian: the segment map's steps
   /// forward (their Jacobians chained), then backward with the adjoint a_d = lambda,
-  /// a_k = Fb_k' a_{k+1}: sum_k J_k' [d^2 (a_{k+1}' f)(b_k, u)] J_k, J_k = d(b_k, u) / d(b, u),
-  /// the step's second derivatives from BeliefDynamics::CalcWeightedHessian.
+  /// a_k = Fb_k' a_{k+1}: sum_k J_k' [d^2 (a_{k+1}' f)(b_k, u)] J_k, J_k = d(b_k, u) / d(b, u).
+  /// The step's second derivatives: with exact dynamics (BeliefDynamics::has_exact_hessian) the
+  /// forward pass is BeliefDynamics::CalcSecondOrder, one call per step, and the backward pass sums
+  /// its output Hessians; otherwise CalcDiff forward and CalcWeightedHessian backward.
   void CalcSegmentHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
                           const Eigen::Ref<const Eigen::VectorXd>& u,
                           const Eigen::Ref<const Eigen::VectorXd>& lambda, Workspace* ws) const;
@@ -146,6 +158,18 @@ class DirectTranscription {
                              Workspace* ws, double* values) const;
 
  private:
+  // True when the Jacobian pass also computes the second-order data (kSecondOrder, exact).
+  bool shares_second_order_pass() const;
+  // The second-order forward pass of one segment: slots slot .. slot + d - 1 of ws, ws->segment
+  // and its Jacobians ws->segment_b, ws->segment_u.
+  void ForwardSecondOrder(const Eigen::Ref<const Eigen::VectorXd>& b,
+                          const Eigen::Ref<const Eigen::VectorXd>& u, int slot,
+                          Workspace* ws) const;
+  // The backward pass from the slots of one segment into ws->segment_hessian.
+  void BackwardSecondOrder(const Eigen::Ref<const Eigen::VectorXd>& lambda, int slot,
+                           Workspace* ws) const;
+  bool SecondOrderDataAt(const double* x, const Workspace& ws) const;
+
   std::shared_ptr<const BeliefDynamics> dynamics_;
   DirectPlannerOptions options_;
   int n_, m_, nb_, M_, steps_per_segment_;

@@ -125,17 +125,17 @@ bool HybridBeliefDynamics::has_exact_hessian() const {
   return belief_size() + control_size() <= kMaxSecondOrderDirections;
 }
 
-void HybridBeliefDynamics::DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
-                                                 const Eigen::Ref<const Eigen::VectorXd>& u,
-                                                 const Eigen::Ref<const Eigen::VectorXd>& w,
-                                                 BeliefDynamicsWorkspace* ws) const {
+void HybridBeliefDynamics::DoCalcSecondOrder(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                             const Eigen::Ref<const Eigen::VectorXd>& u,
+                                             BeliefDynamicsWorkspace* ws) const {
   if (!has_exact_hessian()) {
-    BeliefDynamics::DoCalcWeightedHessian(b, u, w, ws);  // forward differences
+    BeliefDynamics::DoCalcSecondOrder(b, u, ws);  // forward differences
     return;
   }
   Buffers& buf = buffers<Buffers>(ws);
   const int n = state_size(), m = control_size(), nb = belief_size(), nz = nb + m;
-  // One second-order pass seeded as in DoCalcDiff: every output carries its exact Hessian.
+  // One second-order pass seeded as in DoCalcDiff: every output carries its value, its gradient
+  // (a row of [Fb, Fu]) and its exact Hessian.
   using Jet = SecondOrderAutoDiff;
   for (int i = 0; i < n; ++i) buf.mean_so(i) = Jet::Variable(b(i), nz, i);
   for (int j = 0; j < n; ++j) {
@@ -147,20 +147,42 @@ void HybridBeliefDynamics::DoCalcWeightedHessian(const Eigen::Ref<const Eigen::V
   }
   for (int j = 0; j < m; ++j) buf.u_so(j) = Jet::Variable(u(j), nz, nb + j);
   step_.Calc(buf.mean_so, buf.cov_so, buf.u_so, &buf.mlo_so);
-  // hessian = sum_rows w(row) d^2 next(row): lower triangle, then mirrored.
-  ws->hessian.setZero();
-  auto add = [&](double weight, const Jet& y) {
-    if (weight == 0.0 || y.size() == 0) return;
+  auto put = [&](int row, const Jet& y) {
+    ws->next(row) = y.value();
+    Eigen::MatrixXd& H = ws->output_hessians[row];
+    if (y.size() == 0) {
+      ws->Fb.row(row).setZero();
+      ws->Fu.row(row).setZero();
+      H.setZero();
+      return;
+    }
+    for (int c = 0; c < nb; ++c) ws->Fb(row, c) = y.gradient(c);
+    for (int c = 0; c < m; ++c) ws->Fu(row, c) = y.gradient(nb + c);
     for (int c = 0; c < nz; ++c)
-      for (int r = c; r < nz; ++r) ws->hessian(r, c) += weight * y.hessian(r, c);
+      for (int r = c; r < nz; ++r) H(r, c) = H(c, r) = y.hessian(r, c);
   };
-  for (int i = 0; i < n; ++i) add(w(i), buf.mlo_so.next_mean(i));
+  for (int i = 0; i < n; ++i) put(i, buf.mlo_so.next_mean(i));
   for (int j = 0; j < n; ++j) {
     for (int i = j; i < n; ++i) {
-      add(w(n + CovarianceEntryIndex(n, i, j)), buf.mlo_so.next_covariance(i, j));
+      put(n + CovarianceEntryIndex(n, i, j), buf.mlo_so.next_covariance(i, j));
     }
   }
-  ws->hessian.triangularView<Eigen::StrictlyUpper>() = ws->hessian.transpose();
+  for (int q = 0; q < num_modes(); ++q) ws->mode_weights(q) = buf.mlo_so.mode_posterior(q).value();
+}
+
+void HybridBeliefDynamics::DoCalcWeightedHessian(const Eigen::Ref<const Eigen::VectorXd>& b,
+                                                 const Eigen::Ref<const Eigen::VectorXd>& u,
+                                                 const Eigen::Ref<const Eigen::VectorXd>& w,
+                                                 BeliefDynamicsWorkspace* ws) const {
+  if (!has_exact_hessian()) {
+    BeliefDynamics::DoCalcWeightedHessian(b, u, w, ws);  // forward differences
+    return;
+  }
+  DoCalcSecondOrder(b, u, ws);
+  ws->hessian.setZero();
+  for (int r = 0; r < belief_size(); ++r) {
+    if (w(r) != 0.0) ws->hessian += w(r) * ws->output_hessians[r];
+  }
 }
 
 void HybridBeliefDynamics::DoCalcModeWeights(const Eigen::Ref<const Eigen::VectorXd>& b,

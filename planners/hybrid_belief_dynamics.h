@@ -17,10 +17,11 @@ namespace hpomdp {
 /// seeded with the nb + m input directions (exact to round-off, needs
 /// nb + m <= 32). ws->mode_weights is the mode posterior of eq. (7) after the
 /// step; CalcModeWeights(b) is the region masses of N(mu, Sigma), the b_q the
-/// step itself uses for belief b. CalcWeightedHessian is exact: one pass of the
-/// SecondOrderAutoDiff instantiation (value, gradient and Hessian of every output)
-/// when nb + m <= 8 (kMaxSecondOrderDirections; the walled model has 7), else the
-/// forward differences of the base class.
+/// step itself uses for belief b. CalcSecondOrder (and CalcWeightedHessian, a sum
+/// of its output Hessians) is exact: one pass of the SecondOrderAutoDiff
+/// instantiation (value, gradient and Hessian of every output) when nb + m <= 8
+/// (kMaxSecondOrderDirections; the walled model has 7), else the forward
+/// differences of the base class.
 class HybridBeliefDynamics final : public BeliefDynamics {
  public:
   /// Throws std::invalid_argument for a nonlinear mode (from MloBeliefStep) or
@@ -48,6 +49,9 @@ class HybridBeliefDynamics final : public BeliefDynamics {
                              const Eigen::Ref<const Eigen::VectorXd>& u,
                              const Eigen::Ref<const Eigen::VectorXd>& w,
                              BeliefDynamicsWorkspace* ws) const override;
+  void DoCalcSecondOrder(const Eigen::Ref<const Eigen::VectorXd>& b,
+                         const Eigen::Ref<const Eigen::VectorXd>& u,
+                         BeliefDynamicsWorkspace* ws) const override;
 
   MloBeliefStep step_;
   std::vector<std::string> mode_names_;

@@ -192,7 +192,10 @@ BENCHMARK(BM_DirectWarmReplanWalledDuals)
     ->Iterations(3);
 
 // One evaluation of the Hessian of the Lagrangian (all segments) on walled-constrained at the
-// first plan's solution with unit multipliers; Arg: M.
+// first plan's solution with unit multipliers, from scratch (its own forward pass: the point
+// alternates between two, so nothing is reused); Args: M, and with_jacobian 1 for what an Ipopt
+// iteration evaluates: the Jacobian pass (CalcSegments with derivatives, which with the exact
+// dynamics also keeps the second-order data) and then the Hessian at the same point.
 void BM_LagrangianHessianWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions(static_cast<int>(state.range(0)));
@@ -208,39 +211,94 @@ void BM_LagrangianHessianWalled(benchmark::State& state) {
     x.segment(problem.control_index(i), 2) = plan.segment_controls[i];
     x.segment(problem.knot_index(i + 1), 5) = plan.knot_beliefs[i + 1];
   }
+  Eigen::VectorXd x2 = x;
+  x2(0) += 1e-3;
   const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.num_constraints());
   std::vector<double> values(problem.lagrangian_hessian_nonzeros());
   auto ws = problem.MakeWorkspace(b0, goal);
+  const bool with_jacobian = state.range(1) != 0;
+  bool flip = false;
   for (auto _ : state) {
-    problem.FillLagrangianHessian(x.data(), 1.0, lambda.data(), &ws, values.data());
+    const double* point = (flip = !flip) ? x2.data() : x.data();
+    if (with_jacobian) problem.CalcSegments(point, /*derivatives=*/true, &ws);
+    problem.FillLagrangianHessian(point, 1.0, lambda.data(), &ws, values.data());
     benchmark::DoNotOptimize(values.data());
   }
 }
 BENCHMARK(BM_LagrangianHessianWalled)
-    ->ArgName("M")
-    ->Arg(5)
-    ->Arg(10)
-    ->Arg(20)
+    ->ArgNames({"M", "with_jacobian"})
+    ->ArgsProduct({{5, 10, 20}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
-// One MLO step of the walled model: values (double) and Jacobians (AutoDiff).
+// The first plan on walled-constrained (second-order Hessian, M Arg 1) with further Ipopt options
+// (Arg 0 indexes kIpoptVariants), reporting the plan's quality beside its time.
+const char* const kIpoptVariants[] = {
+    "",                                                  // 0: the defaults
+    "mu_strategy adaptive\n",                            // 1
+    "mehrotra_algorithm yes\n",                          // 2
+    "mu_init 1e-2\n",                                    // 3
+    "mu_init 1e-3\n",                                    // 4
+    "bound_push 1e-4\nbound_frac 1e-4\n",                // 5
+    "nlp_scaling_method none\n",                         // 6
+    "mu_strategy adaptive\nmu_oracle probing\n",         // 7
+    "mu_init 1e-2\nbound_push 1e-4\nbound_frac 1e-4\n",  // 8
+};
+void BM_DirectPlanWalledIpoptOptions(benchmark::State& state) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledPlannerOptions(static_cast<int>(state.range(1)));
+  o.hessian = DirectPlannerHessian::kSecondOrder;
+  o.ipopt_options = kIpoptVariants[state.range(0)];
+  const DirectPlanner planner(dyn, o);
+  const Eigen::Vector2d mean(5, 5), goal(0, 0);
+  const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
+  BeliefPlan plan;
+  for (auto _ : state) {
+    try {
+      plan = planner.Plan(mean, cov, goal);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
+  }
+  state.counters["ipopt_iter"] = plan.stats.iterations;
+  state.counters["cost"] = plan.cost;
+  state.counters["mu_x"] = plan.means.back()(0);
+  state.counters["mu_y"] = plan.means.back()(1);
+  state.counters["max_var"] =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(plan.covariances.back())
+          .eigenvalues()
+          .maxCoeff();
+  state.counters["acceptable"] = plan.stats.status == "Solved_To_Acceptable_Level" ? 1 : 0;
+}
+BENCHMARK(BM_DirectPlanWalledIpoptOptions)
+    ->ArgNames({"variant", "M"})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7, 8}, {5, 10, 20}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+
+// One MLO step of the walled model: values (double, Arg 0), Jacobians (AutoDiff, Arg 1) or the
+// weighted Hessian (the exact SecondOrderAutoDiff pass, Arg 2).
 void BM_WalledStep(benchmark::State& state) {
   HybridBeliefDynamics dyn(MakeWalledModel());
   auto ws = dyn.MakeWorkspace();
   const Eigen::VectorXd b = MakeBeliefVector(
       Eigen::Vector2d(-1.5, 0.5), Eigen::Matrix2d(Eigen::Vector2d(1.0, 2.0).asDiagonal()));
   const Eigen::Vector2d u(-0.2, -0.3);
-  const bool diff = state.range(0) != 0;
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(dyn.belief_size(), -1.0, 1.0);
+  const int64_t what = state.range(0);
   for (auto _ : state) {
-    if (diff) {
+    if (what == 2) {
+      dyn.CalcWeightedHessian(b, u, w, &ws);
+    } else if (what == 1) {
       dyn.CalcDiff(b, u, &ws);
     } else {
       dyn.Calc(b, u, &ws);
     }
     benchmark::DoNotOptimize(ws.next.data());
+    benchmark::DoNotOptimize(ws.hessian.data());
   }
 }
-BENCHMARK(BM_WalledStep)->ArgName("calc_diff")->Arg(0)->Arg(1);
+BENCHMARK(BM_WalledStep)->ArgName("what")->Arg(0)->Arg(1)->Arg(2);
 
 // B-LQR gains over horizon 20 with the walled modes' (A, B): free for 8 steps,
 // wall_left for 6, wall_bottom for 6.

@@ -138,5 +138,47 @@ TEST(DirectTranscription, WalledLagrangianHessianMatchesCentralDifferences) {
   EXPECT_LT(WorstRelativeError(problem, b0, -2.5, 2.0, 0.5, 1e-5, 4), 1e-8);
 }
 
+// The second-order data kept by the Jacobian pass: FillLagrangianHessian right after CalcSegments
+// at the same x (reusing them) equals FillLagrangianHessian at x from scratch (after a pass at
+// another point), and the Jacobians of that pass (the SecondOrderAutoDiff gradients) equal those
+// of the first-order AutoDiff pass (a kLimitedMemory transcription), both to 1e-12 relative.
+TEST(DirectTranscription, HessianAfterTheJacobianPassReusesItsSecondOrderData) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = Options(8, 2, 3.0);
+  DirectTranscription problem(dyn, o);
+  o.hessian = DirectPlannerHessian::kLimitedMemory;
+  DirectTranscription first_order(dyn, o);
+  const Eigen::VectorXd b0 = MakeBeliefVector(
+      Eigen::Vector2d(-1.0, 0.5), Eigen::Matrix2d(Eigen::Vector2d(1.0, 0.8).asDiagonal()));
+  const Eigen::Vector2d goal(0.5, -0.5);
+  auto ws = problem.MakeWorkspace(b0, goal);
+  auto ws1 = first_order.MakeWorkspace(b0, goal);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> N(0.0, 1.0);
+  const int nnz = problem.lagrangian_hessian_nonzeros();
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd x = RandomPoint(problem, -2.5, 2.0, 0.5, &rng);
+    const Eigen::VectorXd other = RandomPoint(problem, -2.5, 2.0, 0.5, &rng);
+    Eigen::VectorXd lambda(problem.num_constraints());
+    for (int k = 0; k < lambda.size(); ++k) lambda(k) = 10.0 * N(rng);
+    Eigen::VectorXd reused(nnz), fresh(nnz);
+    problem.CalcSegments(other.data(), /*derivatives=*/true, &ws);
+    problem.FillLagrangianHessian(x.data(), 0.7, lambda.data(), &ws, fresh.data());
+    problem.CalcSegments(x.data(), /*derivatives=*/true, &ws);
+    problem.FillLagrangianHessian(x.data(), 0.7, lambda.data(), &ws, reused.data());
+    EXPECT_LT((reused - fresh).cwiseAbs().maxCoeff(), 1e-12 * fresh.cwiseAbs().maxCoeff()) << trial;
+    first_order.CalcSegments(x.data(), /*derivatives=*/true, &ws1);
+    for (int i = 0; i < problem.num_segments(); ++i) {
+      EXPECT_LT((ws.phi[i] - ws1.phi[i]).cwiseAbs().maxCoeff(), 1e-12) << trial << " " << i;
+      EXPECT_LT((ws.phi_b[i] - ws1.phi_b[i]).cwiseAbs().maxCoeff(),
+                1e-12 * (1 + ws1.phi_b[i].cwiseAbs().maxCoeff()))
+          << trial << " " << i;
+      EXPECT_LT((ws.phi_u[i] - ws1.phi_u[i]).cwiseAbs().maxCoeff(),
+                1e-12 * (1 + ws1.phi_u[i].cwiseAbs().maxCoeff()))
+          << trial << " " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hpomdp
