@@ -19,10 +19,10 @@ enum class DirectPlannerHessian {
   /// sum_i lambda_i' d^2 g_i, one dense (nb + m)^2 block per segment, from the belief dynamics'
   /// second derivatives (BeliefDynamics::CalcWeightedHessian) chained through the segment's steps
   /// by a second-order adjoint (DirectTranscription::CalcSegmentHessian). Exact to round-off when
-  /// the dynamics have a closed form (LinearGaussianBeliefDynamics::has_exact_hessian());
-  /// HybridBeliefDynamics gives forward differences of its exact AutoDiff Jacobians (about 2e-7
-  /// relative; docs/planners.md says why). The default: on the walled closed loop it plans
-  /// faster and better than kLimitedMemory (bench/README.md).
+  /// the dynamics are (BeliefDynamics::has_exact_hessian(): the linear-Gaussian closed form, and
+  /// HybridBeliefDynamics's SecondOrderAutoDiff pass when nb + m <= 8); otherwise forward
+  /// differences of the exact Jacobians (about 2e-7 relative; docs/planners.md). The default: on
+  /// the walled closed loop it plans faster and better than kLimitedMemory (bench/README.md).
   kSecondOrder,
 };
 

@@ -192,14 +192,17 @@ BENCHMARK(BM_DirectWarmReplanWalledDuals)
     ->Iterations(3);
 
 // One evaluation of the Hessian of the Lagrangian (all segments) on walled-constrained at the
-// first plan's solution with unit multipliers, from scratch (its own forward pass: the point
-// alternates between two, so nothing is reused); Args: M, and with_jacobian 1 for what an Ipopt
-// iteration evaluates: the Jacobian pass (CalcSegments with derivatives, which with the exact
-// dynamics also keeps the second-order data) and then the Hessian at the same point.
+// first plan's solution (M segments, Ipopt without scaling) with unit multipliers, from scratch
+// (its own forward pass: the point alternates between two, so nothing is reused); Args: M, and
+// with_jacobian 1 for what an Ipopt iteration evaluates: the Jacobian pass (CalcSegments with
+// derivatives, which with the exact dynamics also keeps the second-order data) and then the Hessian
+// at the same point.
 void BM_LagrangianHessianWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions(static_cast<int>(state.range(0)));
   o.hessian = DirectPlannerHessian::kSecondOrder;
+  // The point only: without Ipopt's scaling the M = 20 first plan converges (bench/README.md).
+  o.ipopt_options = "nlp_scaling_method none\n";
   const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d goal(0, 0);
   const Eigen::VectorXd b0 =
