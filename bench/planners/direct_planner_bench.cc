@@ -16,6 +16,20 @@
 namespace hpomdp {
 namespace {
 
+// The quality of a plan beside its time: Ipopt's iterations, the cost, the final mean and the final
+// largest covariance eigenvalue, and whether Ipopt stopped at its "acceptable" level.
+void ReportPlanQuality(const BeliefPlan& plan, benchmark::State* state) {
+  state->counters["ipopt_iter"] = plan.stats.iterations;
+  state->counters["cost"] = plan.cost;
+  state->counters["mu_x"] = plan.means.back()(0);
+  state->counters["mu_y"] = plan.means.back()(1);
+  state->counters["max_var"] =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(plan.covariances.back())
+          .eigenvalues()
+          .maxCoeff();
+  state->counters["acceptable"] = plan.stats.status == "Solved_To_Acceptable_Level" ? 1 : 0;
+}
+
 // Args: number of segments M, Hessian (0 limited-memory, 1 Gauss-Newton, 2 second order).
 void BM_DirectPlanWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
@@ -39,7 +53,6 @@ void BM_DirectPlanWalled(benchmark::State& state) {
     solver_s += plan.stats.solver_time_s;
   }
   const double k = static_cast<double>(state.iterations());
-  state.counters["ipopt_iter"] = plan.stats.iterations;
   state.counters["f_evals"] = plan.stats.objective_evaluations;
   state.counters["g_evals"] = plan.stats.constraint_evaluations;
   state.counters["jac_evals"] = plan.stats.jacobian_evaluations;
@@ -48,14 +61,7 @@ void BM_DirectPlanWalled(benchmark::State& state) {
   state.counters["hess_ms"] = 1e3 * hess_s / k;
   state.counters["hess_evals"] = plan.stats.hessian_evaluations;
   state.counters["solver_ms"] = 1e3 * solver_s / k;
-  state.counters["cost"] = plan.cost;
-  state.counters["mu_x"] = plan.means.back()(0);
-  state.counters["mu_y"] = plan.means.back()(1);
-  state.counters["max_var"] =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(plan.covariances.back())
-          .eigenvalues()
-          .maxCoeff();
-  state.counters["acceptable"] = plan.stats.status == "Solved_To_Acceptable_Level" ? 1 : 0;
+  ReportPlanQuality(plan, &state);
 }
 BENCHMARK(BM_DirectPlanWalled)
     ->ArgNames({"M", "hessian"})
@@ -145,12 +151,7 @@ void BM_DirectWarmReplanWalled(benchmark::State& state) {
       return;
     }
   }
-  state.counters["ipopt_iter"] = warm.stats.iterations;
-  state.counters["cost"] = warm.cost;
-  state.counters["mu_x"] = warm.means.back()(0);
-  state.counters["mu_y"] = warm.means.back()(1);
-  state.counters["max_var"] =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(warm.covariances.back()).eigenvalues()(1);
+  ReportPlanQuality(warm, &state);
   try {  // the straight-line start from b_k, for comparison (-1: it failed)
     const BeliefPlan cold = planner.Plan(bk, goal);
     state.counters["cold_iter"] = cold.stats.iterations;
@@ -263,15 +264,7 @@ void BM_DirectPlanWalledIpoptOptions(benchmark::State& state) {
       return;
     }
   }
-  state.counters["ipopt_iter"] = plan.stats.iterations;
-  state.counters["cost"] = plan.cost;
-  state.counters["mu_x"] = plan.means.back()(0);
-  state.counters["mu_y"] = plan.means.back()(1);
-  state.counters["max_var"] =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(plan.covariances.back())
-          .eigenvalues()
-          .maxCoeff();
-  state.counters["acceptable"] = plan.stats.status == "Solved_To_Acceptable_Level" ? 1 : 0;
+  ReportPlanQuality(plan, &state);
 }
 BENCHMARK(BM_DirectPlanWalledIpoptOptions)
     ->ArgNames({"variant", "M"})
