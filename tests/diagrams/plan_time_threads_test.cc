@@ -1,18 +1,19 @@
-// Reported plan times do not include waits: the same runs on 1 and 2 threads report plan times
-// whose medians agree within 30 % (issue 12). Before the planner block subtracted the wait for
-// the process-wide Ipopt lock, 2 threads doubled them.
+// Reported plan times do not include waits (issue 12): on 2 threads, where the plans contend for
+// the process-wide Ipopt lock, a plan's reported time (wall, lock waits subtracted) is its own
+// thread CPU time, within 30 %. Before the planner block subtracted the wait, 2 threads doubled
+// the reported times while the CPU time of the same plans stayed put (a waiting thread burns no
+// CPU).
 //
 // This is the one test that compares wall-clock times, against the project's rule, because the
 // property is about wall-clock figures. What keeps it honest: it compares two measurements of the
-// same work on the same machine (a ratio, not a threshold in seconds); medians over about 20 plans
-// each; labelled `long` (the release pass only, never under the sanitizers' slowdown) and
-// RUN_SERIAL (ctest runs nothing beside it); skipped below 2 cores, where 2 threads must share one.
-// A machine loaded by other programs makes the comparison meaningless: preemption is time the
-// program cannot see, and a scheduler that shares CPU per process gives each of 2 threads half
-// as much. The plans' thread CPU time (plan_cpu_times_s) tells: on a machine with a free core a
-// 1-thread plan's wall time is its CPU time. So the test first checks that (median wall / CPU on
-// 1 thread below 1.3) and is skipped, with the figures, when it does not hold; then a wait counted
-// as planning is the only thing that can move the 2-thread median.
+// same plans (a ratio, not a threshold in seconds), medians over about 20 plans; labelled `long`
+// (the release pass only, never under the sanitizers' slowdown) and RUN_SERIAL (ctest runs nothing
+// beside it); skipped below 2 cores. The reference is the plans' own CPU time, not the 1-thread
+// run's wall time: two threads on two hardware threads of one core (or sharing a cache) each run
+// slower in CPU time as well (measured: 1.26x the 1-thread CPU time), which is not a wait. A
+// machine loaded by other programs makes the comparison meaningless (preemption is time the
+// program cannot see), so the test first checks that a 1-thread plan's wall time is its CPU time
+// (median ratio below 1.3) and is skipped, with the figures, when it is not.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,7 +53,7 @@ PlanTimes Measure(const Scenario& scenario, int threads) {
   return times;
 }
 
-TEST(PlanTimeThreadsTest, OneAndTwoThreadsReportTheSamePlanTimes) {
+TEST(PlanTimeThreadsTest, TwoThreadPlanTimesAreTheirOwnCpuTime) {
   if (std::thread::hardware_concurrency() < 2) {
     GTEST_SKIP() << "fewer than 2 cores: 2 threads would share one";
   }
@@ -68,10 +69,11 @@ TEST(PlanTimeThreadsTest, OneAndTwoThreadsReportTheSamePlanTimes) {
                  << " times its CPU time (median wall " << wall_1 << " s, CPU " << cpu_1
                  << " s; on 2 threads " << wall_2 << " s and " << cpu_2 << " s)";
   }
-  EXPECT_NEAR(wall_2 / wall_1, 1.0, 0.3)
-      << "median plan time (wall, lock waits subtracted): " << wall_1 << " s on 1 thread, "
-      << wall_2 << " s on 2; thread CPU time of the same plans: " << cpu_1 << " s and " << cpu_2
-      << " s (wall/CPU " << wall_1 / cpu_1 << " and " << wall_2 / cpu_2 << ")";
+  EXPECT_LT(wall_2 / cpu_2, 1.3) << "median plan time (wall, lock waits subtracted): " << wall_1
+                                 << " s on 1 thread, " << wall_2
+                                 << " s on 2; thread CPU time of the same plans: " << cpu_1
+                                 << " s and " << cpu_2 << " s (wall/CPU " << wall_1 / cpu_1
+                                 << " and " << wall_2 / cpu_2 << ")";
 }
 
 }  // namespace
