@@ -76,7 +76,15 @@ BeliefUpdateWorkspace::BeliefUpdateWorkspace(int n, int m, int k, int Q, int L,
       mode_covs_(Q, Eigen::MatrixXd::Zero(n, n)),
       mean_(Eigen::VectorXd::Zero(n)),
       cov_(Eigen::MatrixXd::Zero(n, n)),
-      joint_(Eigen::MatrixXd::Zero(L, Q)) {}
+      joint_(Eigen::MatrixXd::Zero(L, Q)) {
+  // Eigen's decompositions constructed with a size leave their status unset, and copying the
+  // workspace (a cache entry's model value is copied per context) would read it: decompose the
+  // identity once so that every member is initialized.
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  sigma_llt_.compute(identity);
+  sigma_eig_.compute(identity);
+  posterior_llt_.compute(identity);
+}
 
 BeliefUpdateWorkspace HybridBeliefUpdate::MakeWorkspace(int num_components) const {
   if (num_components < 1) {
