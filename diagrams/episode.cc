@@ -4,9 +4,9 @@
 
 #include <chrono>
 #include <exception>
-
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include "hpomdp/diagrams/scenario_start.h"
 #include "hpomdp/framework/simulator.h"
@@ -70,19 +70,22 @@ Eigen::VectorXd RunTrueStart(const Scenario& scenario, uint64_t seed) {
   if (!scenario.draw_true_start) return scenario.true_start;
   const HybridBelief belief = StartComponents(scenario);
   const auto [lower, upper] = PlantWalls(scenario);
+  std::vector<Eigen::MatrixXd> factors;  // each component's Cholesky factor, once for all draws
+  for (int l = 0; l < belief.num_components(); ++l) {
+    factors.push_back(Eigen::LLT<Eigen::MatrixXd>(belief.covariance(l)).matrixL());
+  }
   std::mt19937_64 generator(MixSeed(seed, 3));
   Eigen::VectorXd z(belief.num_states());
   for (int draw = 0; draw < 10000; ++draw) {
     // The component: the first whose cumulative weight exceeds a uniform on [0, 1).
-    const double u = static_cast<double>(generator() >> 11) * 0x1.0p-53;
+    const double u = DrawUniform53(&generator);
     int l = 0;
     for (double cumulative = belief.weight(0);
          l + 1 < belief.num_components() && u >= cumulative;) {
       cumulative += belief.weight(++l);
     }
     DrawStandardNormals(&generator, z);
-    const Eigen::VectorXd x =
-        belief.mean(l) + Eigen::LLT<Eigen::MatrixXd>(belief.covariance(l)).matrixL() * z;
+    const Eigen::VectorXd x = belief.mean(l) + factors[l] * z;
     if ((x.array() >= lower.array()).all() && (x.array() <= upper.array()).all()) return x;
   }
   throw std::runtime_error("scenario '" + scenario.name +

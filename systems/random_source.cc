@@ -12,11 +12,11 @@ constexpr int kGenerator = 0;  // abstract state
 constexpr int kSample = 0;     // discrete state group
 constexpr int kSeed = 0;       // abstract parameter
 
-double Uniform53(std::mt19937_64* generator) {
+}  // namespace
+
+double DrawUniform53(std::mt19937_64* generator) {
   return static_cast<double>((*generator)() >> 11) * 0x1.0p-53;
 }
-
-}  // namespace
 
 void DrawStandardNormals(std::mt19937_64* generator, Eigen::Ref<Eigen::VectorXd> out) {
   const Eigen::Index n = out.size();
@@ -25,8 +25,8 @@ void DrawStandardNormals(std::mt19937_64* generator, Eigen::Ref<Eigen::VectorXd>
     double b = 0.0;
     double s = 0.0;
     do {
-      a = 2.0 * Uniform53(generator) - 1.0;
-      b = 2.0 * Uniform53(generator) - 1.0;
+      a = 2.0 * DrawUniform53(generator) - 1.0;
+      b = 2.0 * DrawUniform53(generator) - 1.0;
       // fma fixes the rounding, so no compiler contraction can change it.
       s = std::fma(a, a, b * b);
     } while (s >= 1.0 || s == 0.0);

@@ -19,6 +19,9 @@ namespace hpomdp {
 /// except std::log, whose last bit may differ between C libraries.
 void DrawStandardNormals(std::mt19937_64* generator, Eigen::Ref<Eigen::VectorXd> out);
 
+/// One uniform draw on [0, 1) from `generator`: U = (r >> 11) * 2^-53 as above (53 random bits).
+double DrawUniform53(std::mt19937_64* generator);
+
 /// A source of Gaussian white noise: output "output" holds a sample of
 /// N(0, I_size), redrawn every `period` seconds. Draw 0 is made by an
 /// initialization event at the start of a simulation; draw j >= 1 by a
