@@ -146,7 +146,7 @@ PlannerRuns DistributedRuns::Close(Planner* planner, bool stopped) {
   for (RankFailure& f : failures_) {
     if (f.planner != planner->name || !f.missing_runs.empty()) continue;
     for (int i : result.missing) {
-      if (i % ranks == f.rank) f.missing_runs.push_back(i);
+      if (RankOfRun(i, ranks) == f.rank) f.missing_runs.push_back(i);
     }
   }
   if (stopped) {

@@ -15,9 +15,13 @@ uint64_t RunSeed(uint64_t seed, int run) {
   return MixSeed(seed, 1000 + static_cast<uint64_t>(run));
 }
 
+int RankOfRun(int run, int ranks) { return run % ranks; }
+
 std::vector<int> RunsOfRank(int runs, int rank, int ranks) {
   std::vector<int> held;
-  for (int i = rank; i < runs; i += ranks) held.push_back(i);
+  for (int i = 0; i < runs; ++i) {
+    if (RankOfRun(i, ranks) == rank) held.push_back(i);
+  }
   return held;
 }
 

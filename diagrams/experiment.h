@@ -43,8 +43,12 @@ struct ExperimentOptions {
 /// The seed of run i of an experiment seeded with `seed`.
 uint64_t RunSeed(uint64_t seed, int run);
 
-/// The runs of `runs` that rank `rank` of `ranks` holds, ascending: i = rank, rank + ranks, ...
-/// (a static assignment by run index, so that no result depends on the rank count or on timing).
+/// The rank of `ranks` that holds run `run`: run % ranks (a static assignment by run index, so
+/// that no result depends on the rank count or on timing).
+int RankOfRun(int run, int ranks);
+
+/// The runs of `runs` that rank `rank` of `ranks` holds (RankOfRun), ascending: i = rank,
+/// rank + ranks, ...
 std::vector<int> RunsOfRank(int runs, int rank, int ranks);
 
 /// Runs `options.runs` episodes named `planner` (of them, RunsOfRank(options.runs, options.rank,
