@@ -1,11 +1,14 @@
 // The first plan on the `walled` scenario (MakeWalledScenario: free motion, contact readings)
-// from the paper's start, hierarchical and direct, and Algorithm 1 on its own.
+// from the paper's start, hierarchical and direct, and Algorithm 1 on its own; the first plan on
+// the `insertion` scenario (the paper's Domain II planning model), hierarchical on 1 and 2 leg
+// threads and direct.
 //   build/release/bench/diagrams/hierarchical_planner_bench --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Eigenvalues>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/insertion_scenario.h"
 #include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "hpomdp/planners/mode_goals.h"
@@ -75,6 +78,42 @@ void BM_DirectPlanWalledScenario(benchmark::State& state) {
   ReportPlan(plan, &state);
 }
 BENCHMARK(BM_DirectPlanWalledScenario)->Unit(benchmark::kMillisecond);
+
+// The first hierarchical plan on `insertion` with the legs of one depth on range(0) threads. The
+// time is the elapsed (real) time of the whole plan; legs_ms is the legs' own solve time summed
+// (the work, the figure the plan reports), so elapsed < legs_ms when legs overlap.
+void BM_HierarchicalPlanInsertion(benchmark::State& state) {
+  Scenario s = MakeInsertionScenario();
+  s.hierarchical.threads = static_cast<int>(state.range(0));
+  const auto planner = MakeHierarchicalPlanner(s);
+  BeliefPlan plan;
+  double legs_s = 0;
+  for (auto _ : state) {
+    plan = planner->Plan(s.belief_mean, s.belief_covariance, s.goal);
+    legs_s += plan.hierarchical.legs_time_s;
+  }
+  state.counters["legs_ms"] = 1e3 * legs_s / static_cast<double>(state.iterations());
+  state.counters["legs"] = plan.hierarchical.legs_solved;
+  ReportPlan(plan, &state);
+}
+BENCHMARK(BM_HierarchicalPlanInsertion)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The direct plan on `insertion`, for the ratio.
+void BM_DirectPlanInsertion(benchmark::State& state) {
+  const Scenario s = MakeInsertionScenario();
+  const auto planner = MakeHierarchicalPlanner(s);
+  BeliefPlan plan;
+  for (auto _ : state) {
+    plan = planner->direct_planner().Plan(s.belief_mean, s.belief_covariance, s.goal);
+  }
+  ReportPlan(plan, &state);
+}
+BENCHMARK(BM_DirectPlanInsertion)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hpomdp
