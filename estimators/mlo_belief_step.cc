@@ -190,10 +190,34 @@ double MloBeliefStep::CalcPosterior(MloWorkspace<Scalar>* ws) const {
     if (SkipsWeight(ZeroWeightRule::kSkipExactlyZero, bq_hat(q))) continue;
     JosephUpdate(ws->prior_mean, ws->prior_covariance, ws->C_[q], ws->W_[q], &ws->filter_,
                  &ws->mean_q_[q], &ws->cov_q_[q]);
+    CheckModePosterior(q, *ws);
   }
   MomentMatch(ZeroWeightRule::kSkipExactlyZero, bq_hat, ws->mean_q_, ws->cov_q_, &ws->filter_,
               &ws->next_mean, &ws->next_covariance);
   return max_ll;
+}
+
+template <class Scalar>
+void MloBeliefStep::CheckModePosterior(int q, const MloWorkspace<Scalar>& ws) const {
+  // A measurement only shrinks: each posterior variance lies in [0, prior variance]. Round-off on
+  // a covariance whose condition number is near 1e16 or beyond, or whose entries overflow, breaks
+  // that (or the mean's finiteness); checked on the values, to 1e-6 of the prior's scale.
+  const MatrixX<Scalar>& prior = ws.prior_covariance;
+  const MatrixX<Scalar>& P = ws.cov_q_[q];
+  double scale = 0.0;
+  for (Eigen::Index i = 0; i < prior.size(); ++i) {
+    scale = std::max(scale, std::abs(ValueOf(prior.data()[i])));
+  }
+  const double tol = 1e-6 * scale;
+  bool ok = std::isfinite(scale);
+  for (Eigen::Index i = 0; i < P.rows() && ok; ++i) {
+    const double v = ValueOf(P(i, i));
+    ok = std::isfinite(ValueOf(ws.mean_q_[q](i))) && v >= -tol && v <= ValueOf(prior(i, i)) + tol;
+  }
+  if (!ok) {
+    throw std::runtime_error("MloBeliefStep: the update of mode '" + model_.mode_name(q) +
+                             "' lost all precision (covariance too ill-conditioned or too large)");
+  }
 }
 
 template <class Scalar>

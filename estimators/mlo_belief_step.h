@@ -83,7 +83,11 @@ class MloBeliefStep {
   /// One MLO step; outputs in ws. mean (n), cov (n x n, symmetric PSD), u (m). Sizes are checked
   /// (std::invalid_argument). With AutoDiff the derivatives of the inputs (at most 32 directions)
   /// propagate to every output; with SecondOrderAutoDiff the first and second derivatives (at most
-  /// 8 directions). Nothing is allocated for any of the three (derivatives live inline).
+  /// 8 directions). Nothing is allocated for any of the three (derivatives live inline). Throws
+  /// std::runtime_error when a mode's innovation covariance is not positive definite, and when a
+  /// mode's update "lost all precision": its mean is not finite or a variance leaves [0, the
+  /// prior's] by more than 1e-6 of the prior's scale (a covariance too ill-conditioned or too large
+  /// for double precision); the direct planner takes either as a failed evaluation.
   template <class Scalar>
   void Calc(const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov, const VectorX<Scalar>& u,
             MloWorkspace<Scalar>* ws) const;
@@ -103,6 +107,10 @@ class MloBeliefStep {
   // with b_q_hat > 0 (for eq. (7)).
   template <class Scalar>
   double CalcPosterior(MloWorkspace<Scalar>* ws) const;
+  // What mode q's update can give: a finite mean and variances between 0 and the prior's (to
+  // 1e-6 of the prior's scale); else std::runtime_error "... lost all precision ...".
+  template <class Scalar>
+  void CheckModePosterior(int q, const MloWorkspace<Scalar>& ws) const;
   // eq. (7): b_q ∝ b_q_hat[q] N(z; ...), normalized after subtracting max_ll.
   template <class Scalar>
   void CalcModePosterior(double max_ll, MloWorkspace<Scalar>* ws) const;

@@ -244,5 +244,35 @@ TEST(NumericalSweep, MloStepStaysFiniteOverScalesAndCovariances) {
   EXPECT_EQ(cases, 7 * 4 * 5 * 2);
 }
 
+// The MLO step's precision check on the belief update's fuzz finding, scaled: a covariance of
+// shape [2.7037 2.8010; 2.8010 2.9019], whose smaller eigenvalue is -1.5e-15 (round-off PSD, which
+// HybridBelief::Validate accepts). Up to scale 1e10 that eigenvalue stays below the noise and the
+// step must succeed with every variance inside [0, prior]; at 1e30 it is -1.5e15, the prior is
+// indefinite and the update is round-off: the step must report it as "lost all precision".
+TEST(NumericalSweep, MloStepReportsLostPrecisionOnHugeNearSingularCovariances) {
+  const HybridModel model = testing::MakeWalledModel();
+  const MloBeliefStep step(model);
+  auto ws = step.MakeWorkspace<double>();
+  Eigen::MatrixXd shape(2, 2);
+  shape << 2.70368009805679, 2.80102863907814, 2.80102863907814, 2.90188230574131;
+  const Eigen::VectorXd mu = Eigen::Vector2d(0, 1e-12), u = Eigen::Vector2d(-1, -1);
+  for (double scale : {1.0, 1e5, 1e10}) {
+    ASSERT_NO_THROW(step.Calc<double>(mu, scale * shape, u, &ws)) << scale;
+    ASSERT_TRUE(ws.next_mean.allFinite()) << scale;
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_GE(ws.next_covariance(i, i), 0.0) << scale;
+      EXPECT_LE(ws.next_covariance(i, i), ws.prior_covariance(i, i) * (1 + 1e-6)) << scale;
+    }
+  }
+  for (double scale : {1e30, 1e35}) {
+    try {
+      step.Calc<double>(mu, scale * shape, u, &ws);
+      ADD_FAILURE() << "scale " << scale << ": a round-off update was handed on";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("lost all precision"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hpomdp
