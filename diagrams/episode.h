@@ -82,6 +82,12 @@ struct EpisodeResult {
   std::vector<std::string> mode_sequence;
 };
 
+/// The run's record: the fields of `run` that summary.json, the results table and the progress
+/// report read (run, seed, error, terminated, success, steps, replans, failed_replans, the plan
+/// times, wall_time_s, final_error, final_max_cov_eig, mode_sequence and the first plan's
+/// hierarchical.mode_sequence), bit for bit; the trajectory, the plans and the rest left empty.
+EpisodeResult RecordFields(const EpisodeResult& run);
+
 /// CPU time of the calling thread (s).
 double ThreadCpuSeconds();
 

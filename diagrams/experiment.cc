@@ -50,6 +50,7 @@ PlannerRuns RunEpisodes(
         runs[i] = std::move(r);
         finished[i] = 1;
         if (options.on_run) options.on_run(result.planner, i, runs[i]);
+        if (options.keep_records_only) runs[i] = RecordFields(runs[i]);
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);
         if (!failure) failure = std::current_exception();

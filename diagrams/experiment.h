@@ -35,6 +35,11 @@ struct ExperimentOptions {
   /// Called after each finished run with (planner, run index, result), one call at a time (the
   /// calls of different threads are serialized, in the order the runs finish).
   std::function<void(const std::string&, int, const EpisodeResult&)> on_run;
+  /// After on_run has seen a finished run whole, keep only its record (RecordFields: what the
+  /// summary reads) in PlannerRuns, not its trajectory and plans, so that an experiment's memory
+  /// does not grow with its number of runs (the hpomdp tool sets it; it writes each run's CSV
+  /// log and figure in on_run). Default: every run kept whole.
+  bool keep_records_only = false;
   /// When set and it becomes true, no further run starts and the runs under way end before
   /// their next step; neither counts as finished (PlannerRuns::missing lists them).
   const std::atomic<bool>* stop = nullptr;

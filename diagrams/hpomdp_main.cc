@@ -57,12 +57,19 @@ uint64_t ParseSeed(const std::string& text) {
   return seed;
 }
 
-// Writes each run's CSV log as the run finishes, atomically (output_folder.h), and reports it.
+// Writes each run's CSV log as the run finishes, and <planner>.svg when run `figure_run` of a 2-D
+// scenario does, atomically (output_folder.h), and reports it. The runs are kept as records only
+// (ExperimentOptions::keep_records_only), so this is where each run is seen whole.
 std::function<void(const std::string&, int, const EpisodeResult&)> RunWriter(
-    const Scenario& scenario, const std::filesystem::path& out_dir, RunProgress* progress) {
-  return [&scenario, out_dir, progress](const std::string& planner, int i, const EpisodeResult& r) {
+    const Scenario& scenario, const std::filesystem::path& out_dir, int figure_run,
+    RunProgress* progress) {
+  return [&scenario, out_dir, figure_run, progress](const std::string& planner, int i,
+                                                    const EpisodeResult& r) {
     WriteFileAtomically(out_dir / (planner + "_run" + std::to_string(i) + ".csv"),
                         TrajectoryCsv(scenario, r));
+    if (i == figure_run && scenario.model.num_states() == 2) {
+      WriteFileAtomically(out_dir / (planner + ".svg"), TrajectoryFigureSvg(scenario, planner, r));
+    }
     progress->Finished(i, r);
   };
 }
@@ -82,20 +89,9 @@ std::string CommandLine(int argc, char** argv) {
   return line;
 }
 
-// Writes <planner>.svg of run `figure_run` if the scenario is 2-D and that run finished.
-void WriteFigure(const Scenario& scenario, const PlannerRuns& p, int figure_run,
-                 const std::filesystem::path& out_dir) {
-  if (scenario.model.num_states() != 2) return;
-  for (const EpisodeResult& r : p.runs) {
-    if (r.run != figure_run) continue;
-    WriteFileAtomically(out_dir / (p.planner + ".svg"),
-                        TrajectoryFigureSvg(scenario, p.planner, r));
-  }
-}
-
 // The runs of a scenario whose plant is the Bullet insertion scene: each run's CSV log (with the
-// scene's columns) written as it finishes, atomically; the figure of run `figure_run` in the
-// wing's plane.
+// scene's columns) written as it finishes, and the figure in the wing's plane when run
+// `figure_run` does, atomically.
 PlannerRuns RunInsertion(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
                          ExperimentOptions options, int figure_run,
                          const std::filesystem::path& out_dir, RunProgress* progress) {
@@ -105,15 +101,13 @@ PlannerRuns RunInsertion(const Scenario& scenario, std::shared_ptr<const BeliefP
                     const std::vector<InsertionStepInfo>& steps) {
     WriteFileAtomically(out_dir / (name + "_run" + std::to_string(i) + ".csv"),
                         InsertionTrajectoryCsv(scenario, r, steps));
+    if (i == figure_run) {
+      WriteFileAtomically(out_dir / (name + ".svg"),
+                          InsertionFigureSvg(scenario, task, name, r, steps));
+    }
     progress->Finished(i, r);
   };
-  InsertionPlannerRuns r = RunInsertionPlanner(scenario, task, std::move(planner), options, writer);
-  for (const EpisodeResult& run : r.runs.runs) {
-    if (run.run != figure_run) continue;
-    WriteFileAtomically(out_dir / (r.runs.planner + ".svg"),
-                        InsertionFigureSvg(scenario, task, r.runs.planner, run, r.steps[run.run]));
-  }
-  return std::move(r.runs);
+  return RunInsertionPlanner(scenario, task, std::move(planner), options, writer).runs;
 }
 
 // Runs that a failing block ended are results too (summary.json has them), but not a clean
@@ -144,6 +138,7 @@ int ReportErrors(const ExperimentSummary& summary) {
 RankRuns MakeRankRuns(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
                       int figure_run) {
   return [&scenario, planner, figure_run](ExperimentOptions options, const EmitRun& emit) {
+    options.keep_records_only = true;  // each run is seen whole in on_run, then sent
     if (scenario.plant_kind == PlantKind::kInsertion) {
       const InsertionTask task = MakeInsertionTask();
       auto on_run = [&](const std::string& name, int i, const EpisodeResult& r,
@@ -277,7 +272,8 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   options.threads = threads;
   options.stop = &interrupt.requested();
   RunProgress progress(stderr, progress_style);
-  options.on_run = RunWriter(scenario, out_dir, &progress);
+  options.on_run = RunWriter(scenario, out_dir, figure_run, &progress);
+  options.keep_records_only = true;
   std::vector<PlannerRuns> results;
   for (const auto& planner : planners) {
     if (interrupt.requested()) {
@@ -295,7 +291,6 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
     }
     results.push_back(RunPlanner(scenario, planner, options));
     progress.Finish();
-    WriteFigure(scenario, results.back(), figure_run, out_dir);
   }
   ExperimentSummary summary = SummarizeExperiment(scenario, seed, results);
   summary.interrupted = interrupt.requested();

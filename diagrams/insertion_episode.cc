@@ -165,6 +165,7 @@ InsertionPlannerRuns RunInsertionPlanner(const Scenario& scenario, const Inserti
   inner.on_run = [&](const std::string& p, int i, const EpisodeResult& r) {
     if (on_run) on_run(p, i, r, out.steps[i]);
     if (options.on_run) options.on_run(p, i, r);
+    if (options.keep_records_only) std::vector<InsertionStepInfo>().swap(out.steps[i]);
   };
   out.runs = RunEpisodes(
       name,

@@ -25,28 +25,6 @@ T Field(const nlohmann::json& j, const char* name) {
 
 }  // namespace
 
-EpisodeResult RecordFields(const EpisodeResult& run) {
-  EpisodeResult r;
-  r.run = run.run;
-  r.seed = run.seed;
-  r.error = run.error;
-  r.terminated = run.terminated;
-  r.success = run.success;
-  r.steps = run.steps;
-  r.replans = run.replans;
-  r.failed_replans = run.failed_replans;
-  r.first_plan_time_s = run.first_plan_time_s;
-  r.total_plan_time_s = run.total_plan_time_s;
-  r.plan_times_s = run.plan_times_s;
-  r.plan_cpu_times_s = run.plan_cpu_times_s;
-  r.wall_time_s = run.wall_time_s;
-  r.final_error = run.final_error;
-  r.final_max_cov_eig = run.final_max_cov_eig;
-  r.mode_sequence = run.mode_sequence;
-  r.first_plan.hierarchical.mode_sequence = run.first_plan.hierarchical.mode_sequence;
-  return r;
-}
-
 std::string EncodeRunMessage(const RunMessage& m) {
   const EpisodeResult& r = m.record;
   const nlohmann::json j{{"planner", m.planner},

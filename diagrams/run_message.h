@@ -14,16 +14,14 @@ struct RunMessage {
   /// The run's record: the EpisodeResult fields that summary.json and the progress report read
   /// (run, seed, error, terminated, success, steps, replans, failed_replans, the plan times,
   /// wall_time_s, final_error, final_max_cov_eig, mode_sequence and the first plan's
-  /// hierarchical.mode_sequence), bit for bit; no trajectory and no plans.
+  /// hierarchical.mode_sequence), bit for bit; no trajectory and no plans (RecordFields,
+  /// episode.h).
   EpisodeResult record;
   /// The run's CSV log, as the writing process would render it.
   std::string csv;
   /// The planner's figure when this run is the figure's run (--figure-run), else empty.
   std::string figure_svg;
 };
-
-/// The fields of `run` that RunMessage::record carries, the rest left empty.
-EpisodeResult RecordFields(const EpisodeResult& run);
 
 /// A RunMessage as bytes (CBOR: every double exactly, NaN and infinities included; portable
 /// across byte orders).

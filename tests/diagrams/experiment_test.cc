@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -104,6 +105,51 @@ TEST(ExperimentTest, CsvRowsHoldTheStepsValues) {
     EXPECT_EQ(cell(row0, empty), "") << empty;
   }
   EXPECT_EQ(cell(row0, "cov_11"), "11.5");
+}
+
+// keep_records_only: on_run sees each run whole, PlannerRuns keeps its record (RecordFields)
+// without the trajectory and the plans, and the records are those of the whole runs.
+TEST(ExperimentTest, RecordsOnlyKeepsEachRunsRecordAndDropsItsTrajectoryAndPlans) {
+  auto episode = [](int i, uint64_t seed, const std::atomic<bool>*) {
+    EpisodeResult r = TwoRows();
+    r.seed = seed;
+    r.steps = 1 + i;
+    r.success = i % 2 == 0;
+    r.plan_times_s = {0.1 * i};
+    r.final_error = Eigen::Vector2d(0.01 * i, -0.02);
+    r.plans.resize(3);
+    r.plan_steps = {0, 1, 2};
+    r.first_plan.means.assign(20, Eigen::Vector2d(1, 2));
+    r.first_plan.hierarchical.mode_sequence = {"free", "wall_left", "goal"};
+    r.mode_sequence = {"free", "goal"};
+    return r;
+  };
+  ExperimentOptions options;
+  options.runs = 5;
+  options.threads = 2;
+  int seen_whole = 0;
+  options.on_run = [&](const std::string&, int, const EpisodeResult& r) {
+    seen_whole += r.trajectory.size() == 2 && r.plans.size() == 3 ? 1 : 0;
+  };
+  const PlannerRuns whole = RunEpisodes("direct", episode, options);
+  options.keep_records_only = true;
+  const PlannerRuns records = RunEpisodes("direct", episode, options);
+  EXPECT_EQ(seen_whole, 10);
+  ASSERT_EQ(records.runs.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    const EpisodeResult &r = records.runs[k], &w = whole.runs[k];
+    EXPECT_EQ(w.trajectory.size(), 2u);
+    EXPECT_TRUE(r.trajectory.empty() && r.plans.empty() && r.plan_steps.empty()) << k;
+    EXPECT_TRUE(r.first_plan.means.empty()) << k;
+    EXPECT_EQ(r.run, w.run);
+    EXPECT_EQ(r.seed, w.seed);
+    EXPECT_EQ(r.steps, w.steps);
+    EXPECT_EQ(r.success, w.success);
+    EXPECT_EQ(r.plan_times_s, w.plan_times_s);
+    EXPECT_EQ(r.final_error, w.final_error);
+    EXPECT_EQ(r.mode_sequence, w.mode_sequence);
+    EXPECT_EQ(r.first_plan.hierarchical.mode_sequence, w.first_plan.hierarchical.mode_sequence);
+  }
 }
 
 }  // namespace
