@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "hpomdp/framework/math/cholesky.h"
+#include "hpomdp/framework/math/lazy_product.h"
 
 namespace hpomdp {
 
@@ -19,23 +21,44 @@ FilterWorkspace<Scalar>::FilterWorkspace(int n, int k)
       IKH(MatrixX<Scalar>::Zero(n, n)),
       nn(MatrixX<Scalar>::Zero(n, n)),
       nk(MatrixX<Scalar>::Zero(n, k)),
-      dev(VectorX<Scalar>::Zero(n)) {}
+      dev(VectorX<Scalar>::Zero(n)),
+      wdev(VectorX<Scalar>::Zero(n)) {}
 
 template <class Scalar>
 void PredictAffineMean(const MatrixX<Scalar>& A, const MatrixX<Scalar>& B, const VectorX<Scalar>& c,
                        const VectorX<Scalar>& mu, const VectorX<Scalar>& u, VectorX<Scalar>* x) {
-  x->noalias() = A.lazyProduct(mu);
-  x->noalias() += B.lazyProduct(u);
+  LazyProductInto<ProductUpdate::kAssign>(A, mu, x);
+  LazyProductInto<ProductUpdate::kAdd>(B, u, x);
   *x += c;
 }
 
 template <class Scalar>
 void PredictCovariance(const MatrixX<Scalar>& F, const MatrixX<Scalar>& Sigma,
                        const MatrixX<Scalar>& V, FilterWorkspace<Scalar>* fw, MatrixX<Scalar>* P) {
-  fw->nn.noalias() = F.lazyProduct(Sigma);
-  P->noalias() = fw->nn.lazyProduct(F.transpose());
+  LazyProductInto<ProductUpdate::kAssign>(F, Sigma, &fw->nn);
+  LazyProductInto<ProductUpdate::kAssign>(fw->nn, F.transpose(), P);
   *P += V;
 }
+
+namespace {
+
+// *cov += w dev dev' (dev = fw->dev). Eigen evaluates the outer product (w dev) dev' as
+// wdev = w dev, then column j += dev(j) * wdev; SecondOrderAutoDiff repeats exactly those
+// operations in place.
+template <class Scalar>
+void AddWeightedOuterProduct(const Scalar& w, FilterWorkspace<Scalar>* fw, MatrixX<Scalar>* cov) {
+  if constexpr (std::is_same_v<Scalar, SecondOrderAutoDiff>) {
+    const Eigen::Index n = fw->dev.size();
+    for (Eigen::Index i = 0; i < n; ++i) fw->wdev(i).SetProduct(w, fw->dev(i));
+    for (Eigen::Index j = 0; j < n; ++j) {
+      for (Eigen::Index i = 0; i < n; ++i) (*cov)(i, j).AddProduct(fw->dev(j), fw->wdev(i));
+    }
+  } else {
+    cov->noalias() += w * fw->dev * fw->dev.transpose();
+  }
+}
+
+}  // namespace
 
 template <class Scalar>
 void MomentMatch(ZeroWeightRule rule, const VectorX<Scalar>& w,
@@ -45,14 +68,17 @@ void MomentMatch(ZeroWeightRule rule, const VectorX<Scalar>& w,
   const int Q = static_cast<int>(w.size());
   mean->setZero();
   for (int q = 0; q < Q; ++q) {
-    if (!SkipsWeight(rule, w(q))) *mean += w(q) * means[q];
+    if (SkipsWeight(rule, w(q))) continue;
+    for (Eigen::Index i = 0; i < mean->size(); ++i) AddProduct(w(q), means[q](i), &(*mean)(i));
   }
   cov->setZero();
   for (int q = 0; q < Q; ++q) {
     if (SkipsWeight(rule, w(q))) continue;
     fw->dev = means[q] - *mean;
-    *cov += w(q) * covs[q];
-    cov->noalias() += w(q) * fw->dev * fw->dev.transpose();
+    for (Eigen::Index j = 0; j < cov->cols(); ++j) {
+      for (Eigen::Index i = 0; i < cov->rows(); ++i) AddProduct(w(q), covs[q](i, j), &(*cov)(i, j));
+    }
+    AddWeightedOuterProduct(w(q), fw, cov);
   }
   SymmetrizeInPlace(cov);
 }
@@ -72,8 +98,8 @@ bool FlooredCholesky(const MatrixX<Scalar>& S, const MatrixX<Scalar>& W,
   for (int j = 0; j < k; ++j) {
     Scalar dw = W(j, j), d = S(j, j);
     for (int p = 0; p < j; ++p) {
-      dw -= LW(j, p) * LW(j, p);
-      d -= L(j, p) * L(j, p);
+      SubtractProduct(LW(j, p), LW(j, p), &dw);
+      SubtractProduct(L(j, p), L(j, p), &d);
     }
     if (!(ValueOf(dw) > 0.0)) return false;
     if (!(ValueOf(d) >= ValueOf(dw))) d = dw;
@@ -84,8 +110,8 @@ bool FlooredCholesky(const MatrixX<Scalar>& S, const MatrixX<Scalar>& W,
     for (int i = j + 1; i < k; ++i) {
       Scalar vw = W(i, j), v = S(i, j);
       for (int p = 0; p < j; ++p) {
-        vw -= LW(i, p) * LW(j, p);
-        v -= L(i, p) * L(j, p);
+        SubtractProduct(LW(i, p), LW(j, p), &vw);
+        SubtractProduct(L(i, p), L(j, p), &v);
       }
       LW(i, j) = vw / lw;
       L(i, j) = v / l;
@@ -100,8 +126,8 @@ template <class Scalar>
 bool FactorInnovationCovariance(const MatrixX<Scalar>& H, const MatrixX<Scalar>& Sigma,
                                 const MatrixX<Scalar>& W, FilterWorkspace<Scalar>* fw) {
   const int k = static_cast<int>(H.rows());
-  fw->HP.noalias() = H.lazyProduct(Sigma);
-  fw->S.noalias() = fw->HP.lazyProduct(H.transpose());
+  LazyProductInto<ProductUpdate::kAssign>(H, Sigma, &fw->HP);
+  LazyProductInto<ProductUpdate::kAssign>(fw->HP, H.transpose(), &fw->S);
   fw->S += W;
   SymmetrizeInPlace(&fw->S);
   SemidefiniteCholesky(fw->S, k, &fw->S_chol);
@@ -118,7 +144,7 @@ Scalar GaussianLogLikelihood(LogLikelihoodForm form, FilterWorkspace<Scalar>* fw
   const MatrixX<Scalar>& L = fw->S_chol;
   for (int i = 0; i < k; ++i) {  // forward substitution L y = innov
     Scalar v = fw->innov(i);
-    for (int j = 0; j < i; ++j) v -= L(i, j) * fw->y(j);
+    for (int j = 0; j < i; ++j) SubtractProduct(L(i, j), fw->y(j), &v);
     fw->y(i) = v / L(i, i);
   }
   if (form == LogLikelihoodForm::kWithoutConstant) {
@@ -140,14 +166,14 @@ void JosephUpdate(const VectorX<Scalar>& mu, const MatrixX<Scalar>& Sigma, const
   CholeskySolveInPlace(fw->S_chol, static_cast<int>(H.rows()), &fw->HP);
   fw->K = fw->HP.transpose();
   *mean = mu;
-  mean->noalias() += fw->K.lazyProduct(fw->innov);
+  LazyProductInto<ProductUpdate::kAdd>(fw->K, fw->innov, mean);
   // Joseph form (I - K H) Sigma (I - K H)' + K W K'.
   fw->IKH.setIdentity();
-  fw->IKH.noalias() -= fw->K.lazyProduct(H);
-  fw->nn.noalias() = fw->IKH.lazyProduct(Sigma);
-  cov->noalias() = fw->nn.lazyProduct(fw->IKH.transpose());
-  fw->nk.noalias() = fw->K.lazyProduct(W);
-  cov->noalias() += fw->nk.lazyProduct(fw->K.transpose());
+  LazyProductInto<ProductUpdate::kSubtract>(fw->K, H, &fw->IKH);
+  LazyProductInto<ProductUpdate::kAssign>(fw->IKH, Sigma, &fw->nn);
+  LazyProductInto<ProductUpdate::kAssign>(fw->nn, fw->IKH.transpose(), cov);
+  LazyProductInto<ProductUpdate::kAssign>(fw->K, W, &fw->nk);
+  LazyProductInto<ProductUpdate::kAdd>(fw->nk, fw->K.transpose(), cov);
 }
 
 #define HPOMDP_INSTANTIATE_FILTER_MATH(S)                                                         \

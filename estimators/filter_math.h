@@ -9,7 +9,9 @@
 ///
 /// Products are coefficient-based (lazyProduct): for the small dense matrices of these models that
 /// avoids the dispatch cost of Eigen's GEMV/GEMM kernels (measured in bench/estimators), in double
-/// and in AutoDiff.
+/// and in AutoDiff. For SecondOrderAutoDiff the same products accumulate each coefficient in place
+/// (LazyProductInto, framework/math/lazy_product.h) with Eigen's operations in Eigen's order, so
+/// the planner's exact Hessian pass builds no temporary jets and its results are bit-identical.
 
 #include <vector>
 
@@ -37,6 +39,7 @@ struct FilterWorkspace {
   MatrixX<Scalar> nn;      ///< n x n: product scratch
   MatrixX<Scalar> nk;      ///< n x k: product scratch
   VectorX<Scalar> dev;     ///< n: deviation of a mode mean from the mixture mean
+  VectorX<Scalar> wdev;    ///< n: the deviation times its weight
 };
 
 /// Which mixture weights the sums below skip. The estimator skips w <= 0 (and NaN); the planner's

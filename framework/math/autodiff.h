@@ -87,6 +87,17 @@ void MakeCoherentAll(Eigen::MatrixBase<Derived>* m, int D) {
     for (Eigen::Index i = 0; i < m->rows(); ++i) MakeCoherent(&m->derived().coeffRef(i, j), D);
 }
 
+/// *r -= a * b, exactly as written (SecondOrderAutoDiff overloads it with an in-place form).
+template <class Scalar>
+void SubtractProduct(const Scalar& a, const Scalar& b, Scalar* r) {
+  *r -= a * b;
+}
+/// *r += a * b, exactly as written (SecondOrderAutoDiff overloads it with an in-place form).
+template <class Scalar>
+void AddProduct(const Scalar& a, const Scalar& b, Scalar* r) {
+  *r += a * b;
+}
+
 /// Copies the values of a matrix of Scalar into a double matrix of the same size (no resize if
 /// sizes already match).
 template <class Derived>

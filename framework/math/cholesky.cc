@@ -1,7 +1,9 @@
 #include "hpomdp/framework/math/cholesky.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Eigenvalues>
 
@@ -22,7 +24,7 @@ void SemidefiniteCholesky(const MatrixX<Scalar>& S, int r, MatrixX<Scalar>* L) {
   for (int j = 0; j < r; ++j) {
     for (int i = 0; i < j; ++i) (*L)(i, j) = Scalar(0.0);
     Scalar d = S(j, j);
-    for (int k = 0; k < j; ++k) d -= (*L)(j, k) * (*L)(j, k);
+    for (int k = 0; k < j; ++k) SubtractProduct((*L)(j, k), (*L)(j, k), &d);
     if (!(ValueOf(d) > tol)) {
       for (int i = j; i < r; ++i) (*L)(i, j) = Scalar(0.0);
       continue;
@@ -31,23 +33,55 @@ void SemidefiniteCholesky(const MatrixX<Scalar>& S, int r, MatrixX<Scalar>* L) {
     (*L)(j, j) = ljj;
     for (int i = j + 1; i < r; ++i) {
       Scalar v = S(i, j);
-      for (int k = 0; k < j; ++k) v -= (*L)(i, k) * (*L)(j, k);
+      for (int k = 0; k < j; ++k) SubtractProduct((*L)(i, k), (*L)(j, k), &v);
       (*L)(i, j) = v / ljj;
     }
   }
 }
 
+namespace {
+
+// CholeskySolveInPlace for SecondOrderAutoDiff, whose x / y is defined as x * (1 / y): the k
+// reciprocals 1 / L(i, i) are made once instead of once per column and direction, and each entry
+// is updated in place. The same operations in the same order: bit-identical to the generic loop.
+bool CholeskySolveSecondOrder(const MatrixX<SecondOrderAutoDiff>& L, int k,
+                              MatrixX<SecondOrderAutoDiff>* B) {
+  constexpr int kMaxK = 8;
+  if (k > kMaxK) return false;
+  std::array<SecondOrderAutoDiff, kMaxK> inv;
+  for (int i = 0; i < k; ++i) inv[i] = 1.0 / L(i, i);
+  SecondOrderAutoDiff v;
+  for (Eigen::Index c = 0; c < B->cols(); ++c) {
+    for (int i = 0; i < k; ++i) {  // forward: L y = b
+      v = (*B)(i, c);
+      for (int j = 0; j < i; ++j) v.SubtractProduct(L(i, j), (*B)(j, c));
+      (*B)(i, c).SetProduct(v, inv[i]);
+    }
+    for (int i = k - 1; i >= 0; --i) {  // backward: L' x = y
+      v = (*B)(i, c);
+      for (int j = i + 1; j < k; ++j) v.SubtractProduct(L(j, i), (*B)(j, c));
+      (*B)(i, c).SetProduct(v, inv[i]);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 template <class Scalar>
 void CholeskySolveInPlace(const MatrixX<Scalar>& L, int k, MatrixX<Scalar>* B) {
+  if constexpr (std::is_same_v<Scalar, SecondOrderAutoDiff>) {
+    if (CholeskySolveSecondOrder(L, k, B)) return;
+  }
   for (Eigen::Index c = 0; c < B->cols(); ++c) {
     for (int i = 0; i < k; ++i) {  // forward: L y = b
       Scalar v = (*B)(i, c);
-      for (int j = 0; j < i; ++j) v -= L(i, j) * (*B)(j, c);
+      for (int j = 0; j < i; ++j) SubtractProduct(L(i, j), (*B)(j, c), &v);
       (*B)(i, c) = v / L(i, i);
     }
     for (int i = k - 1; i >= 0; --i) {  // backward: L' x = y
       Scalar v = (*B)(i, c);
-      for (int j = i + 1; j < k; ++j) v -= L(j, i) * (*B)(j, c);
+      for (int j = i + 1; j < k; ++j) SubtractProduct(L(j, i), (*B)(j, c), &v);
       (*B)(i, c) = v / L(i, i);
     }
   }

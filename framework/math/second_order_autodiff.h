@@ -78,7 +78,7 @@ class SecondOrderAutoDiff {
   /// Chain rule for a scalar function: value f, first derivative d1, second d2 at x.value().
   static SecondOrderAutoDiff Chain(double f, double d1, double d2, const SecondOrderAutoDiff& x) {
     SecondOrderAutoDiff r(f);
-    r.Resize(x.size_);
+    r.size_ = x.size_;  // every entry is written below
     for (int i = 0; i < x.size_; ++i) r.gradient_[i] = d1 * x.gradient_[i];
     int k = 0;
     for (int i = 0; i < x.size_; ++i) {
@@ -112,10 +112,11 @@ class SecondOrderAutoDiff {
   }
 
   friend SecondOrderAutoDiff operator-(const SecondOrderAutoDiff& x) {
-    SecondOrderAutoDiff r(x);
-    r.value_ = -r.value_;
-    for (int i = 0; i < r.size_; ++i) r.gradient_[i] = -r.gradient_[i];
-    for (int k = 0; k < NumPacked(r.size_); ++k) r.hessian_[k] = -r.hessian_[k];
+    SecondOrderAutoDiff r;
+    r.value_ = -x.value_;
+    r.size_ = x.size_;
+    for (int i = 0; i < r.size_; ++i) r.gradient_[i] = -x.gradient_[i];
+    for (int k = 0; k < NumPacked(r.size_); ++k) r.hessian_[k] = -x.hessian_[k];
     return r;
   }
 
@@ -139,44 +140,75 @@ class SecondOrderAutoDiff {
   SecondOrderAutoDiff& operator*=(const SecondOrderAutoDiff& o) { return *this = *this * o; }
   SecondOrderAutoDiff& operator/=(const SecondOrderAutoDiff& o) { return *this = *this / o; }
 
-  friend SecondOrderAutoDiff operator+(SecondOrderAutoDiff a, const SecondOrderAutoDiff& b) {
-    return a += b;
+  /// *this += a * b without the temporary product: every entry is rounded exactly as in
+  /// `*this += a * b` (the product's entry first, then the sum), so the result is bit-identical.
+  SecondOrderAutoDiff& AddProduct(const SecondOrderAutoDiff& a, const SecondOrderAutoDiff& b) {
+    return AxpyProduct(1.0, a, b);
   }
-  friend SecondOrderAutoDiff operator-(SecondOrderAutoDiff a, const SecondOrderAutoDiff& b) {
-    return a -= b;
+  /// *this -= a * b, bit-identical to `*this -= a * b` (see AddProduct).
+  SecondOrderAutoDiff& SubtractProduct(const SecondOrderAutoDiff& a, const SecondOrderAutoDiff& b) {
+    return AxpyProduct(-1.0, a, b);
   }
-  friend SecondOrderAutoDiff operator+(SecondOrderAutoDiff a, double c) { return a += c; }
-  friend SecondOrderAutoDiff operator+(double c, SecondOrderAutoDiff a) { return a += c; }
-  friend SecondOrderAutoDiff operator-(SecondOrderAutoDiff a, double c) { return a -= c; }
-  friend SecondOrderAutoDiff operator-(double c, const SecondOrderAutoDiff& a) {
-    SecondOrderAutoDiff r(-a);
+  /// *this = a * b written in place (no temporary), bit-identical to `*this = a * b`.
+  SecondOrderAutoDiff& SetProduct(const SecondOrderAutoDiff& a, const SecondOrderAutoDiff& b) {
+    if (this == &a || this == &b) return *this = a * b;
+    if (a.size_ == 0) return SetScaled(b, a.value_);
+    if (b.size_ == 0) return SetScaled(a, b.value_);
+    const int n = CommonSize(a.size_, b.size_);
+    value_ = a.value_ * b.value_;
+    size_ = n;
+    for (int i = 0; i < n; ++i)
+      gradient_[i] = a.value_ * b.gradient_[i] + b.value_ * a.gradient_[i];
+    int k = 0;
+    for (int i = 0; i < n; ++i) {
+      const double ai = a.gradient_[i], bi = b.gradient_[i];
+      for (int j = 0; j <= i; ++j, ++k) {
+        hessian_[k] = a.value_ * b.hessian_[k] + b.value_ * a.hessian_[k] + ai * b.gradient_[j] +
+                      bi * a.gradient_[j];
+      }
+    }
+    return *this;
+  }
+
+  friend SecondOrderAutoDiff operator+(const SecondOrderAutoDiff& a, const SecondOrderAutoDiff& b) {
+    return Sum(a, 1.0, b);
+  }
+  friend SecondOrderAutoDiff operator-(const SecondOrderAutoDiff& a, const SecondOrderAutoDiff& b) {
+    return Sum(a, -1.0, b);
+  }
+  friend SecondOrderAutoDiff operator+(const SecondOrderAutoDiff& a, double c) {
+    SecondOrderAutoDiff r(a);
     r.value_ += c;
     return r;
   }
-  friend SecondOrderAutoDiff operator*(SecondOrderAutoDiff a, double c) { return a *= c; }
-  friend SecondOrderAutoDiff operator*(double c, SecondOrderAutoDiff a) { return a *= c; }
-  friend SecondOrderAutoDiff operator/(SecondOrderAutoDiff a, double c) { return a /= c; }
+  friend SecondOrderAutoDiff operator+(double c, const SecondOrderAutoDiff& a) { return a + c; }
+  friend SecondOrderAutoDiff operator-(const SecondOrderAutoDiff& a, double c) {
+    SecondOrderAutoDiff r(a);
+    r.value_ -= c;
+    return r;
+  }
+  friend SecondOrderAutoDiff operator-(double c, const SecondOrderAutoDiff& a) {
+    SecondOrderAutoDiff r = -a;
+    r.value_ += c;
+    return r;
+  }
+  friend SecondOrderAutoDiff operator*(const SecondOrderAutoDiff& a, double c) {
+    SecondOrderAutoDiff r;
+    r.SetScaled(a, c);
+    return r;
+  }
+  friend SecondOrderAutoDiff operator*(double c, const SecondOrderAutoDiff& a) { return a * c; }
+  friend SecondOrderAutoDiff operator/(const SecondOrderAutoDiff& a, double c) {
+    return a * (1.0 / c);
+  }
   friend SecondOrderAutoDiff operator/(double c, const SecondOrderAutoDiff& a) {
     const double inv = 1.0 / a.value_;
     return Chain(c * inv, -c * inv * inv, 2.0 * c * inv * inv * inv, a);
   }
 
   friend SecondOrderAutoDiff operator*(const SecondOrderAutoDiff& a, const SecondOrderAutoDiff& b) {
-    if (a.size_ == 0) return b * a.value_;
-    if (b.size_ == 0) return a * b.value_;
-    SecondOrderAutoDiff r(a.value_ * b.value_);
-    r.Resize(CommonSize(a.size_, b.size_));
-    const int n = r.size_;
-    for (int i = 0; i < n; ++i)
-      r.gradient_[i] = a.value_ * b.gradient_[i] + b.value_ * a.gradient_[i];
-    int k = 0;
-    for (int i = 0; i < n; ++i) {
-      const double ai = a.gradient_[i], bi = b.gradient_[i];
-      for (int j = 0; j <= i; ++j, ++k) {
-        r.hessian_[k] = a.value_ * b.hessian_[k] + b.value_ * a.hessian_[k] + ai * b.gradient_[j] +
-                        bi * a.gradient_[j];
-      }
-    }
+    SecondOrderAutoDiff r;
+    r.SetProduct(a, b);
     return r;
   }
   friend SecondOrderAutoDiff operator/(const SecondOrderAutoDiff& a, const SecondOrderAutoDiff& b) {
@@ -188,8 +220,11 @@ class SecondOrderAutoDiff {
   static int NumPacked(int n) { return n * (n + 1) / 2; }
   static int Packed(int i, int j) { return i * (i + 1) / 2 + j; }  // i >= j
   static int CommonSize(int a, int b) {
+    if (a == b || b == 0) return a;
     if (a == 0) return b;
-    if (b == 0 || a == b) return a;
+    ThrowMixedSizes(a, b);
+  }
+  [[noreturn, gnu::cold, gnu::noinline]] static void ThrowMixedSizes(int a, int b) {
     throw std::invalid_argument("SecondOrderAutoDiff: operands with " + std::to_string(a) +
                                 " and " + std::to_string(b) + " directions are mixed");
   }
@@ -213,6 +248,68 @@ class SecondOrderAutoDiff {
     CommonSize(size_, o.size_);
     for (int i = 0; i < size_; ++i) gradient_[i] += c * o.gradient_[i];
     for (int k = 0; k < NumPacked(size_); ++k) hessian_[k] += c * o.hessian_[k];
+    return *this;
+  }
+  // *this = x * c (every entry of x times c), in place; *this may be x.
+  SecondOrderAutoDiff& SetScaled(const SecondOrderAutoDiff& x, double c) {
+    value_ = x.value_ * c;
+    size_ = x.size_;
+    for (int i = 0; i < size_; ++i) gradient_[i] = x.gradient_[i] * c;
+    for (int k = 0; k < NumPacked(size_); ++k) hessian_[k] = x.hessian_[k] * c;
+    return *this;
+  }
+  // a + c * b in one pass, rounded as a copy of a followed by Axpy(c, b) (a constant a gives
+  // 0.0 + c * b in the derivatives, as Axpy's Resize does).
+  static SecondOrderAutoDiff Sum(const SecondOrderAutoDiff& a, double c,
+                                 const SecondOrderAutoDiff& b) {
+    if (b.size_ == 0) {
+      SecondOrderAutoDiff r(a);
+      r.value_ += c * b.value_;
+      return r;
+    }
+    SecondOrderAutoDiff r;
+    r.value_ = a.value_ + c * b.value_;
+    if (a.size_ == 0) {
+      r.size_ = b.size_;
+      for (int i = 0; i < r.size_; ++i) r.gradient_[i] = 0.0 + c * b.gradient_[i];
+      for (int k = 0; k < NumPacked(r.size_); ++k) r.hessian_[k] = 0.0 + c * b.hessian_[k];
+      return r;
+    }
+    r.size_ = CommonSize(a.size_, b.size_);
+    for (int i = 0; i < r.size_; ++i) r.gradient_[i] = a.gradient_[i] + c * b.gradient_[i];
+    for (int k = 0; k < NumPacked(r.size_); ++k) r.hessian_[k] = a.hessian_[k] + c * b.hessian_[k];
+    return r;
+  }
+  // *this += c * (a * b) with each entry of the product rounded as operator* rounds it, then
+  // added as Axpy adds it: bit-identical to Axpy(c, a * b) without the temporary.
+  SecondOrderAutoDiff& AxpyProduct(double c, const SecondOrderAutoDiff& a,
+                                   const SecondOrderAutoDiff& b) {
+    if (this == &a || this == &b) return Axpy(c, a * b);
+    if (a.size_ == 0 || b.size_ == 0) {  // a constant factor: the product is x * s
+      const SecondOrderAutoDiff& x = a.size_ == 0 ? b : a;
+      const double s = a.size_ == 0 ? a.value_ : b.value_;
+      value_ += c * (x.value_ * s);
+      if (x.size_ == 0) return *this;
+      if (size_ == 0) Resize(x.size_);
+      CommonSize(size_, x.size_);
+      for (int i = 0; i < size_; ++i) gradient_[i] += c * (x.gradient_[i] * s);
+      for (int k = 0; k < NumPacked(size_); ++k) hessian_[k] += c * (x.hessian_[k] * s);
+      return *this;
+    }
+    const int n = CommonSize(a.size_, b.size_);
+    value_ += c * (a.value_ * b.value_);
+    if (size_ == 0) Resize(n);
+    CommonSize(size_, n);
+    for (int i = 0; i < n; ++i)
+      gradient_[i] += c * (a.value_ * b.gradient_[i] + b.value_ * a.gradient_[i]);
+    int k = 0;
+    for (int i = 0; i < n; ++i) {
+      const double ai = a.gradient_[i], bi = b.gradient_[i];
+      for (int j = 0; j <= i; ++j, ++k) {
+        hessian_[k] += c * (a.value_ * b.hessian_[k] + b.value_ * a.hessian_[k] +
+                            ai * b.gradient_[j] + bi * a.gradient_[j]);
+      }
+    }
     return *this;
   }
 
@@ -243,6 +340,17 @@ inline bool IsExactlyZero(const SecondOrderAutoDiff& x) { return x.IsExactlyZero
 inline int DerivativeSize(const SecondOrderAutoDiff& x) { return x.size(); }
 /// No-op: SecondOrderAutoDiff combines a constant (size 0) with any size itself.
 inline void MakeCoherent(SecondOrderAutoDiff*, int) {}
+/// *r -= a * b (the generic form for double and AutoDiff is in autodiff.h); here without the
+/// temporary product, bit-identical.
+inline void SubtractProduct(const SecondOrderAutoDiff& a, const SecondOrderAutoDiff& b,
+                            SecondOrderAutoDiff* r) {
+  r->SubtractProduct(a, b);
+}
+/// *r += a * b without the temporary product, bit-identical.
+inline void AddProduct(const SecondOrderAutoDiff& a, const SecondOrderAutoDiff& b,
+                       SecondOrderAutoDiff* r) {
+  r->AddProduct(a, b);
+}
 
 }  // namespace hpomdp
 

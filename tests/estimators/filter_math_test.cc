@@ -1,6 +1,8 @@
 #include "hpomdp/estimators/filter_math.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -8,6 +10,8 @@
 
 #include <gtest/gtest.h>
 #include <Eigen/LU>
+
+#include "hpomdp/framework/math/cholesky.h"
 
 namespace hpomdp {
 namespace {
@@ -130,6 +134,116 @@ TEST(FilterMath, NonPositiveDefiniteInnovationIsReported) {
   FilterWorkspace<double> fw(2, 2);
   EXPECT_FALSE(FactorInnovationCovariance<double>(H, Sigma, Eigen::MatrixXd::Zero(2, 2), &fw));
   EXPECT_TRUE(FactorInnovationCovariance<double>(H, Sigma, Eigen::MatrixXd::Identity(2, 2), &fw));
+}
+
+// The second-order pass (SecondOrderAutoDiff) of the filter functions, which accumulates products
+// in place, against the same formulas written as Eigen expressions (lazyProduct, the outer
+// product): equal bit for bit, signed zeros included, in every value and derivative.
+using Jet = SecondOrderAutoDiff;
+
+bool BitEqual(const Jet& a, const Jet& b) {
+  auto same = [](double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  };
+  if (!same(a.value(), b.value()) || a.size() != b.size()) return false;
+  for (int i = 0; i < a.size(); ++i) {
+    if (!same(a.gradient(i), b.gradient(i))) return false;
+    for (int j = 0; j <= i; ++j) {
+      if (!same(a.hessian(i, j), b.hessian(i, j))) return false;
+    }
+  }
+  return true;
+}
+
+template <class M>
+bool BitEqual(const M& a, const M& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    if (!BitEqual(a.data()[i], b.data()[i])) return false;
+  }
+  return true;
+}
+
+// A matrix of jets in 8 directions: entry (i, j) = M(i, j) + sum_d D(d) z_d + products z_d z_e.
+MatrixX<Jet> JetMatrix(const Eigen::MatrixXd& M, std::mt19937_64* rng) {
+  std::normal_distribution<double> nd;
+  MatrixX<Jet> out(M.rows(), M.cols());
+  for (Eigen::Index i = 0; i < M.size(); ++i) {
+    Jet x(M.data()[i]);
+    for (int d = 0; d < 8; ++d) x += 0.1 * nd(*rng) * Jet::Variable(0.0, 8, d);
+    x += 0.1 * nd(*rng) * (Jet::Variable(0.0, 8, i % 8) * Jet::Variable(0.0, 8, (3 * i) % 8));
+    out.data()[i] = x;
+  }
+  return out;
+}
+
+TEST(FilterMath, SecondOrderPassIsBitIdenticalToEigenExpressions) {
+  std::mt19937_64 rng(21);
+  const int n = 3, k = 2, Q = 3;
+  for (int trial = 0; trial < 10; ++trial) {
+    MatrixX<Jet> SigmaSym = JetMatrix(RandomSpd(n, 0.5, &rng), &rng);
+    SymmetrizeInPlace(&SigmaSym);
+    const MatrixX<Jet> F = RandomMatrix(n, n, &rng).cast<Jet>();  // model data: constants
+    const MatrixX<Jet> V = RandomSpd(n, 0.1, &rng).cast<Jet>();
+    const MatrixX<Jet> H = JetMatrix(RandomMatrix(k, n, &rng), &rng);
+    const MatrixX<Jet> W = RandomSpd(k, 0.2, &rng).cast<Jet>();
+    const VectorX<Jet> mu = JetMatrix(RandomMatrix(n, 1, &rng), &rng);
+    FilterWorkspace<Jet> fw(n, k);
+
+    MatrixX<Jet> P(n, n), P_ref(n, n);
+    PredictCovariance<Jet>(F, SigmaSym, V, &fw, &P);
+    P_ref.noalias() = MatrixX<Jet>(F.lazyProduct(SigmaSym)).lazyProduct(F.transpose());
+    P_ref += V;
+    ASSERT_TRUE(BitEqual(P, P_ref)) << trial;
+
+    ASSERT_TRUE(FactorInnovationCovariance<Jet>(H, SigmaSym, W, &fw));
+    MatrixX<Jet> HP_ref(k, n), S_ref(k, k);
+    HP_ref.noalias() = H.lazyProduct(SigmaSym);
+    S_ref.noalias() = HP_ref.lazyProduct(H.transpose());
+    S_ref += W;
+    SymmetrizeInPlace(&S_ref);
+    ASSERT_TRUE(BitEqual(fw.HP, HP_ref)) << trial;
+    ASSERT_TRUE(BitEqual(fw.S, S_ref)) << trial;
+
+    fw.innov = JetMatrix(RandomMatrix(k, 1, &rng), &rng);
+    MatrixX<Jet> Kt = fw.HP;
+    CholeskySolveInPlace(fw.S_chol, k, &Kt);
+    const MatrixX<Jet> K = Kt.transpose();
+    VectorX<Jet> mean(n), mean_ref = mu;
+    MatrixX<Jet> cov(n, n), cov_ref(n, n), IKH = MatrixX<Jet>::Identity(n, n);
+    mean_ref.noalias() += K.lazyProduct(fw.innov);
+    IKH.noalias() -= K.lazyProduct(H);
+    cov_ref.noalias() = MatrixX<Jet>(IKH.lazyProduct(SigmaSym)).lazyProduct(IKH.transpose());
+    cov_ref.noalias() += MatrixX<Jet>(K.lazyProduct(W)).lazyProduct(K.transpose());
+    JosephUpdate<Jet>(mu, SigmaSym, H, W, &fw, &mean, &cov);
+    ASSERT_TRUE(BitEqual(mean, mean_ref)) << trial;
+    ASSERT_TRUE(BitEqual(cov, cov_ref)) << trial;
+
+    // Moment matching of a bank with one weight exactly zero (skipped).
+    VectorX<Jet> w = JetMatrix(Eigen::Vector3d(0.2, 0.0, 0.8), &rng);
+    w(1) = Jet(0.0);
+    std::vector<VectorX<Jet>> means(Q);
+    std::vector<MatrixX<Jet>> covs(Q);
+    for (int q = 0; q < Q; ++q) {
+      means[q] = JetMatrix(RandomMatrix(n, 1, &rng), &rng);
+      covs[q] = JetMatrix(RandomSpd(n, 0.1, &rng), &rng);
+    }
+    VectorX<Jet> mm(n), mm_ref = VectorX<Jet>::Zero(n);
+    MatrixX<Jet> mc(n, n), mc_ref = MatrixX<Jet>::Zero(n, n);
+    MomentMatch(ZeroWeightRule::kSkipExactlyZero, w, means, covs, &fw, &mm, &mc);
+    for (int q = 0; q < Q; ++q) {
+      if (q != 1) mm_ref += w(q) * means[q];
+    }
+    for (int q = 0; q < Q; ++q) {
+      if (q == 1) continue;
+      const VectorX<Jet> dev = means[q] - mm_ref;
+      mc_ref += w(q) * covs[q];
+      mc_ref.noalias() += w(q) * dev * dev.transpose();
+    }
+    SymmetrizeInPlace(&mc_ref);
+    ASSERT_TRUE(BitEqual(mm, mm_ref)) << trial;
+    ASSERT_TRUE(BitEqual(mc, mc_ref)) << trial;
+  }
 }
 
 }  // namespace
