@@ -10,6 +10,7 @@
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/insertion_scenario.h"
 #include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "hpomdp/planners/mode_goals.h"
 
@@ -114,6 +115,35 @@ void BM_DirectPlanInsertion(benchmark::State& state) {
   ReportPlan(plan, &state);
 }
 BENCHMARK(BM_DirectPlanInsertion)->Unit(benchmark::kMillisecond);
+
+// One MLO step of the insertion planning model (4 modes, 4 outputs, the planner's mass estimator)
+// from the scenario's start belief: values (double, Arg 0), Jacobians (AutoDiff, Arg 1) or the
+// weighted Hessian (the exact SecondOrderAutoDiff pass the plans above spend most of their time
+// in, Arg 2).
+void BM_InsertionStep(benchmark::State& state) {
+  const Scenario s = MakeInsertionScenario();
+  MloOptions mlo;
+  mlo.transition.epsilon = s.epsilon;
+  mlo.transition.mass = s.planner_region_mass;
+  const HybridBeliefDynamics dyn(s.model, mlo);
+  auto ws = dyn.MakeWorkspace();
+  const Eigen::VectorXd b = MakeBeliefVector(s.belief_mean, s.belief_covariance);
+  const Eigen::Vector2d u(0.5, -0.5);
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(dyn.belief_size(), -1.0, 1.0);
+  const int64_t what = state.range(0);
+  for (auto _ : state) {
+    if (what == 2) {
+      dyn.CalcWeightedHessian(b, u, w, &ws);
+    } else if (what == 1) {
+      dyn.CalcDiff(b, u, &ws);
+    } else {
+      dyn.Calc(b, u, &ws);
+    }
+    benchmark::DoNotOptimize(ws.next.data());
+    benchmark::DoNotOptimize(ws.hessian.data());
+  }
+}
+BENCHMARK(BM_InsertionStep)->ArgName("what")->Arg(0)->Arg(1)->Arg(2);
 
 }  // namespace
 }  // namespace hpomdp
