@@ -157,15 +157,19 @@ class SecondOrderAutoDiff {
     const int n = CommonSize(a.size_, b.size_);
     value_ = a.value_ * b.value_;
     size_ = n;
-    for (int i = 0; i < n; ++i)
-      gradient_[i] = a.value_ * b.gradient_[i] + b.value_ * a.gradient_[i];
+    // *this is neither a nor b (checked above): say so, so that the loops need no alias checks.
+    const double av = a.value_, bv = b.value_;
+    const double* __restrict ag = a.gradient_.data();
+    const double* __restrict bg = b.gradient_.data();
+    const double* __restrict ah = a.hessian_.data();
+    const double* __restrict bh = b.hessian_.data();
+    double* __restrict rg = gradient_.data();
+    double* __restrict rh = hessian_.data();
+    for (int i = 0; i < n; ++i) rg[i] = av * bg[i] + bv * ag[i];
     int k = 0;
     for (int i = 0; i < n; ++i) {
-      const double ai = a.gradient_[i], bi = b.gradient_[i];
-      for (int j = 0; j <= i; ++j, ++k) {
-        hessian_[k] = a.value_ * b.hessian_[k] + b.value_ * a.hessian_[k] + ai * b.gradient_[j] +
-                      bi * a.gradient_[j];
-      }
+      const double ai = ag[i], bi = bg[i];
+      for (int j = 0; j <= i; ++j, ++k) rh[k] = av * bh[k] + bv * ah[k] + ai * bg[j] + bi * ag[j];
     }
     return *this;
   }
@@ -300,14 +304,20 @@ class SecondOrderAutoDiff {
     value_ += c * (a.value_ * b.value_);
     if (size_ == 0) Resize(n);
     CommonSize(size_, n);
-    for (int i = 0; i < n; ++i)
-      gradient_[i] += c * (a.value_ * b.gradient_[i] + b.value_ * a.gradient_[i]);
+    // *this is neither a nor b (checked above): say so, so that the loops need no alias checks.
+    const double av = a.value_, bv = b.value_;
+    const double* __restrict ag = a.gradient_.data();
+    const double* __restrict bg = b.gradient_.data();
+    const double* __restrict ah = a.hessian_.data();
+    const double* __restrict bh = b.hessian_.data();
+    double* __restrict rg = gradient_.data();
+    double* __restrict rh = hessian_.data();
+    for (int i = 0; i < n; ++i) rg[i] += c * (av * bg[i] + bv * ag[i]);
     int k = 0;
     for (int i = 0; i < n; ++i) {
-      const double ai = a.gradient_[i], bi = b.gradient_[i];
+      const double ai = ag[i], bi = bg[i];
       for (int j = 0; j <= i; ++j, ++k) {
-        hessian_[k] += c * (a.value_ * b.hessian_[k] + b.value_ * a.hessian_[k] +
-                            ai * b.gradient_[j] + bi * a.gradient_[j]);
+        rh[k] += c * (av * bh[k] + bv * ah[k] + ai * bg[j] + bi * ag[j]);
       }
     }
     return *this;
