@@ -83,6 +83,15 @@ void MomentMatch(ZeroWeightRule rule, const VectorX<Scalar>& w,
   SymmetrizeInPlace(cov);
 }
 
+template <class Scalar>
+bool VariancesWithinPrior(const MatrixX<Scalar>& P, const MatrixX<Scalar>& prior, double tol) {
+  for (Eigen::Index i = 0; i < prior.rows(); ++i) {
+    const double v = ValueOf(P(i, i));
+    if (!(v >= -tol && v <= ValueOf(prior(i, i)) + tol)) return false;
+  }
+  return true;
+}
+
 namespace {
 
 // The Cholesky factor of S = H Sigma H' + W into fw->S_chol with pivot j floored at pivot j of W's
@@ -185,6 +194,7 @@ void JosephUpdate(const VectorX<Scalar>& mu, const MatrixX<Scalar>& Sigma, const
   template void MomentMatch<S>(ZeroWeightRule, const VectorX<S>&, const std::vector<VectorX<S>>&, \
                                const std::vector<MatrixX<S>>&, FilterWorkspace<S>*, VectorX<S>*,  \
                                MatrixX<S>*);                                                      \
+  template bool VariancesWithinPrior<S>(const MatrixX<S>&, const MatrixX<S>&, double);            \
   template bool FactorInnovationCovariance<S>(const MatrixX<S>&, const MatrixX<S>&,               \
                                               const MatrixX<S>&, FilterWorkspace<S>*);            \
   template S GaussianLogLikelihood<S>(LogLikelihoodForm, FilterWorkspace<S>*);                    \

@@ -72,6 +72,12 @@ void MomentMatch(ZeroWeightRule rule, const VectorX<Scalar>& w,
                  const std::vector<MatrixX<Scalar>>& covs, FilterWorkspace<Scalar>* fw,
                  VectorX<Scalar>* mean, MatrixX<Scalar>* cov);
 
+/// The diagonal part of the precision checks of an update (the estimator's and the MLO step's): a
+/// measurement only shrinks, so every posterior variance P(i, i) lies in [-tol, prior(i, i) + tol].
+/// Compared on the values; false for a NaN.
+template <class Scalar>
+bool VariancesWithinPrior(const MatrixX<Scalar>& P, const MatrixX<Scalar>& prior, double tol);
+
 /// Innovation covariance fw->S = H Sigma H' + W (symmetrized), fw->HP = H Sigma and the Cholesky
 /// factor fw->S_chol. S is positive definite because W is, and every pivot of its factor is at
 /// least the same pivot of W's (Schur complements are monotone in the Loewner order): when

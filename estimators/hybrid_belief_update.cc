@@ -336,10 +336,7 @@ void HybridBeliefUpdate::CheckModePosterior(int q, const Eigen::MatrixXd& Sigma,
   const Eigen::MatrixXd& P = ws->mode_covs_[q];
   const Eigen::MatrixXd& W = modes_[q].W;
   const double tol = 1e-6 * Sigma.cwiseAbs().maxCoeff();
-  bool ok = true;
-  for (Eigen::Index i = 0; i < Sigma.rows() && ok; ++i) {
-    ok = P(i, i) >= -tol && P(i, i) <= Sigma(i, i) + tol;
-  }
+  bool ok = VariancesWithinPrior(P, Sigma, tol);
   const double tol_s = 1e-6 * ws->filter_.S.cwiseAbs().maxCoeff();
   ws->h_post_.noalias() = H.lazyProduct(P);
   for (Eigen::Index j = 0; j < H.rows() && ok; ++j) {

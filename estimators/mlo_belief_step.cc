@@ -174,7 +174,13 @@ double MloBeliefStep::CalcPosterior(MloWorkspace<Scalar>* ws) const {
     ws->z_q_ += ws->d_[q];
     ws->expected_observation += bq_hat(q) * ws->z_q_;
   }
-  // eq. (6): EKF bank (Joseph form), combined with weights b_q_hat; eq. (7) likelihoods.
+  // eq. (6): EKF bank (Joseph form), combined with weights b_q_hat; eq. (7) likelihoods. The
+  // precision check's tolerance: 1e-6 of the prior's scale (its largest entry's value).
+  double scale = 0.0;
+  for (Eigen::Index i = 0; i < ws->prior_covariance.size(); ++i) {
+    scale = std::max(scale, std::abs(ValueOf(ws->prior_covariance.data()[i])));
+  }
+  const double tol = 1e-6 * scale;
   double max_ll = -std::numeric_limits<double>::infinity();
   for (int q = 0; q < num_modes_; ++q) {
     if (!FactorInnovationCovariance(ws->C_[q], ws->prior_covariance, ws->W_[q], &ws->filter_)) {
@@ -190,7 +196,7 @@ double MloBeliefStep::CalcPosterior(MloWorkspace<Scalar>* ws) const {
     if (SkipsWeight(ZeroWeightRule::kSkipExactlyZero, bq_hat(q))) continue;
     JosephUpdate(ws->prior_mean, ws->prior_covariance, ws->C_[q], ws->W_[q], &ws->filter_,
                  &ws->mean_q_[q], &ws->cov_q_[q]);
-    CheckModePosterior(q, *ws);
+    CheckModePosterior(q, tol, *ws);
   }
   MomentMatch(ZeroWeightRule::kSkipExactlyZero, bq_hat, ws->mean_q_, ws->cov_q_, &ws->filter_,
               &ws->next_mean, &ws->next_covariance);
@@ -198,21 +204,13 @@ double MloBeliefStep::CalcPosterior(MloWorkspace<Scalar>* ws) const {
 }
 
 template <class Scalar>
-void MloBeliefStep::CheckModePosterior(int q, const MloWorkspace<Scalar>& ws) const {
+void MloBeliefStep::CheckModePosterior(int q, double tol, const MloWorkspace<Scalar>& ws) const {
   // A measurement only shrinks: each posterior variance lies in [0, prior variance]. Round-off on
-  // a covariance whose condition number is near 1e16 or beyond, or whose entries overflow, breaks
-  // that (or the mean's finiteness); checked on the values, to 1e-6 of the prior's scale.
-  const MatrixX<Scalar>& prior = ws.prior_covariance;
-  const MatrixX<Scalar>& P = ws.cov_q_[q];
-  double scale = 0.0;
-  for (Eigen::Index i = 0; i < prior.size(); ++i) {
-    scale = std::max(scale, std::abs(ValueOf(prior.data()[i])));
-  }
-  const double tol = 1e-6 * scale;
-  bool ok = std::isfinite(scale);
-  for (Eigen::Index i = 0; i < P.rows() && ok; ++i) {
-    const double v = ValueOf(P(i, i));
-    ok = std::isfinite(ValueOf(ws.mean_q_[q](i))) && v >= -tol && v <= ValueOf(prior(i, i)) + tol;
+  // a covariance whose condition number is near 1e16 or beyond, or whose entries overflow (tol
+  // then not finite), breaks that or the mean's finiteness; checked on the values.
+  bool ok = std::isfinite(tol) && VariancesWithinPrior(ws.cov_q_[q], ws.prior_covariance, tol);
+  for (Eigen::Index i = 0; i < ws.mean_q_[q].size() && ok; ++i) {
+    ok = std::isfinite(ValueOf(ws.mean_q_[q](i)));
   }
   if (!ok) {
     throw std::runtime_error("MloBeliefStep: the update of mode '" + model_.mode_name(q) +

@@ -108,9 +108,10 @@ class MloBeliefStep {
   template <class Scalar>
   double CalcPosterior(MloWorkspace<Scalar>* ws) const;
   // What mode q's update can give: a finite mean and variances between 0 and the prior's (to
-  // 1e-6 of the prior's scale); else std::runtime_error "... lost all precision ...".
+  // tol, 1e-6 of the prior's scale, computed once per step); else std::runtime_error "... lost
+  // all precision ...".
   template <class Scalar>
-  void CheckModePosterior(int q, const MloWorkspace<Scalar>& ws) const;
+  void CheckModePosterior(int q, double tol, const MloWorkspace<Scalar>& ws) const;
   // eq. (7): b_q ∝ b_q_hat[q] N(z; ...), normalized after subtracting max_ll.
   template <class Scalar>
   void CalcModePosterior(double max_ll, MloWorkspace<Scalar>* ws) const;
