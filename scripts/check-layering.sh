@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fails when an include breaks the layering (docs/design.md): a folder may include only folders
 # before it in framework -> systems -> estimators -> planners -> diagrams, every project header is
-# included as "hpomdp/<folder>/...", and test helpers ("tests/...") only from tests/ and bench/.
+# included as "hpomdp/<folder>/...", test helpers ("tests/...") only from tests/ and bench/, and
+# benchmark helpers ("bench/...") only from bench/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 order=(framework systems estimators planners diagrams)
@@ -26,6 +27,10 @@ while IFS= read -r file; do
       tests/*)
         if [ "$here" -ge 0 ]; then
           echo "$file:$lineno: library code must not include test helpers (\"$inc\")"; status=1
+        fi ;;
+      bench/*)
+        if [ "$top" != bench ]; then
+          echo "$file:$lineno: only benchmarks may include benchmark helpers (\"$inc\")"; status=1
         fi ;;
       *)
         # Same-folder relative includes are not used: every project header goes through hpomdp/.

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "bench/planners/belief_step_loop.h"
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/insertion_scenario.h"
 #include "hpomdp/diagrams/scenario.h"
@@ -68,15 +69,18 @@ void BM_HierarchicalPlanWalled(benchmark::State& state) {
 }
 BENCHMARK(BM_HierarchicalPlanWalled)->Unit(benchmark::kMillisecond);
 
-// The direct plan on the same scenario, for the ratio.
-void BM_DirectPlanWalledScenario(benchmark::State& state) {
-  const Scenario s = MakeWalledScenario();
+// The direct plan (the hierarchical planner's direct candidate) of scenario s, for the ratio.
+void TimeDirectPlan(benchmark::State& state, const Scenario& s) {
   const auto planner = MakeHierarchicalPlanner(s);
   BeliefPlan plan;
   for (auto _ : state) {
     plan = planner->direct_planner().Plan(s.belief_mean, s.belief_covariance, s.goal);
   }
   ReportPlan(plan, &state);
+}
+
+void BM_DirectPlanWalledScenario(benchmark::State& state) {
+  TimeDirectPlan(state, MakeWalledScenario());
 }
 BENCHMARK(BM_DirectPlanWalledScenario)->Unit(benchmark::kMillisecond);
 
@@ -104,15 +108,8 @@ BENCHMARK(BM_HierarchicalPlanInsertion)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// The direct plan on `insertion`, for the ratio.
 void BM_DirectPlanInsertion(benchmark::State& state) {
-  const Scenario s = MakeInsertionScenario();
-  const auto planner = MakeHierarchicalPlanner(s);
-  BeliefPlan plan;
-  for (auto _ : state) {
-    plan = planner->direct_planner().Plan(s.belief_mean, s.belief_covariance, s.goal);
-  }
-  ReportPlan(plan, &state);
+  TimeDirectPlan(state, MakeInsertionScenario());
 }
 BENCHMARK(BM_DirectPlanInsertion)->Unit(benchmark::kMillisecond);
 
@@ -126,22 +123,8 @@ void BM_InsertionStep(benchmark::State& state) {
   mlo.transition.epsilon = s.epsilon;
   mlo.transition.mass = s.planner_region_mass;
   const HybridBeliefDynamics dyn(s.model, mlo);
-  auto ws = dyn.MakeWorkspace();
-  const Eigen::VectorXd b = MakeBeliefVector(s.belief_mean, s.belief_covariance);
-  const Eigen::Vector2d u(0.5, -0.5);
-  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(dyn.belief_size(), -1.0, 1.0);
-  const int64_t what = state.range(0);
-  for (auto _ : state) {
-    if (what == 2) {
-      dyn.CalcWeightedHessian(b, u, w, &ws);
-    } else if (what == 1) {
-      dyn.CalcDiff(b, u, &ws);
-    } else {
-      dyn.Calc(b, u, &ws);
-    }
-    benchmark::DoNotOptimize(ws.next.data());
-    benchmark::DoNotOptimize(ws.hessian.data());
-  }
+  TimeBeliefStep(state, dyn, MakeBeliefVector(s.belief_mean, s.belief_covariance),
+                 Eigen::Vector2d(0.5, -0.5));
 }
 BENCHMARK(BM_InsertionStep)->ArgName("what")->Arg(0)->Arg(1)->Arg(2);
 

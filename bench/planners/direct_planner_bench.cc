@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "bench/planners/belief_step_loop.h"
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/blqr.h"
 #include "hpomdp/planners/direct_planner.h"
@@ -275,24 +276,10 @@ BENCHMARK(BM_DirectPlanWalledIpoptOptions)
 // One MLO step of the walled model: values (double, Arg 0), Jacobians (AutoDiff, Arg 1) or the
 // weighted Hessian (the exact SecondOrderAutoDiff pass, Arg 2).
 void BM_WalledStep(benchmark::State& state) {
-  HybridBeliefDynamics dyn(MakeWalledModel());
-  auto ws = dyn.MakeWorkspace();
+  const HybridBeliefDynamics dyn(MakeWalledModel());
   const Eigen::VectorXd b = MakeBeliefVector(
       Eigen::Vector2d(-1.5, 0.5), Eigen::Matrix2d(Eigen::Vector2d(1.0, 2.0).asDiagonal()));
-  const Eigen::Vector2d u(-0.2, -0.3);
-  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(dyn.belief_size(), -1.0, 1.0);
-  const int64_t what = state.range(0);
-  for (auto _ : state) {
-    if (what == 2) {
-      dyn.CalcWeightedHessian(b, u, w, &ws);
-    } else if (what == 1) {
-      dyn.CalcDiff(b, u, &ws);
-    } else {
-      dyn.Calc(b, u, &ws);
-    }
-    benchmark::DoNotOptimize(ws.next.data());
-    benchmark::DoNotOptimize(ws.hessian.data());
-  }
+  TimeBeliefStep(state, dyn, b, Eigen::Vector2d(-0.2, -0.3));
 }
 BENCHMARK(BM_WalledStep)->ArgName("what")->Arg(0)->Arg(1)->Arg(2);
 
