@@ -121,13 +121,13 @@ double ThreadCpuSeconds() {
 }
 
 // Appends the plan made in the step just run, if one was: its time (the growth of the planner's
-// total) and the thread's CPU time over the step.
+// total) and its CPU time (the thread's over the step, and the solver workers' for the plan).
 void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, const BeliefPlan& plan,
                 int step, double cpu_s, EpisodeResult* result) {
   const bool planned = after.has_plan && (!before.has_plan || after.replans > before.replans);
   if (!planned) return;
   result->plan_times_s.push_back(after.total_plan_time_s - before.total_plan_time_s);
-  result->plan_cpu_times_s.push_back(cpu_s);
+  result->plan_cpu_times_s.push_back(cpu_s + plan.stats.child_cpu_time_s);
   result->plans.push_back(plan);
   result->plan_steps.push_back(step);
 }

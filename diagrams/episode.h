@@ -60,9 +60,10 @@ struct EpisodeResult {
   double first_plan_time_s = 0.0;
   double total_plan_time_s = 0.0;
   /// The time of every plan made, in order (first plan, then each successful replan), as in
-  /// total_plan_time_s; and the CPU time of the thread that made it, measured around the step in
+  /// total_plan_time_s; and its CPU time: the thread's that made it, measured around the step in
   /// which it was made (so including that step's controller, plant, sensor and estimator, well
-  /// under a millisecond): with no wait and no preemption the two agree.
+  /// under a millisecond), plus the solver worker processes' for its solves
+  /// (BeliefPlanStats::child_cpu_time_s): with no wait and no preemption the two agree.
   std::vector<double> plan_times_s;
   std::vector<double> plan_cpu_times_s;
   /// Wall time of the whole run (s).
@@ -93,8 +94,9 @@ double ThreadCpuSeconds();
 
 /// Appends the plan made in the step just run (step `step`), if one was (after has a plan that
 /// before had not, or one more replan): to result->plans and plan_steps, its time (the growth of
-/// the planner's total) to plan_times_s, and `cpu_s` (the thread's CPU time over the step) to
-/// plan_cpu_times_s. Shared by the episode drivers (RunEpisode, RunInsertionEpisode).
+/// the planner's total) to plan_times_s, and `cpu_s` (the thread's CPU time over the step) plus
+/// the plan's solver workers' CPU time (BeliefPlanStats::child_cpu_time_s) to plan_cpu_times_s.
+/// Shared by the episode drivers (RunEpisode, RunInsertionEpisode).
 void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, const BeliefPlan& plan,
                 int step, double cpu_s, EpisodeResult* result);
 

@@ -6,6 +6,7 @@ hpomdp_add_library(planners
     linear_gaussian_belief_dynamics.cc
     hybrid_belief_dynamics.cc
     direct_transcription.cc
+    child_process_pool.cc
     direct_planner.cc
     mode_sequences.cc
     rbf_interpolant.cc

@@ -21,11 +21,20 @@ struct BeliefPlanStats {
   /// Evaluations of the Hessian of the Lagrangian (0 unless the Hessian option is kSecondOrder,
   /// or the objective's with kGaussNewton).
   int hessian_evaluations = 0;
-  /// Wall time of the plan, seconds (steady clock): the set-up and the solve, not the wait for
-  /// the process-wide Ipopt lock (that is lock_wait_s).
+  /// Wall time of the plan, seconds (steady clock): the set-up and the solve (in a child
+  /// process, the fork and the answer included), not the wait for the process-wide Ipopt lock
+  /// (that is lock_wait_s).
   double wall_time_s = 0.0;
-  /// Wall time spent waiting for the Ipopt lock before the solve (other threads' solves).
+  /// Wall time spent waiting for the Ipopt lock (other threads' solves in this process; with
+  /// DirectPlannerProcess::kAuto only the moment of a fork, at most one solve's Ipopt part
+  /// between two of its callbacks).
   double lock_wait_s = 0.0;
+  /// Solves that ran in a solver worker process (DirectPlannerProcess): 0 or 1 for a direct plan,
+  /// the legs' sum for a hierarchical one.
+  int child_process_solves = 0;
+  /// CPU time those workers spent on the solves (s): the calling thread's CPU time does not
+  /// include it (it sleeps while a worker solves).
+  double child_cpu_time_s = 0.0;
   /// Part of the wall time spent in the belief dynamics (values only).
   double dynamics_time_s = 0.0;
   /// Part spent in the belief dynamics' derivatives (CalcDiff, chained).

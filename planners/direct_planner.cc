@@ -4,14 +4,21 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "hpomdp/planners/belief_vector.h"
+#include "hpomdp/planners/child_process_pool.h"
 
 namespace hpomdp {
 
@@ -48,11 +55,16 @@ class IpoptLock {
   double wait_s_ = 0.0;
 };
 
-// Releases the lock for the scope of a callback, re-acquires it on exit (exceptions included).
+// Releases the lock for the scope of a callback, re-acquires it on exit (exceptions included);
+// does nothing without a lock (a solve alone in a child process).
 class Unlocked {
  public:
-  explicit Unlocked(IpoptLock* lock) : lock_(lock) { lock_->Release(); }
-  ~Unlocked() { lock_->Acquire(); }
+  explicit Unlocked(IpoptLock* lock) : lock_(lock) {
+    if (lock_ != nullptr) lock_->Release();
+  }
+  ~Unlocked() {
+    if (lock_ != nullptr) lock_->Acquire();
+  }
   Unlocked(const Unlocked&) = delete;
   Unlocked& operator=(const Unlocked&) = delete;
 
@@ -277,29 +289,262 @@ void Clamp(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, Eigen::Ref<Eige
   }
 }
 
+// What one Ipopt solve gives back, in this process or, encoded, from a child process.
+struct IpoptOutcome {
+  int status = Ipopt::Internal_Error;  // Ipopt::ApplicationReturnStatus
+  BeliefPlanStats stats;               // status name, counts, times of the callbacks, lock wait
+  Eigen::VectorXd x;
+  Duals duals;
+  double cost = 0.0;
+  std::string first_error;  // the belief dynamics' first failure, if any
+};
+
+void SetIpoptOptions(const DirectPlannerOptions& o, bool warm, bool duals,
+                     Ipopt::OptionsList* opts) {
+  opts->SetIntegerValue("print_level", o.print_level);
+  opts->SetStringValue("sb", "yes");
+  if (o.hessian == DirectPlannerHessian::kLimitedMemory) {
+    opts->SetStringValue("hessian_approximation", "limited-memory");
+  }
+  opts->SetNumericValue("tol", o.tolerance);
+  opts->SetNumericValue("constr_viol_tol", o.constraint_tolerance);
+  opts->SetIntegerValue("max_iter", o.max_iterations);
+  opts->SetNumericValue("acceptable_tol", o.acceptable_tolerance);
+  opts->SetIntegerValue("acceptable_iter", o.acceptable_iterations);
+  if (warm) opts->SetNumericValue("mu_init", o.warm_start_mu_init);
+  if (duals) {
+    opts->SetStringValue("warm_start_init_point", "yes");
+    opts->SetNumericValue("warm_start_bound_push", 1e-6);
+    opts->SetNumericValue("warm_start_mult_bound_push", 1e-6);
+  }
+  opts->SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
+  if (o.derivative_test) {
+    opts->SetStringValue("derivative_test", "first-order");
+    opts->SetNumericValue("derivative_test_tol", 1e-5);
+  }
+}
+
+// One Ipopt solve from x0 in this process. `lock`: the process-wide Ipopt lock, held on entry
+// and released inside the callbacks; null when the solve is alone in its process.
+IpoptOutcome RunIpopt(const DirectTranscription& problem, DirectTranscription::Workspace* ws,
+                      const Eigen::VectorXd& x0, bool warm, const Duals* duals, IpoptLock* lock) {
+  IpoptOutcome out;
+  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(problem, ws, x0, lock);
+  nlp->set_duals(duals);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->RethrowNonIpoptException(false);
+  SetIpoptOptions(problem.options(), warm, duals != nullptr, Ipopt::GetRawPtr(app->Options()));
+  std::istringstream extra_options(problem.options().ipopt_options);
+  Ipopt::ApplicationReturnStatus status = app->Initialize(extra_options);
+  if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(nlp);
+  Ipopt::SmartPtr<Ipopt::SolveStatistics> s = app->Statistics();
+  BeliefPlanStats& stats = out.stats;
+  if (Ipopt::IsValid(s)) {
+    stats.iterations = s->IterationCount();
+    s->NumberOfEvaluations(stats.objective_evaluations, stats.constraint_evaluations,
+                           stats.gradient_evaluations, stats.jacobian_evaluations,
+                           stats.hessian_evaluations);
+  }
+  out.status = status;
+  stats.status = StatusName(status);
+  stats.dynamics_time_s = ws->dynamics_time_s;
+  stats.derivatives_time_s = ws->derivatives_time_s;
+  stats.hessian_time_s = ws->hessian_time_s;
+  if (lock != nullptr) stats.lock_wait_s = lock->wait_s();
+  out.x = nlp->solution();
+  out.duals = nlp->solution_duals();
+  out.cost = nlp->cost();
+  out.first_error = nlp->first_error();
+  return out;
+}
+
+// Requests to and answers from a solver worker as bytes (the same binary on both ends).
+class ByteWriter {
+ public:
+  template <typename T>
+  void Put(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes_.append(reinterpret_cast<const char*>(&value), sizeof value);
+  }
+  void Put(const Eigen::VectorXd& v) {
+    Put(static_cast<std::int64_t>(v.size()));
+    bytes_.append(reinterpret_cast<const char*>(v.data()), sizeof(double) * v.size());
+  }
+  void Put(const std::string& text) {
+    Put(static_cast<std::int64_t>(text.size()));
+    bytes_ += text;
+  }
+  std::string bytes() && { return std::move(bytes_); }
+
+ private:
+  std::string bytes_;
+};
+
+class ByteReader {
+ public:
+  explicit ByteReader(const std::string& bytes) : bytes_(bytes) {}
+  template <typename T>
+  void Get(T* value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    memcpy(value, Take(sizeof *value), sizeof *value);
+  }
+  void Get(Eigen::VectorXd* v) {
+    std::int64_t size = 0;
+    Get(&size);
+    v->resize(size);
+    memcpy(v->data(), Take(sizeof(double) * size), sizeof(double) * size);
+  }
+  void Get(std::string* text) {
+    std::int64_t size = 0;
+    Get(&size);
+    text->assign(Take(size), size);
+  }
+
+ private:
+  const char* Take(std::int64_t size) {
+    if (size < 0 || static_cast<std::size_t>(size) > bytes_.size() - at_) {
+      throw std::runtime_error("DirectPlanner: a message to or from a solver process is truncated");
+    }
+    const char* p = bytes_.data() + at_;
+    at_ += static_cast<std::size_t>(size);
+    return p;
+  }
+  const std::string& bytes_;
+  std::size_t at_ = 0;
+};
+
+// What a solver worker needs to solve besides the problem, which it has from its fork.
+struct SolveRequest {
+  Eigen::VectorXd b0, goal, x0;
+  int warm = 0;
+  int has_duals = 0;
+  Duals duals;
+};
+
+// Both directions of an encoding in one field list per type, so that they cannot drift apart.
+template <typename Visit>
+void Fields(const Visit& s, IpoptOutcome* o) {
+  BeliefPlanStats& st = o->stats;
+  for (auto* count :
+       {&o->status, &st.iterations, &st.objective_evaluations, &st.constraint_evaluations,
+        &st.gradient_evaluations, &st.jacobian_evaluations, &st.hessian_evaluations}) {
+    s(count);
+  }
+  for (auto* time : {&st.dynamics_time_s, &st.derivatives_time_s, &st.hessian_time_s,
+                     &st.child_cpu_time_s, &o->cost}) {
+    s(time);
+  }
+  for (auto* v : {&o->x, &o->duals.constraints, &o->duals.lower, &o->duals.upper}) s(v);
+  s(&st.status);
+  s(&o->first_error);
+}
+
+template <typename Visit>
+void Fields(const Visit& s, SolveRequest* r) {
+  for (auto* v :
+       {&r->b0, &r->goal, &r->x0, &r->duals.constraints, &r->duals.lower, &r->duals.upper}) {
+    s(v);
+  }
+  s(&r->warm);
+  s(&r->has_duals);
+}
+
+template <typename T>
+std::string Encode(T value) {
+  ByteWriter w;
+  Fields([&w](auto* field) { w.Put(*field); }, &value);
+  return std::move(w).bytes();
+}
+
+template <typename T>
+T Decode(const std::string& bytes) {
+  ByteReader r(bytes);
+  T value;
+  Fields([&r](auto* field) { r.Get(field); }, &value);
+  return value;
+}
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// What a solver worker runs for each request, on its copy of the problem.
+ChildProcessPool::Serve ServeSolves(std::shared_ptr<const DirectTranscription> problem) {
+  return [problem](const std::string& bytes) {
+    const double cpu_before = ThreadCpuSeconds();
+    SolveRequest r = Decode<SolveRequest>(bytes);
+    DirectTranscription::Workspace ws = problem->MakeWorkspace(r.b0, r.goal);
+    IpoptOutcome outcome = RunIpopt(*problem, &ws, r.x0, r.warm != 0,
+                                    r.has_duals ? &r.duals : nullptr, /*lock=*/nullptr);
+    outcome.stats.child_cpu_time_s = ThreadCpuSeconds() - cpu_before;
+    std::string answer = Encode(std::move(outcome));
+    if (problem->options().print_level > 0) std::fflush(stdout);  // Ipopt's log, once
+    return answer;
+  };
+}
+
+// Solves running Ipopt in this process right now (DirectPlannerProcess::kAuto uses a worker when
+// one is).
+std::atomic<int>& SolvesInThisProcess() {
+  static std::atomic<int> count{0};
+  return count;
+}
+
+// Runs the solve where options().solver_process says: here under the Ipopt lock, or in one of
+// the planner's solver workers. A worker is forked under the lock, so that it starts with no solve
+// inside MUMPS; the lock is released at once in this process, and the worker solves alone.
+IpoptOutcome RunIpoptSomewhere(const DirectTranscription& problem, ChildProcessPool* workers,
+                               SolveRequest request, DirectTranscription::Workspace* ws) {
+  const DirectPlannerProcess where = problem.options().solver_process;
+  std::atomic<int>& here = SolvesInThisProcess();
+  const int before = where == DirectPlannerProcess::kChildProcess ? 1 : here.fetch_add(1);
+  const bool child = where == DirectPlannerProcess::kChildProcess ||
+                     (where == DirectPlannerProcess::kAuto && before > 0);
+  if (!child) {
+    struct Leave {
+      std::atomic<int>& count;
+      ~Leave() { count.fetch_sub(1); }
+    } leave{here};
+    IpoptLock lock;
+    return RunIpopt(problem, ws, request.x0, request.warm != 0,
+                    request.has_duals ? &request.duals : nullptr, &lock);
+  }
+  if (where == DirectPlannerProcess::kAuto) here.fetch_sub(1);
+  std::optional<IpoptLock> lock;
+  IpoptOutcome outcome = Decode<IpoptOutcome>(workers->Call(
+      Encode(std::move(request)), [&] { lock.emplace(); }, [&] { lock->Release(); }));
+  outcome.stats.lock_wait_s = lock ? lock->wait_s() : 0.0;
+  outcome.stats.child_process_solves = 1;
+  return outcome;
+}
+
 }  // namespace
 
 DirectPlanner::DirectPlanner(std::shared_ptr<const BeliefDynamics> dynamics,
                              DirectPlannerOptions options)
-    : problem_(std::move(dynamics), std::move(options)) {}
+    : problem_(
+          std::make_shared<const DirectTranscription>(std::move(dynamics), std::move(options))),
+      workers_(std::make_shared<ChildProcessPool>(ServeSolves(problem_))) {}
 
 BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal) const {
-  DirectTranscription::Workspace ws = problem_.MakeWorkspace(b0, goal);
-  const DirectPlannerOptions& o = problem_.options();
-  const int n = problem_.dynamics().state_size(), m = problem_.dynamics().control_size();
-  const int M = problem_.num_segments();
+  DirectTranscription::Workspace ws = problem_->MakeWorkspace(b0, goal);
+  const DirectPlannerOptions& o = problem_->options();
+  const int n = problem_->dynamics().state_size(), m = problem_->dynamics().control_size();
+  const int M = problem_->num_segments();
   std::vector<Eigen::VectorXd> controls(M);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m);
   Eigen::VectorXd b = b0;
   for (int i = 0; i < M; ++i) {
     // One Gauss-Newton step of the segment's mean map toward the line's knot.
     const Eigen::VectorXd target = b0.head(n) + (goal - b0.head(n)) * (i + 1.0) / M;
-    problem_.CalcSegment(b, zero, /*derivatives=*/true, &ws);
+    problem_->CalcSegment(b, zero, /*derivatives=*/true, &ws);
     Eigen::VectorXd u = ws.segment_u.topRows(n).completeOrthogonalDecomposition().solve(
         target - ws.segment.head(n));
     Clamp(o.u_lower, o.u_upper, u);
     controls[i] = u;
-    problem_.CalcSegment(b, u, /*derivatives=*/false, &ws);
+    problem_->CalcSegment(b, u, /*derivatives=*/false, &ws);
     b = ws.segment;
   }
   return Solve(b0, goal, std::move(controls), /*warm=*/false);
@@ -327,8 +572,8 @@ BeliefPlan DirectPlanner::PlanFromControls(const Eigen::VectorXd& b0, const Eige
 
 std::vector<Eigen::VectorXd> DirectPlanner::SegmentControls(
     const std::vector<Eigen::VectorXd>& guess) const {
-  const int m = problem_.dynamics().control_size();
-  const int M = problem_.num_segments(), steps_per_segment = problem_.steps_per_segment();
+  const int m = problem_->dynamics().control_size();
+  const int M = problem_->num_segments(), steps_per_segment = problem_->steps_per_segment();
   std::vector<Eigen::VectorXd> controls(M, Eigen::VectorXd::Zero(m));
   for (int i = 0; i < M; ++i) {
     for (int k = 0; k < steps_per_segment; ++k) {
@@ -354,7 +599,7 @@ BeliefPlan DirectPlanner::WarmStart(const Eigen::VectorXd& b0, const Eigen::Vect
   for (std::size_t t = static_cast<std::size_t>(steps_elapsed); t < previous.controls.size(); ++t) {
     guess.push_back(previous.controls[t]);
   }
-  const int d = problem_.steps_per_segment();
+  const int d = problem_->steps_per_segment();
   Duals duals;
   if (options().warm_start_duals && steps_elapsed % d == 0 &&
       ShiftDuals(previous, steps_elapsed / d, &duals)) {
@@ -364,8 +609,8 @@ BeliefPlan DirectPlanner::WarmStart(const Eigen::VectorXd& b0, const Eigen::Vect
 }
 
 bool DirectPlanner::ShiftDuals(const BeliefPlan& previous, int segments, Duals* duals) const {
-  const int M = problem_.num_segments(), nb = problem_.dynamics().belief_size();
-  const int nv = problem_.dynamics().control_size() + nb;  // variables per segment
+  const int M = problem_->num_segments(), nb = problem_->dynamics().belief_size();
+  const int nv = problem_->dynamics().control_size() + nb;  // variables per segment
   if (previous.constraint_multipliers.size() != M * nb ||
       previous.lower_bound_multipliers.size() != M * nv ||
       previous.upper_bound_multipliers.size() != M * nv) {
@@ -387,96 +632,53 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
                                 std::vector<Eigen::VectorXd> controls, bool warm,
                                 const Duals* duals) const {
   const Clock::time_point start = Clock::now();
-  const DirectPlannerOptions& o = problem_.options();
-  const BeliefDynamics& dyn = problem_.dynamics();
+  const DirectPlannerOptions& o = problem_->options();
+  const BeliefDynamics& dyn = problem_->dynamics();
   const int n = dyn.state_size(), m = dyn.control_size(), nb = dyn.belief_size();
-  const int M = problem_.num_segments(), steps_per_segment = problem_.steps_per_segment();
-  DirectTranscription::Workspace ws = problem_.MakeWorkspace(b0, goal);
+  const int M = problem_->num_segments(), steps_per_segment = problem_->steps_per_segment();
+  DirectTranscription::Workspace ws = problem_->MakeWorkspace(b0, goal);
 
   // Initial point: controls clamped to their bounds, knot beliefs rolled out
   // from b0, knot means clamped into the domain.
-  Eigen::VectorXd x0(problem_.num_variables());
+  Eigen::VectorXd x0(problem_->num_variables());
   Eigen::VectorXd b = b0;
   for (int i = 0; i < M; ++i) {
     Clamp(o.u_lower, o.u_upper, controls[i]);
-    problem_.CalcSegment(b, controls[i], /*derivatives=*/false, &ws);
+    problem_->CalcSegment(b, controls[i], /*derivatives=*/false, &ws);
     b = ws.segment;
-    x0.segment(problem_.control_index(i), m) = controls[i];
-    x0.segment(problem_.knot_index(i + 1), nb) = b;
-    Clamp(o.x_lower, o.x_upper, x0.segment(problem_.knot_index(i + 1), n));
+    x0.segment(problem_->control_index(i), m) = controls[i];
+    x0.segment(problem_->knot_index(i + 1), nb) = b;
+    Clamp(o.x_lower, o.x_upper, x0.segment(problem_->knot_index(i + 1), n));
   }
 
-  Ipopt::ApplicationReturnStatus status;
-  BeliefPlanStats stats;
-  double lock_wait_s = 0.0;
-  Ipopt::SmartPtr<IpoptAdapter> nlp;
-  {
-    IpoptLock lock;
-    nlp = new IpoptAdapter(problem_, &ws, x0, &lock);
-    nlp->set_duals(duals);
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->RethrowNonIpoptException(false);
-    Ipopt::OptionsList& opts = *app->Options();
-    opts.SetIntegerValue("print_level", o.print_level);
-    opts.SetStringValue("sb", "yes");
-    if (o.hessian == DirectPlannerHessian::kLimitedMemory) {
-      opts.SetStringValue("hessian_approximation", "limited-memory");
-    }
-    opts.SetNumericValue("tol", o.tolerance);
-    opts.SetNumericValue("constr_viol_tol", o.constraint_tolerance);
-    opts.SetIntegerValue("max_iter", o.max_iterations);
-    opts.SetNumericValue("acceptable_tol", o.acceptable_tolerance);
-    opts.SetIntegerValue("acceptable_iter", o.acceptable_iterations);
-    if (warm) opts.SetNumericValue("mu_init", o.warm_start_mu_init);
-    if (duals != nullptr) {
-      opts.SetStringValue("warm_start_init_point", "yes");
-      opts.SetNumericValue("warm_start_bound_push", 1e-6);
-      opts.SetNumericValue("warm_start_mult_bound_push", 1e-6);
-    }
-    opts.SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
-    if (o.derivative_test) {
-      opts.SetStringValue("derivative_test", "first-order");
-      opts.SetNumericValue("derivative_test_tol", 1e-5);
-    }
-    std::istringstream extra_options(o.ipopt_options);
-    status = app->Initialize(extra_options);
-    if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(nlp);
-    Ipopt::SmartPtr<Ipopt::SolveStatistics> s = app->Statistics();
-    if (Ipopt::IsValid(s)) {
-      stats.iterations = s->IterationCount();
-      s->NumberOfEvaluations(stats.objective_evaluations, stats.constraint_evaluations,
-                             stats.gradient_evaluations, stats.jacobian_evaluations,
-                             stats.hessian_evaluations);
-    }
-    lock_wait_s = lock.wait_s();
-  }
-  stats.status = StatusName(status);
-  if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {
+  SolveRequest request{b0, goal, x0, warm, duals != nullptr, duals ? *duals : Duals{}};
+  const IpoptOutcome outcome =
+      RunIpoptSomewhere(*problem_, workers_.get(), std::move(request), &ws);
+  BeliefPlanStats stats = outcome.stats;
+  if (outcome.status != Ipopt::Solve_Succeeded &&
+      outcome.status != Ipopt::Solved_To_Acceptable_Level) {
     std::string message = "DirectPlanner: Ipopt failed with status " + stats.status + " after " +
                           std::to_string(stats.iterations) + " iterations";
-    if (!nlp->first_error().empty()) message += " (belief dynamics: " + nlp->first_error() + ")";
+    if (!outcome.first_error.empty()) message += " (belief dynamics: " + outcome.first_error + ")";
     throw std::runtime_error(message);
   }
-  const Eigen::VectorXd x = nlp->solution();
-  stats.dynamics_time_s = ws.dynamics_time_s;
-  stats.derivatives_time_s = ws.derivatives_time_s;
-  stats.hessian_time_s = ws.hessian_time_s;
+  const Eigen::VectorXd& x = outcome.x;
 
   BeliefPlan plan;
   plan.goal = goal;
-  plan.cost = nlp->cost();
-  plan.constraint_multipliers = nlp->solution_duals().constraints;
-  plan.lower_bound_multipliers = nlp->solution_duals().lower;
-  plan.upper_bound_multipliers = nlp->solution_duals().upper;
+  plan.cost = outcome.cost;
+  plan.constraint_multipliers = outcome.duals.constraints;
+  plan.lower_bound_multipliers = outcome.duals.lower;
+  plan.upper_bound_multipliers = outcome.duals.upper;
   for (int q = 0; q < dyn.num_modes(); ++q) plan.mode_names.push_back(dyn.mode_name(q));
   plan.knot_beliefs.push_back(b0);
   for (int i = 0; i < M; ++i) {
-    plan.segment_controls.push_back(x.segment(problem_.control_index(i), m));
-    plan.knot_beliefs.push_back(x.segment(problem_.knot_index(i + 1), nb));
+    plan.segment_controls.push_back(x.segment(problem_->control_index(i), m));
+    plan.knot_beliefs.push_back(x.segment(problem_->knot_index(i + 1), nb));
   }
-  problem_.CalcSegments(x.data(), /*derivatives=*/false, &ws);
-  Eigen::VectorXd g(problem_.num_constraints());
-  problem_.FillConstraints(x.data(), ws, g.data());
+  problem_->CalcSegments(x.data(), /*derivatives=*/false, &ws);
+  Eigen::VectorXd g(problem_->num_constraints());
+  problem_->FillConstraints(x.data(), ws, g.data());
   stats.max_constraint_violation = g.lpNorm<Eigen::Infinity>();
 
   // The per-step nominal: the solved controls rolled out from b0.
@@ -498,8 +700,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     b = rollout.next;
     weights = rollout.mode_weights;
   }
-  stats.lock_wait_s = lock_wait_s;
-  stats.wall_time_s = Seconds(Clock::now() - start) - lock_wait_s;
+  stats.wall_time_s = Seconds(Clock::now() - start) - stats.lock_wait_s;
   stats.solver_time_s =
       stats.wall_time_s - stats.dynamics_time_s - stats.derivatives_time_s - stats.hessian_time_s;
   plan.stats = stats;

@@ -9,6 +9,7 @@
 #include "hpomdp/planners/belief_dynamics.h"
 #include "hpomdp/planners/belief_plan.h"
 #include "hpomdp/planners/belief_planner.h"
+#include "hpomdp/planners/child_process_pool.h"
 #include "hpomdp/planners/direct_planner_options.h"
 #include "hpomdp/planners/direct_transcription.h"
 
@@ -27,19 +28,22 @@ namespace hpomdp {
 /// mean and covariance, and warm starts a replan from the remaining controls of
 /// the previous plan.
 ///
-/// The planner holds no mutable state: one object may plan on several threads
-/// at once. (Ipopt 3.11's only linear solver here, MUMPS, is not thread-safe, so
-/// Ipopt's own code runs under a process-wide lock, released inside the NLP callbacks:
-/// one solve's belief dynamics and derivatives run in parallel with another's Ipopt.)
+/// The planner's problem is immutable: one object may plan on several threads at once.
+/// (Ipopt 3.11's only linear solver here, MUMPS, is not thread-safe: a solve that starts while
+/// another runs Ipopt in this process runs in one of the planner's solver worker processes, forked
+/// from this one and kept for later solves; DirectPlannerOptions::solver_process,
+/// docs/planners.md.)
 class DirectPlanner final : public BeliefPlanner {
  public:
   /// Throws std::invalid_argument naming the option when a size or value is bad.
   DirectPlanner(std::shared_ptr<const BeliefDynamics> dynamics, DirectPlannerOptions options);
 
-  const BeliefDynamics& dynamics() const { return problem_.dynamics(); }
-  const DirectPlannerOptions& options() const { return problem_.options(); }
+  const BeliefDynamics& dynamics() const { return problem_->dynamics(); }
+  const DirectPlannerOptions& options() const { return problem_->options(); }
   /// The nonlinear program being solved.
-  const DirectTranscription& transcription() const { return problem_; }
+  const DirectTranscription& transcription() const { return *problem_; }
+  /// Solver worker processes alive (DirectPlannerProcess; shared by copies of this planner).
+  int worker_processes() const { return workers_->size(); }
 
   /// Plans from N(belief's mixture mean, mixture covariance): with no
   /// `previous` plan by Plan(mean, cov, goal), otherwise by WarmStart from
@@ -92,7 +96,10 @@ class DirectPlanner final : public BeliefPlanner {
                    std::vector<Eigen::VectorXd> segment_controls, bool warm,
                    const Duals* duals = nullptr) const;
 
-  DirectTranscription problem_;
+  // Immutable; shared with the solver workers' copies (and with copies of this planner).
+  std::shared_ptr<const DirectTranscription> problem_;
+  // The processes that solve while another solve runs Ipopt in this process (thread-safe).
+  std::shared_ptr<ChildProcessPool> workers_;
 };
 
 }  // namespace hpomdp

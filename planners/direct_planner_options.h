@@ -26,6 +26,26 @@ enum class DirectPlannerHessian {
   kSecondOrder,
 };
 
+/// Where an Ipopt solve runs. Ipopt 3.11's only linear solver here, MUMPS, keeps process-wide
+/// state and is not thread-safe, so two solves never run Ipopt's own code in one process at once;
+/// a worker process has its own. Every choice gives the same plan, bit for bit (docs/planners.md,
+/// Threads).
+enum class DirectPlannerProcess {
+  /// In this process when no other solve is running Ipopt in it, otherwise in one of the planner's
+  /// solver worker processes (forked from this one when none is idle, kept for later solves):
+  /// concurrent plans run in parallel and never wait for each other, and a program that plans on
+  /// one thread never forks. The default.
+  kAuto,
+  /// Always in this process: Ipopt's own code runs under a process-wide lock (released inside
+  /// the NLP callbacks), so concurrent solves wait for each other (BeliefPlanStats::lock_wait_s).
+  /// For programs that must not fork: a SIGCHLD handler that reaps every child, an MPI transport
+  /// that forbids fork.
+  kThisProcess,
+  /// Always in a solver worker process (what kAuto does for a solve that starts while another
+  /// runs).
+  kChildProcess,
+};
+
 /// Options of the direct belief-space planner (paper appendix A).
 struct DirectPlannerOptions {
   /// Horizon T in steps; must be a multiple of num_segments.
@@ -72,6 +92,8 @@ struct DirectPlannerOptions {
   /// workspace it needs, a fixed cost per iteration on these small problems; MUMPS enlarges a
   /// workspace that turns out too small and retries, so a small value is safe. Must be >= 0.
   int mumps_mem_percent = 1;
+  /// Where each Ipopt solve runs (see DirectPlannerProcess).
+  DirectPlannerProcess solver_process = DirectPlannerProcess::kAuto;
   /// Ipopt's max_iter.
   int max_iterations = 500;
   /// Ipopt's print_level (0: silent).

@@ -205,6 +205,8 @@ void AddLegStats(const LegTree& tree, BeliefPlanStats* stats) {
     stats->derivatives_time_s += s.derivatives_time_s;
     stats->hessian_time_s += s.hessian_time_s;
     stats->lock_wait_s += s.lock_wait_s;
+    stats->child_process_solves += s.child_process_solves;
+    stats->child_cpu_time_s += s.child_cpu_time_s;
   }
 }
 

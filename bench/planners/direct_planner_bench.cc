@@ -100,33 +100,48 @@ BENCHMARK(BM_DirectPlanWalledMumpsMemory)
     ->ReportAggregatesOnly(true);
 
 // Throughput of first plans on walled-constrained (M = 5) from 1 or 2 threads planning at once on
-// one planner; Arg: Hessian as above. With real time, items_per_second is plans per second of all
-// threads together.
+// one planner; Arg 0: Hessian as above, Arg 1: DirectPlannerOptions::solver_process (0 kAuto, 1
+// kThisProcess, 2 kChildProcess). With real time, items_per_second is plans per second of all
+// threads together; child_solves is the share of plans solved in a child process.
 void BM_DirectPlanWalledThroughput(benchmark::State& state) {
   static const auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions(5);
   o.hessian = static_cast<DirectPlannerHessian>(state.range(0));
+  o.solver_process = static_cast<DirectPlannerProcess>(state.range(1));
   const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d mean(5, 5), goal(0, 0);
   const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
-  double wait_s = 0;
+  double wait_s = 0, plan_s = 0;
+  int child = 0;
   for (auto _ : state) {
     const BeliefPlan plan = planner.Plan(mean, cov, goal);
     wait_s += plan.stats.lock_wait_s;
+    plan_s += plan.stats.wall_time_s;
+    child += plan.stats.child_process_solves;
     benchmark::DoNotOptimize(plan.cost);
   }
+  const double n = static_cast<double>(state.iterations());
   state.SetItemsProcessed(state.iterations());
-  state.counters["lock_wait_ms"] = 1e3 * wait_s / static_cast<double>(state.iterations());
+  // Per plan, averaged over the threads (a counter is otherwise summed over them).
+  const auto per_plan = [n](double total) {
+    return benchmark::Counter(total / n, benchmark::Counter::kAvgThreads);
+  };
+  state.counters["lock_wait_ms"] = per_plan(1e3 * wait_s);
+  state.counters["plan_ms"] = per_plan(1e3 * plan_s);  // stats.wall_time_s: the solve, no wait
+  state.counters["child_solves"] = per_plan(child);
 }
 BENCHMARK(BM_DirectPlanWalledThroughput)
-    ->ArgName("hessian")
-    ->Arg(0)
-    ->Arg(2)
+    ->ArgNames({"hessian", "process"})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({2, 2})
+    ->Args({0, 0})
+    ->Args({0, 1})
     ->Threads(1)
     ->Threads(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(6);
+    ->Iterations(12);
 
 // A replan after k executed steps (Arg 0), warm-started from the first plan (walled-constrained,
 // M = 5, Hessian Arg 1, warm_start_mu_init Arg 2: 0 for 0.1 (default), 1 for 1e-3): from the first

@@ -1,8 +1,9 @@
-// Reported plan times do not include waits (issue 12): on 2 threads, where the plans contend for
-// the process-wide Ipopt lock, a plan's reported time (wall, lock waits subtracted) is its own
-// thread CPU time, within 30 %. Before the planner block subtracted the wait, 2 threads doubled
-// the reported times while the CPU time of the same plans stayed put (a waiting thread burns no
-// CPU).
+// Reported plan times do not include waits (issue 12): on 2 threads, where a solve that starts
+// while another runs Ipopt goes to a solver worker process (and a fork waits a moment for the
+// process-wide Ipopt lock), a plan's reported time (wall, lock waits subtracted) is its own CPU
+// time (the planning thread's and its workers'), within 30 %. Before the planner block subtracted
+// the wait, 2 threads doubled the reported times while the CPU time of the same plans stayed put
+// (a waiting thread burns no CPU).
 //
 // This is the one test that compares wall-clock times, against the project's rule, because the
 // property is about wall-clock figures. What keeps it honest: it compares two measurements of the

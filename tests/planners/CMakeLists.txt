@@ -1,5 +1,6 @@
 hpomdp_add_test(linear_gaussian_belief_dynamics_test
   SOURCES linear_gaussian_belief_dynamics_test.cc LIBS hpomdp::planners)
+hpomdp_add_test(child_process_pool_test SOURCES child_process_pool_test.cc LIBS hpomdp::planners)
 hpomdp_add_test(direct_planner_test
   SOURCES direct_planner_test.cc LIBS hpomdp::planners)
 hpomdp_add_test(blqr_test

@@ -488,23 +488,97 @@ TEST(DirectPlanner, AsABeliefPlannerWarmStartsFromThePreviousPlan) {
   EXPECT_EQ(late.stats.iterations, from_zero.stats.iterations);
 }
 
-// One planner used from two threads on different problems gives the same
-// plans as serial calls.
+void ExpectSamePlan(const BeliefPlan& a, const BeliefPlan& b, const std::string& what) {
+  ASSERT_EQ(a.controls.size(), b.controls.size()) << what;
+  for (std::size_t t = 0; t < a.controls.size(); ++t) {
+    EXPECT_EQ(a.controls[t], b.controls[t]) << what << ", step " << t;
+    EXPECT_EQ(a.covariances[t + 1], b.covariances[t + 1]) << what << ", step " << t;
+  }
+  EXPECT_EQ(a.cost, b.cost) << what;
+  EXPECT_EQ(a.constraint_multipliers, b.constraint_multipliers) << what;
+  EXPECT_EQ(a.stats.iterations, b.stats.iterations) << what;
+  EXPECT_EQ(a.stats.status, b.stats.status) << what;
+}
+
+const DirectPlannerProcess kEveryProcess[] = {DirectPlannerProcess::kAuto,
+                                              DirectPlannerProcess::kThisProcess,
+                                              DirectPlannerProcess::kChildProcess};
+
+// A solve in a child process is the same computation on a copy of this process: the walled plan
+// (hybrid dynamics, exact second order), its multipliers and Ipopt's counts are the same bit for
+// bit as in this process, and the stats say where it ran.
+TEST(DirectPlanner, EveryProcessChoiceGivesTheSamePlanBitForBit) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledPlannerOptions();
+  const Eigen::Matrix2d P0 = Eigen::Vector2d(11.5, 11.5).asDiagonal();
+  const Eigen::Vector2d start(5.0, 5.0), goal(0.0, 0.0);
+  o.solver_process = DirectPlannerProcess::kThisProcess;
+  const BeliefPlan here = DirectPlanner(dyn, o).Plan(start, P0, goal);
+  EXPECT_EQ(here.stats.child_process_solves, 0);
+  o.solver_process = DirectPlannerProcess::kChildProcess;
+  const DirectPlanner in_child(dyn, o);
+  const BeliefPlan child = in_child.Plan(start, P0, goal);
+  EXPECT_EQ(child.stats.child_process_solves, 1);
+  ExpectSamePlan(here, child, "first plan");
+  EXPECT_EQ(here.stats.hessian_evaluations, child.stats.hessian_evaluations);
+  EXPECT_GT(child.stats.derivatives_time_s, 0.0);  // the child's callback times come back
+  o.solver_process = DirectPlannerProcess::kAuto;  // alone: in this process
+  EXPECT_EQ(DirectPlanner(dyn, o).Plan(start, P0, goal).stats.child_process_solves, 0);
+  const Eigen::VectorXd b3 = MakeBeliefVector(here.means[3], here.covariances[3]);
+  o.solver_process = DirectPlannerProcess::kThisProcess;
+  ExpectSamePlan(DirectPlanner(dyn, o).WarmStart(b3, goal, here, 3),
+                 in_child.WarmStart(b3, goal, child, 3), "warm replan");
+  EXPECT_EQ(in_child.worker_processes(), 1);  // one worker, kept for the replan
+}
+
+// A failed solve reports the same error from a child process as from this one.
+TEST(DirectPlanner, AFailedSolveInAChildProcessThrowsTheSameError) {
+  auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
+  DirectPlannerOptions o = WalledPlannerOptions();
+  o.max_iterations = 2;
+  std::string messages[2];
+  for (int child = 0; child < 2; ++child) {
+    o.solver_process =
+        child ? DirectPlannerProcess::kChildProcess : DirectPlannerProcess::kThisProcess;
+    try {
+      DirectPlanner(dyn, o).Plan(Eigen::Vector2d(5.0, 5.0),
+                                 Eigen::Matrix2d(Eigen::Vector2d(11.5, 11.5).asDiagonal()),
+                                 Eigen::Vector2d(0.0, 0.0));
+      FAIL() << "expected std::runtime_error";
+    } catch (const std::runtime_error& e) {
+      messages[child] = e.what();
+    }
+  }
+  EXPECT_NE(messages[0].find("Maximum_Iterations_Exceeded after 2 iterations"), std::string::npos)
+      << messages[0];
+  EXPECT_EQ(messages[0], messages[1]);
+}
+
+// One planner used from two threads on different problems gives the same plans as serial calls,
+// wherever the solves run (with kAuto the second solve to start forks).
 TEST(DirectPlanner, ConcurrentPlansOnOnePlannerMatchSerialPlans) {
   auto dyn = MakeLinear2d();
-  const DirectPlanner planner(dyn, Options2d(20, 10));
   const Eigen::MatrixXd P0 = Eigen::Vector2d(4.0, 9.0).asDiagonal();
   const Eigen::Vector2d start_a(5.0, 4.0), start_b(-3.0, 2.0), goal(0.0, 0.0);
-  const BeliefPlan serial_a = planner.Plan(start_a, P0, goal);
-  const BeliefPlan serial_b = planner.Plan(start_b, P0, goal);
-  BeliefPlan par_a, par_b;
-  std::thread ta([&] { par_a = planner.Plan(start_a, P0, goal); });
-  std::thread tb([&] { par_b = planner.Plan(start_b, P0, goal); });
-  ta.join();
-  tb.join();
-  for (int t = 0; t < 20; ++t) {
-    EXPECT_EQ(par_a.controls[t], serial_a.controls[t]);
-    EXPECT_EQ(par_b.controls[t], serial_b.controls[t]);
+  DirectPlannerOptions o = Options2d(20, 10);
+  o.solver_process = DirectPlannerProcess::kThisProcess;
+  const DirectPlanner serial(dyn, o);
+  const BeliefPlan serial_a = serial.Plan(start_a, P0, goal);
+  const BeliefPlan serial_b = serial.Plan(start_b, P0, goal);
+  for (DirectPlannerProcess where : kEveryProcess) {
+    o.solver_process = where;
+    const DirectPlanner planner(dyn, o);
+    BeliefPlan par_a, par_b;
+    std::thread ta([&] { par_a = planner.Plan(start_a, P0, goal); });
+    std::thread tb([&] { par_b = planner.Plan(start_b, P0, goal); });
+    ta.join();
+    tb.join();
+    const std::string what = "solver_process " + std::to_string(static_cast<int>(where));
+    ExpectSamePlan(par_a, serial_a, what + ", a");
+    ExpectSamePlan(par_b, serial_b, what + ", b");
+    if (where == DirectPlannerProcess::kThisProcess) {
+      EXPECT_EQ(par_a.stats.child_process_solves + par_b.stats.child_process_solves, 0);
+    }
   }
 }
 
