@@ -1,7 +1,5 @@
 #include "hpomdp/diagrams/episode.h"
 
-#include <time.h>
-
 #include <chrono>
 #include <exception>
 #include <random>
@@ -10,6 +8,7 @@
 
 #include "hpomdp/diagrams/scenario_start.h"
 #include "hpomdp/framework/simulator.h"
+#include "hpomdp/framework/thread_cpu_time.h"
 #include "hpomdp/systems/random_source.h"
 
 namespace hpomdp {
@@ -112,12 +111,6 @@ EpisodeResult RecordFields(const EpisodeResult& run) {
   r.mode_sequence = run.mode_sequence;
   r.first_plan.hierarchical.mode_sequence = run.first_plan.hierarchical.mode_sequence;
   return r;
-}
-
-double ThreadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // Appends the plan made in the step just run, if one was: its time (the growth of the planner's

@@ -89,9 +89,6 @@ struct EpisodeResult {
 /// hierarchical.mode_sequence), bit for bit; the trajectory, the plans and the rest left empty.
 EpisodeResult RecordFields(const EpisodeResult& run);
 
-/// CPU time of the calling thread (s).
-double ThreadCpuSeconds();
-
 /// Appends the plan made in the step just run (step `step`), if one was (after has a plan that
 /// before had not, or one more replan): to result->plans and plan_steps, its time (the growth of
 /// the planner's total) to plan_times_s, and `cpu_s` (the thread's CPU time over the step) plus

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "hpomdp/framework/simulator.h"
+#include "hpomdp/framework/thread_cpu_time.h"
 #include "hpomdp/systems/insertion/insertion_scene.h"
 
 namespace hpomdp {

@@ -12,6 +12,7 @@ hpomdp_add_library(framework
     simulator.cc
     state.cc
     system.cc
+    thread_cpu_time.cc
     vector_log_sink.cc
     math/cholesky.cc
   PUBLIC_DEPS Eigen3::Eigen

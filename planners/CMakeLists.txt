@@ -7,6 +7,7 @@ hpomdp_add_library(planners
     hybrid_belief_dynamics.cc
     direct_transcription.cc
     child_process_pool.cc
+    ipopt_solve.cc
     direct_planner.cc
     mode_sequences.cc
     rbf_interpolant.cc

@@ -9,9 +9,9 @@
 #include "hpomdp/planners/belief_dynamics.h"
 #include "hpomdp/planners/belief_plan.h"
 #include "hpomdp/planners/belief_planner.h"
-#include "hpomdp/planners/child_process_pool.h"
 #include "hpomdp/planners/direct_planner_options.h"
 #include "hpomdp/planners/direct_transcription.h"
+#include "hpomdp/planners/ipopt_solve.h"
 
 namespace hpomdp {
 
@@ -55,9 +55,7 @@ class DirectPlanner final : public BeliefPlanner {
 
   /// Multipliers of a solve: of the constraints, of the lower and of the upper variable bounds
   /// (sizes as BeliefPlan's multiplier fields).
-  struct Duals {
-    Eigen::VectorXd constraints, lower, upper;
-  };
+  using Duals = IpoptDuals;
 
   /// Plans from belief vector b0 to the goal mean, starting from the straight
   /// line to the goal: knot means on the line, each segment's control one

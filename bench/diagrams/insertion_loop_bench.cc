@@ -9,13 +9,13 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <ctime>
 
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/insertion_episode.h"
 #include "hpomdp/diagrams/insertion_loop.h"
 #include "hpomdp/diagrams/insertion_scenario.h"
 #include "hpomdp/framework/simulator.h"
+#include "hpomdp/framework/thread_cpu_time.h"
 
 namespace hpomdp {
 namespace {
@@ -24,12 +24,6 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
-}
-
-double CpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // The scene alone, driven by the run's recorded motions.
@@ -60,12 +54,12 @@ void RunInsertion(benchmark::State& state, bool hierarchical) {
   uint64_t seed = 1;
   for (auto _ : state) {
     const Clock::time_point t0 = Clock::now();
-    const double c0 = CpuSeconds();
+    const double c0 = ThreadCpuSeconds();
     const InsertionRun run = RunInsertionEpisode(s, task, loop, seed++);
-    const double c1 = CpuSeconds();
+    const double c1 = ThreadCpuSeconds();
     const Clock::time_point t1 = Clock::now();
     Replay(loop, task, run.steps);
-    const double c2 = CpuSeconds();
+    const double c2 = ThreadCpuSeconds();
     state.SetIterationTime(Seconds(t0, t1));
     run_time += Seconds(t0, t1);
     run_cpu += c1 - c0;
