@@ -48,6 +48,25 @@ class ChildProcessPool {
   /// Workers alive (busy or idle).
   int size() const;
 
+  /// False in builds with AddressSanitizer or ThreadSanitizer: GCC 12's sanitizer runtimes do not
+  /// lock their allocator around fork, so a worker forked while another thread of this process
+  /// is allocating can deadlock in its first allocation (seen: a worker waiting forever on the
+  /// allocator's mutex). glibc's malloc resets its locks in the child, so release builds are
+  /// safe. DirectPlannerProcess::kAuto forks only where this is true.
+  static constexpr bool ForkIsSafeBesideOtherThreads() {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    return false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+    return false;
+#else
+    return true;
+#endif
+#else
+    return true;
+#endif
+  }
+
  private:
   struct Worker {
     pid_t pid = -1;

@@ -34,7 +34,9 @@ enum class DirectPlannerProcess {
   /// In this process when no other solve is running Ipopt in it, otherwise in one of the planner's
   /// solver worker processes (forked from this one when none is idle, kept for later solves):
   /// concurrent plans run in parallel and never wait for each other, and a program that plans on
-  /// one thread never forks. The default.
+  /// one thread never forks. The default. In builds with AddressSanitizer or ThreadSanitizer,
+  /// whose runtimes make a fork beside other threads unsafe, kAuto solves as kThisProcess
+  /// (ChildProcessPool::ForkIsSafeBesideOtherThreads).
   kAuto,
   /// Always in this process: Ipopt's own code runs under a process-wide lock (released inside
   /// the NLP callbacks), so concurrent solves wait for each other (BeliefPlanStats::lock_wait_s).

@@ -348,7 +348,8 @@ class ByteWriter {
   }
   void Put(const Eigen::VectorXd& v) {
     Put(static_cast<std::int64_t>(v.size()));
-    bytes_.append(reinterpret_cast<const char*>(v.data()), sizeof(double) * v.size());
+    if (v.size() > 0)
+      bytes_.append(reinterpret_cast<const char*>(v.data()), sizeof(double) * v.size());
   }
   void Put(const std::string& text) {
     Put(static_cast<std::int64_t>(text.size()));
@@ -371,8 +372,9 @@ class ByteReader {
   void Get(Eigen::VectorXd* v) {
     std::int64_t size = 0;
     Get(&size);
+    const char* data = Take(static_cast<std::int64_t>(sizeof(double)) * size);
     v->resize(size);
-    memcpy(v->data(), Take(sizeof(double) * size), sizeof(double) * size);
+    if (size > 0) memcpy(v->data(), data, sizeof(double) * size);  // an empty one has no data
   }
   void Get(std::string* text) {
     std::int64_t size = 0;
@@ -457,7 +459,8 @@ IpoptOutcome SolveWithIpopt(const DirectTranscription& problem, ChildProcessPool
   std::atomic<int>& here = SolvesInThisProcess();
   const int before = where == DirectPlannerProcess::kChildProcess ? 1 : here.fetch_add(1);
   const bool child = where == DirectPlannerProcess::kChildProcess ||
-                     (where == DirectPlannerProcess::kAuto && before > 0);
+                     (where == DirectPlannerProcess::kAuto && before > 0 &&
+                      ChildProcessPool::ForkIsSafeBesideOtherThreads());
   if (!child) {
     struct Leave {
       std::atomic<int>& count;

@@ -5,6 +5,7 @@
 #include <stdio_ext.h>
 #include <unistd.h>
 
+#include <latch>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -78,15 +79,25 @@ TEST(ChildProcessPool, NamesTheSignalOfAWorkerThatDiedAndReplacesIt) {
   EXPECT_NE(pool.Call(""), before);  // a new worker
 }
 
-// Two threads calling at once get two workers, each answering its own caller.
+// Two threads calling at once get two workers, each answering its own caller. (Both threads are
+// started before either calls, so that no thread is allocating while a worker is forked: see
+// ForkIsSafeBesideOtherThreads; while one thread forks, the other waits for the pool's mutex or
+// talks to its worker.)
 TEST(ChildProcessPool, ConcurrentCallsGetTheirOwnWorkersAndAnswers) {
   ChildProcessPool pool([](const std::string& request) {
     usleep(20000);  // both calls are in flight at once
     return request + "!";
   });
   std::string a, b;
-  std::thread ta([&] { a = pool.Call("a"); });
-  std::thread tb([&] { b = pool.Call("b"); });
+  std::latch started(2);
+  std::thread ta([&] {
+    started.arrive_and_wait();
+    a = pool.Call("a");
+  });
+  std::thread tb([&] {
+    started.arrive_and_wait();
+    b = pool.Call("b");
+  });
   ta.join();
   tb.join();
   EXPECT_EQ(a, "a!");

@@ -555,7 +555,8 @@ TEST(DirectPlanner, AFailedSolveInAChildProcessThrowsTheSameError) {
 }
 
 // One planner used from two threads on different problems gives the same plans as serial calls,
-// wherever the solves run (with kAuto the second solve to start forks).
+// wherever the solves run (with kAuto the second solve to start goes to a worker, or waits for the
+// lock in a sanitized build).
 TEST(DirectPlanner, ConcurrentPlansOnOnePlannerMatchSerialPlans) {
   auto dyn = MakeLinear2d();
   const Eigen::MatrixXd P0 = Eigen::Vector2d(4.0, 9.0).asDiagonal();
@@ -566,6 +567,10 @@ TEST(DirectPlanner, ConcurrentPlansOnOnePlannerMatchSerialPlans) {
   const BeliefPlan serial_a = serial.Plan(start_a, P0, goal);
   const BeliefPlan serial_b = serial.Plan(start_b, P0, goal);
   for (DirectPlannerProcess where : kEveryProcess) {
+    if (where == DirectPlannerProcess::kChildProcess &&
+        !ChildProcessPool::ForkIsSafeBesideOtherThreads()) {
+      continue;  // a fork while the other thread allocates could deadlock under the sanitizer
+    }
     o.solver_process = where;
     const DirectPlanner planner(dyn, o);
     BeliefPlan par_a, par_b;
