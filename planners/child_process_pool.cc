@@ -138,14 +138,14 @@ int ChildProcessPool::size() const {
   return alive;
 }
 
-std::size_t ChildProcessPool::Acquire(const std::function<void()>& before_fork,
-                                      const std::function<void()>& after_fork) {
+ChildProcessPool::Acquired ChildProcessPool::Acquire(const std::function<void()>& before_fork,
+                                                     const std::function<void()>& after_fork) {
   const std::lock_guard<std::mutex> guard(mutex_);
   std::size_t slot = workers_.size();
   for (std::size_t i = 0; i < workers_.size(); ++i) {
     if (workers_[i].pid > 0 && !workers_[i].busy) {
       workers_[i].busy = true;
-      return i;
+      return {i, workers_[i].fd};
     }
     if (workers_[i].pid <= 0) slot = i;
   }
@@ -166,7 +166,7 @@ std::size_t ChildProcessPool::Acquire(const std::function<void()>& before_fork,
   }
   if (slot == workers_.size()) workers_.emplace_back();
   workers_[slot] = Worker{pid, fds[0], /*busy=*/true};
-  return slot;
+  return {slot, fds[0]};
 }
 
 std::string ChildProcessPool::Remove(std::size_t index) {
@@ -183,12 +183,7 @@ std::string ChildProcessPool::Remove(std::size_t index) {
 std::string ChildProcessPool::Call(const std::string& request,
                                    const std::function<void()>& before_fork,
                                    const std::function<void()>& after_fork) {
-  const std::size_t index = Acquire(before_fork, after_fork);
-  int fd = -1;
-  {
-    const std::lock_guard<std::mutex> guard(mutex_);
-    fd = workers_[index].fd;
-  }
+  const auto [index, fd] = Acquire(before_fork, after_fork);
   char tag = 0;
   std::string answer;
   if (!SendMessage(fd, kValue, request) || !ReceiveMessage(fd, &tag, &answer)) {

@@ -74,9 +74,14 @@ class ChildProcessPool {
     bool busy = false;
   };
 
-  // An idle worker marked busy, or a new one forked for the call; its index in workers_.
-  std::size_t Acquire(const std::function<void()>& before_fork,
-                      const std::function<void()>& after_fork);
+  // An idle worker marked busy, or a new one forked for the call: its index in workers_ and its
+  // socket.
+  struct Acquired {
+    std::size_t index;
+    int fd;
+  };
+  Acquired Acquire(const std::function<void()>& before_fork,
+                   const std::function<void()>& after_fork);
   // Removes a worker that failed (closes its socket, reaps it) and says how it ended.
   std::string Remove(std::size_t index);
 

@@ -155,7 +155,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
     Clamp(o.x_lower, o.x_upper, x0.segment(problem_->knot_index(i + 1), n));
   }
 
-  IpoptRequest request{b0, goal, x0, warm, duals != nullptr, duals ? *duals : Duals{}};
+  IpoptRequest request{b0, goal, x0, warm, duals ? *duals : Duals{}};
   const IpoptOutcome outcome = SolveWithIpopt(*problem_, workers_.get(), std::move(request));
   BeliefPlanStats stats = outcome.stats;
   if (!outcome.succeeded()) {

@@ -304,16 +304,19 @@ void SetIpoptOptions(const DirectPlannerOptions& o, bool warm, bool duals,
   }
 }
 
-// One Ipopt solve from x0 in this process. `lock`: the process-wide Ipopt lock, held on entry
-// and released inside the callbacks; null when the solve is alone in its process.
-IpoptOutcome RunIpopt(const DirectTranscription& problem, DirectTranscription::Workspace* ws,
-                      const Eigen::VectorXd& x0, bool warm, const Duals* duals, IpoptLock* lock) {
+// One Ipopt solve of the request in this process, from a workspace of its own. `lock`: the
+// process-wide Ipopt lock, held on entry and released inside the callbacks; null when the solve
+// is alone in its process.
+IpoptOutcome RunIpopt(const DirectTranscription& problem, const IpoptRequest& request,
+                      IpoptLock* lock) {
   IpoptOutcome out;
-  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(problem, ws, x0, lock);
-  nlp->set_duals(duals);
+  DirectTranscription::Workspace ws = problem.MakeWorkspace(request.b0, request.goal);
+  const bool duals = request.duals.constraints.size() > 0;
+  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(problem, &ws, request.x0, lock);
+  nlp->set_duals(duals ? &request.duals : nullptr);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(false);
-  SetIpoptOptions(problem.options(), warm, duals != nullptr, Ipopt::GetRawPtr(app->Options()));
+  SetIpoptOptions(problem.options(), request.warm, duals, Ipopt::GetRawPtr(app->Options()));
   std::istringstream extra_options(problem.options().ipopt_options);
   Ipopt::ApplicationReturnStatus status = app->Initialize(extra_options);
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(nlp);
@@ -327,9 +330,9 @@ IpoptOutcome RunIpopt(const DirectTranscription& problem, DirectTranscription::W
   }
   out.status = status;
   stats.status = StatusName(status);
-  stats.dynamics_time_s = ws->dynamics_time_s;
-  stats.derivatives_time_s = ws->derivatives_time_s;
-  stats.hessian_time_s = ws->hessian_time_s;
+  stats.dynamics_time_s = ws.dynamics_time_s;
+  stats.derivatives_time_s = ws.derivatives_time_s;
+  stats.hessian_time_s = ws.hessian_time_s;
   if (lock != nullptr) stats.lock_wait_s = lock->wait_s();
   out.x = nlp->solution();
   out.duals = nlp->solution_duals();
@@ -420,7 +423,6 @@ void Fields(const Visit& s, IpoptRequest* r) {
     s(v);
   }
   s(&r->warm);
-  s(&r->has_duals);
 }
 
 template <typename T>
@@ -438,12 +440,23 @@ T Decode(const std::string& bytes) {
   return value;
 }
 
-// Solves running Ipopt in this process right now (DirectPlannerProcess::kAuto uses a worker when
-// one is).
-std::atomic<int>& SolvesInThisProcess() {
-  static std::atomic<int> count{0};
-  return count;
-}
+// Counts a solve that runs Ipopt in this process for its lifetime; alone() says whether no other
+// was running when it started (DirectPlannerProcess::kAuto uses a worker when one was).
+class SolveHere {
+ public:
+  SolveHere() : before_(Count().fetch_add(1)) {}
+  ~SolveHere() { Count().fetch_sub(1); }
+  SolveHere(const SolveHere&) = delete;
+  SolveHere& operator=(const SolveHere&) = delete;
+  bool alone() const { return before_ == 0; }
+
+ private:
+  static std::atomic<int>& Count() {
+    static std::atomic<int> count{0};
+    return count;
+  }
+  const int before_;
+};
 
 }  // namespace
 
@@ -456,22 +469,14 @@ bool IpoptOutcome::succeeded() const {
 IpoptOutcome SolveWithIpopt(const DirectTranscription& problem, ChildProcessPool* workers,
                             IpoptRequest request) {
   const DirectPlannerProcess where = problem.options().solver_process;
-  std::atomic<int>& here = SolvesInThisProcess();
-  const int before = where == DirectPlannerProcess::kChildProcess ? 1 : here.fetch_add(1);
-  const bool child = where == DirectPlannerProcess::kChildProcess ||
-                     (where == DirectPlannerProcess::kAuto && before > 0 &&
-                      ChildProcessPool::ForkIsSafeBesideOtherThreads());
-  if (!child) {
-    struct Leave {
-      std::atomic<int>& count;
-      ~Leave() { count.fetch_sub(1); }
-    } leave{here};
-    DirectTranscription::Workspace ws = problem.MakeWorkspace(request.b0, request.goal);
-    IpoptLock lock;
-    return RunIpopt(problem, &ws, request.x0, request.warm != 0,
-                    request.has_duals ? &request.duals : nullptr, &lock);
+  if (where != DirectPlannerProcess::kChildProcess) {
+    const SolveHere here;
+    if (where == DirectPlannerProcess::kThisProcess || here.alone() ||
+        !ChildProcessPool::ForkIsSafeBesideOtherThreads()) {
+      IpoptLock lock;
+      return RunIpopt(problem, request, &lock);
+    }
   }
-  if (where == DirectPlannerProcess::kAuto) here.fetch_sub(1);
   std::optional<IpoptLock> lock;
   IpoptOutcome outcome = Decode<IpoptOutcome>(workers->Call(
       Encode(std::move(request)), [&] { lock.emplace(); }, [&] { lock->Release(); }));
@@ -483,10 +488,7 @@ IpoptOutcome SolveWithIpopt(const DirectTranscription& problem, ChildProcessPool
 ChildProcessPool::Serve ServeIpoptSolves(std::shared_ptr<const DirectTranscription> problem) {
   return [problem](const std::string& bytes) {
     const double cpu_before = ThreadCpuSeconds();
-    IpoptRequest r = Decode<IpoptRequest>(bytes);
-    DirectTranscription::Workspace ws = problem->MakeWorkspace(r.b0, r.goal);
-    IpoptOutcome outcome = RunIpopt(*problem, &ws, r.x0, r.warm != 0,
-                                    r.has_duals ? &r.duals : nullptr, /*lock=*/nullptr);
+    IpoptOutcome outcome = RunIpopt(*problem, Decode<IpoptRequest>(bytes), /*lock=*/nullptr);
     outcome.stats.child_cpu_time_s = ThreadCpuSeconds() - cpu_before;
     std::string answer = Encode(std::move(outcome));
     if (problem->options().print_level > 0) std::fflush(stdout);  // Ipopt's log, once

@@ -24,11 +24,10 @@ struct IpoptRequest {
   Eigen::VectorXd b0, goal;
   /// The initial point.
   Eigen::VectorXd x0;
-  /// Nonzero when x0 comes from a previous solution: Ipopt's mu_init is then the options'
+  /// True when x0 comes from a previous solution: Ipopt's mu_init is then the options'
   /// warm_start_mu_init.
-  int warm = 0;
-  /// Nonzero to start from `duals` as well (Ipopt's warm_start_init_point).
-  int has_duals = 0;
+  bool warm = false;
+  /// Multipliers to start from as well (Ipopt's warm_start_init_point); empty for none.
   IpoptDuals duals;
 };
 
