@@ -3,6 +3,7 @@
 #include <tuple>
 
 #include "hpomdp/diagrams/scenario_start.h"
+#include "hpomdp/estimators/estimator_kinds.h"
 #include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/hierarchical_planner.h"
@@ -82,14 +83,20 @@ BlqrControllerOptions MakeControllerOptions(const Scenario& scenario, double per
   return options;
 }
 
-HybridBeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, double period) {
-  HybridBeliefEstimatorOptions options;
+BeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, double period) {
+  BeliefEstimatorOptions options;
   options.period = period;
   options.offset = 0.8 * period;
-  options.update.transition.epsilon = scenario.epsilon;
-  options.update.transition.mass = scenario.estimator_region_mass;
+  options.transition.epsilon = scenario.epsilon;
+  options.transition.mass = scenario.estimator_region_mass;
   std::tie(options.domain_lower, options.domain_upper) = EstimatorLimits(scenario);
   return options;
+}
+
+std::unique_ptr<BeliefEstimator> MakeEstimator(const Scenario& scenario, HybridModel model,
+                                               const BeliefEstimatorOptions& options) {
+  return FindEstimatorKind(scenario.estimator_kind)
+      .make(std::move(model), InitialBelief(scenario), options);
 }
 
 TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
@@ -117,10 +124,9 @@ TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
       builder->AddSystem(std::make_unique<NoisySensor>(scenario.plant_model, sensor_options));
   sensor->set_name("sensor");
 
-  HybridBeliefEstimatorOptions estimator_options = MakeEstimatorOptions(scenario, kPeriod);
+  BeliefEstimatorOptions estimator_options = MakeEstimatorOptions(scenario, kPeriod);
   estimator_options.has_measurement_valid_input = !faults.sensor_dropout.empty();
-  auto* estimator = builder->AddSystem(std::make_unique<HybridBeliefEstimator>(
-      scenario.model, InitialBelief(scenario), estimator_options));
+  auto* estimator = builder->AddSystem(MakeEstimator(scenario, scenario.model, estimator_options));
   estimator->set_name("estimator");
 
   builder->Connect(estimator->belief_output(), controller->belief_input());

@@ -4,9 +4,9 @@
 #include <vector>
 
 #include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/estimators/belief_estimator.h"
 #include "hpomdp/estimators/guard_monitor.h"
 #include "hpomdp/estimators/hybrid_belief.h"
-#include "hpomdp/estimators/hybrid_belief_estimator.h"
 #include "hpomdp/framework/diagram.h"
 #include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/planners/belief_planner.h"
@@ -34,7 +34,7 @@ struct ClosedLoop {
   std::unique_ptr<Diagram> diagram;
   const HybridPlant* plant = nullptr;
   const NoisySensor* sensor = nullptr;
-  const HybridBeliefEstimator* estimator = nullptr;
+  const BeliefEstimator* estimator = nullptr;
   const PlannerBlock* planner = nullptr;
   const BlqrController* controller = nullptr;
   /// Watches the true state's mode (for logs).
@@ -61,7 +61,7 @@ struct TrackingLoop {
   BlqrController* controller = nullptr;
   HybridPlant* plant = nullptr;
   NoisySensor* sensor = nullptr;
-  HybridBeliefEstimator* estimator = nullptr;
+  BeliefEstimator* estimator = nullptr;
   SensorDropout* sensor_dropout = nullptr;  ///< with ClosedLoopFaults::sensor_dropout only
 };
 
@@ -70,7 +70,12 @@ struct TrackingLoop {
 /// ClosedLoop): one copy for every loop built from a Scenario (this one, the insertion loop).
 PlannerBlockOptions MakePlannerBlockOptions(const Scenario& scenario, double period);
 BlqrControllerOptions MakeControllerOptions(const Scenario& scenario, double period);
-HybridBeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, double period);
+BeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, double period);
+
+/// The scenario's estimator (its kind, Scenario::estimator_kind, from EstimatorKinds()) on `model`
+/// from the scenario's start belief, with `options`.
+std::unique_ptr<BeliefEstimator> MakeEstimator(const Scenario& scenario, HybridModel model,
+                                               const BeliefEstimatorOptions& options);
 
 /// Adds the TrackingLoop's blocks to *builder (named "blqr", "plant", "sensor", "estimator") and
 /// connects them to each other: controller -> plant -> sensor -> estimator -> controller. The

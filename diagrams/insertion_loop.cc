@@ -28,7 +28,7 @@ void CheckScenario(const Scenario& scenario, const InsertionTask& task) {
 struct Blocks {
   PlannerBlock* planner;
   BlqrController* controller;
-  HybridBeliefEstimator* estimator;
+  BeliefEstimator* estimator;
 };
 
 Blocks AddBeliefBlocks(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
@@ -40,9 +40,8 @@ Blocks AddBeliefBlocks(const Scenario& scenario, std::shared_ptr<const BeliefPla
   auto* controller = builder->AddSystem(
       std::make_unique<BlqrController>(scenario.model, MakeControllerOptions(scenario, T)));
   controller->set_name("blqr");
-  auto* estimator = builder->AddSystem(std::make_unique<HybridBeliefEstimator>(
-      InsertionEstimatorModel(scenario), InitialBelief(scenario),
-      MakeEstimatorOptions(scenario, T)));
+  auto* estimator = builder->AddSystem(MakeEstimator(scenario, InsertionEstimatorModel(scenario),
+                                                     MakeEstimatorOptions(scenario, T)));
   estimator->set_name("estimator");
   return {planner_block, controller, estimator};
 }

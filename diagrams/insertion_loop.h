@@ -4,7 +4,7 @@
 
 #include "hpomdp/diagrams/insertion_scenario.h"
 #include "hpomdp/diagrams/scenario.h"
-#include "hpomdp/estimators/hybrid_belief_estimator.h"
+#include "hpomdp/estimators/belief_estimator.h"
 #include "hpomdp/framework/diagram.h"
 #include "hpomdp/planners/belief_planner.h"
 #include "hpomdp/planners/blqr_controller.h"
@@ -28,7 +28,7 @@ struct InsertionLoop {
   std::unique_ptr<Diagram> diagram;
   const InsertionScene* scene = nullptr;
   const NoisySensor* sensor = nullptr;
-  const HybridBeliefEstimator* estimator = nullptr;
+  const BeliefEstimator* estimator = nullptr;
   const PlannerBlock* planner = nullptr;
   const BlqrController* controller = nullptr;
   /// The step T (s of simulated time).

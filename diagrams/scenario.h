@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "hpomdp/estimators/estimator_kinds.h"
 #include "hpomdp/estimators/gaussian_region_mass.h"
 #include "hpomdp/planners/hierarchical_planner_options.h"
 #include "hpomdp/systems/hybrid/hybrid_model.h"
@@ -46,6 +47,8 @@ struct Scenario {
   /// domain_lower: its mode masses are taken inside them, a component whose mean leaves them is
   /// truncated back; infinite sides allowed). Empty: the domain (EstimatorLimits).
   Eigen::VectorXd estimator_lower{}, estimator_upper{};
+  /// The belief estimator's kind (estimators/estimator_kinds.h), e.g. "gpb1".
+  std::string estimator_kind = DefaultEstimatorKind();
   /// Initial belief N(belief_mean, belief_covariance) when belief_components is empty. A start
   /// belief given as a mixture is belief_components, and belief_mean and belief_covariance are
   /// then that mixture's mean and covariance (set by the loader; read where one Gaussian is

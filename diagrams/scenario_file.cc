@@ -567,10 +567,18 @@ void ReadWalls(const YamlField& f, Scenario* s) {
   }
 }
 
-// The estimator: its hard limits (default: the domain) and its region-mass estimator.
+// The estimator: its kind, its hard limits (default: the domain) and its region-mass estimator.
 void ReadEstimator(const std::optional<YamlField>& f, Scenario* s) {
   if (!f) return;
-  f->ExpectKeys({"limits", "region_mass"});
+  f->ExpectKeys({"kind", "limits", "region_mass"});
+  if (const auto v = f->Find("kind")) {
+    s->estimator_kind = v->String();
+    try {
+      FindEstimatorKind(s->estimator_kind);
+    } catch (const std::invalid_argument& e) {
+      v->Fail(e.what());
+    }
+  }
   if (const auto v = f->Find("limits")) {
     std::tie(s->estimator_lower, s->estimator_upper) =
         ReadBounds(*v, s->model.num_states(), /*allow_infinite=*/true, true);

@@ -69,8 +69,9 @@ std::string ScenarioSummary(const Scenario& s) {
   out << "plant walls " << FormatVector(walls_lower) << " to " << FormatVector(walls_upper)
       << "; estimator limits " << FormatVector(limits_lower) << " to " << FormatVector(limits_upper)
       << "\n";
-  out << "region masses: planner " << MassName(s.planner_region_mass) << ", estimator "
-      << MassName(s.estimator_region_mass) << "\n";
+  out << "estimator: " << s.estimator_kind << "; region masses: planner "
+      << MassName(s.planner_region_mass) << ", estimator " << MassName(s.estimator_region_mass)
+      << "\n";
   out << "goal: " << FormatVector(s.goal) << " in mode " << s.hierarchical.goal_mode << ", radius "
       << FormatNumber(s.goal_radius) << ", max covariance " << FormatNumber(s.max_covariance)
       << ", at most " << s.max_steps << " steps\n";

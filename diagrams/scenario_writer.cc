@@ -152,6 +152,7 @@ void RegionMass(YAML::Emitter& out, const RegionMassOptions& o) {
 
 void Estimator(YAML::Emitter& out, const Scenario& s) {
   out << YAML::Key << "estimator" << YAML::Value << YAML::BeginMap;
+  Entry(out, "kind", s.estimator_kind);
   const auto [lower, upper] = EstimatorLimits(s);
   Bounds(out, "limits", lower, upper);
   RegionMass(out, s.estimator_region_mass);

@@ -8,7 +8,9 @@ hpomdp_add_library(estimators
     filter_math.cc
     hybrid_belief_update.cc
     mlo_belief_step.cc
+    belief_estimator.cc
     hybrid_belief_estimator.cc
+    estimator_kinds.cc
     guard_monitor.cc
     gaussian_truncation.cc
   PUBLIC_DEPS Eigen3::Eigen hpomdp::framework hpomdp::systems)

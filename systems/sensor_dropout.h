@@ -19,7 +19,7 @@ struct TimeWindow {
 /// "z" is all NaN (a missing measurement, never a plausible number: a consumer that ignores
 /// "valid" fails loudly) and output "valid" (size 1) is 0; otherwise "valid" is 1. No state: the
 /// outputs depend only on the time and the input. Feed "valid" to
-/// HybridBeliefEstimator's "z_valid" input (HybridBeliefEstimatorOptions::measurement_valid_input).
+/// HybridBeliefEstimator's "z_valid" input (BeliefEstimatorOptions::has_measurement_valid_input).
 class SensorDropout final : public LeafSystem {
  public:
   /// `size` >= 1; every window must have finite start < end (std::invalid_argument naming the

@@ -10,7 +10,7 @@
 
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/diagrams/scenario.h"
-#include "hpomdp/estimators/hybrid_belief_estimator.h"
+#include "hpomdp/estimators/belief_estimator.h"
 #include "hpomdp/framework/benchmarking/allocation_counter.h"
 #include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/framework/simulator.h"
@@ -24,7 +24,7 @@ namespace {
 struct PlanlessLoop {
   std::unique_ptr<Diagram> diagram;
   const HybridPlant* plant = nullptr;
-  const HybridBeliefEstimator* estimator = nullptr;
+  const BeliefEstimator* estimator = nullptr;
   const BlqrController* controller = nullptr;
 };
 

@@ -301,7 +301,7 @@ TEST(ScenarioFileTest, WallsAndLimitsErrors) {
               "{lower: [.inf", "estimator.limits", "upper[0] = .inf is not above lower[0] = .inf");
   ExpectError(Replace(w, "plant: {kind: hybrid}", "plant: {kind: hybrid}\nestimator: {limit: 1}"),
               "limit:", "estimator.limit",
-              "unknown key 'limit' (expected one of: limits, region_mass)");
+              "unknown key 'limit' (expected one of: kind, limits, region_mass)");
   // Without a default mode, walls that let the plant leave the domain are refused.
   const std::string two_modes = R"(dimensions: {states: 1, inputs: 1, outputs: 1}
 domain: {lower: [0], upper: [10]}
@@ -365,6 +365,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.domain_upper, b.domain_upper);
   EXPECT_EQ(PlantWalls(a), PlantWalls(b));
   EXPECT_EQ(EstimatorLimits(a), EstimatorLimits(b));
+  EXPECT_EQ(a.estimator_kind, b.estimator_kind);
   EXPECT_EQ(a.belief_mean, b.belief_mean);
   EXPECT_EQ(a.belief_covariance, b.belief_covariance);
   ASSERT_EQ(a.belief_components.size(), b.belief_components.size());

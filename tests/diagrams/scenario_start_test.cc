@@ -159,7 +159,7 @@ TEST(ScenarioStartTest, RegionMassEstimatorsReachThePlannerAndTheEstimator) {
   EXPECT_EQ(s.planner_region_mass.num_samples, 64);
   EXPECT_EQ(s.planner_region_mass.base_seed, 3u);
   const ClosedLoop loop = BuildClosedLoop(s, MakeDirectPlanner(s));
-  const RegionMassOptions& e = loop.estimator->belief_update().options().transition.mass;
+  const RegionMassOptions& e = loop.estimator->options().transition.mass;
   EXPECT_EQ(e.estimator, MassEstimator::kMonteCarlo);
   EXPECT_EQ(e.num_samples, 300);
   const auto dynamics = MakePlanningDynamics(s);
@@ -189,7 +189,7 @@ TEST(ScenarioStartTest, PlantWallsApartFromTheEstimatorLimits) {
   const ClosedLoop loop = BuildClosedLoop(s, MakeDirectPlanner(s));
   EXPECT_EQ(loop.plant->options().domain_lower, Eigen::Vector2d(-1, -1));
   EXPECT_EQ(loop.plant->options().domain_upper, Eigen::Vector2d(14, 14));
-  const BeliefUpdateOptions& u = loop.estimator->belief_update().options();
+  const BeliefEstimatorOptions& u = loop.estimator->options();
   EXPECT_EQ(u.domain_lower, Eigen::Vector2d(-3, -3));
   EXPECT_TRUE(std::isinf(u.domain_upper(0)) && u.domain_upper(0) > 0);
   // The planners keep the domain.
@@ -198,7 +198,7 @@ TEST(ScenarioStartTest, PlantWallsApartFromTheEstimatorLimits) {
   const Scenario d = ParseScenario(Problem(kFixed), "default.yaml");
   const ClosedLoop dl = BuildClosedLoop(d, MakeDirectPlanner(d));
   EXPECT_EQ(dl.plant->options().domain_lower, d.domain_lower);
-  EXPECT_EQ(dl.estimator->belief_update().options().domain_upper, d.domain_upper);
+  EXPECT_EQ(dl.estimator->options().domain_upper, d.domain_upper);
 }
 
 }  // namespace

@@ -15,3 +15,4 @@ hpomdp_add_test(gaussian_truncation_test SOURCES gaussian_truncation_test.cc
   LIBS hpomdp::estimators)
 hpomdp_add_test(numerical_sweep_test SOURCES numerical_sweep_test.cc LIBS hpomdp::estimators)
 hpomdp_add_test(measurement_dropout_test SOURCES measurement_dropout_test.cc LIBS hpomdp::estimators)
+hpomdp_add_test(estimator_kinds_test SOURCES estimator_kinds_test.cc LIBS hpomdp::estimators)

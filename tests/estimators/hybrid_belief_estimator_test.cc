@@ -53,7 +53,7 @@ HybridBelief InitialBelief() {
 
 TEST(HybridBeliefEstimatorTest, EqualsATextbookKalmanFilterInASimulator) {
   const LinearGaussian s;
-  HybridBeliefEstimatorOptions options;
+  BeliefEstimatorOptions options;
   options.period = 1.0;
   options.offset = 0.5;
   HybridBeliefEstimator estimator(s.Model(), InitialBelief(), options);
@@ -79,7 +79,7 @@ TEST(HybridBeliefEstimatorTest, EqualsATextbookKalmanFilterInASimulator) {
 
 TEST(HybridBeliefEstimatorTest, UpdatesExactlyAtOffsetPlusMultiplesOfThePeriod) {
   const LinearGaussian s;
-  HybridBeliefEstimatorOptions options;
+  BeliefEstimatorOptions options;
   options.period = 2.0;
   options.offset = 0.5;
   HybridBeliefEstimator estimator(s.Model(), InitialBelief(), options);
@@ -183,7 +183,7 @@ TEST(HybridBeliefEstimatorTest, DomainLimitsTruncateTheBelief) {
                                    Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Constant(1, 1, 0.5),
                                    Eigen::MatrixXd::Constant(1, 1, 2.0), std::nullopt));
   const HybridModel model(1, 1, 1, std::move(modes));
-  HybridBeliefEstimatorOptions options;
+  BeliefEstimatorOptions options;
   options.domain_lower = Eigen::VectorXd::Constant(1, -1.0);
   options.domain_upper = Eigen::VectorXd::Constant(1, 1.0);
   const HybridBelief start =
@@ -203,7 +203,7 @@ TEST(HybridBeliefEstimatorTest, DomainLimitsTruncateTheBelief) {
   EXPECT_NEAR(b.covariance(0)(0, 0), variance, 1e-10);
   EXPECT_LT(b.mean(0)(0), 1.0);  // inside the walls although the filter's mean was outside
 
-  HybridBeliefEstimatorOptions bad = options;
+  BeliefEstimatorOptions bad = options;
   bad.domain_upper = Eigen::VectorXd::Ones(2);
   EXPECT_THROW(HybridBeliefEstimator(model, start, bad), std::invalid_argument);
 }
@@ -212,9 +212,9 @@ TEST(HybridBeliefEstimatorTest, DomainLimitsTruncateTheBelief) {
 // an estimator constructed with seed s, another seed another update.
 TEST(HybridBeliefEstimatorTest, SetSeedRestartsTheMonteCarloGenerator) {
   auto belief_after_one_update = [](uint64_t constructed, const uint64_t* reseed) {
-    HybridBeliefEstimatorOptions options;
-    options.update.transition.mass.estimator = MassEstimator::kMonteCarlo;
-    options.update.transition.mass.num_samples = 50;
+    BeliefEstimatorOptions options;
+    options.transition.mass.estimator = MassEstimator::kMonteCarlo;
+    options.transition.mass.num_samples = 50;
     options.seed = constructed;
     const HybridBelief start = HybridBelief::Gaussian(
         Eigen::Vector2d(-1.8, 3.0), Eigen::Matrix2d::Identity(), Eigen::Vector4d(1, 0, 0, 0));

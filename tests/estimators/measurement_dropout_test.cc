@@ -1,4 +1,4 @@
-// HybridBeliefEstimator with the "z_valid" input (HybridBeliefEstimatorOptions::
+// HybridBeliefEstimator with the "z_valid" input (BeliefEstimatorOptions::
 // has_measurement_valid_input) and HybridBeliefUpdate::Predict: a missing measurement is a Kalman
 // prediction, checked against the textbook one (docs/faults.md, "Sensor dropout").
 
@@ -54,7 +54,7 @@ TEST(MeasurementDropoutTest, PredictIsTheKalmanPrediction) {
 // In the block: updates at t = 0.5, 1.5, ...; z_valid = 0 at the second and third update, where a
 // NaN measurement is ignored; the others are Kalman updates.
 TEST(MeasurementDropoutTest, EstimatorPredictsOnlyWhileTheMeasurementIsMissing) {
-  HybridBeliefEstimatorOptions options;
+  BeliefEstimatorOptions options;
   options.offset = 0.5;
   options.has_measurement_valid_input = true;
   HybridBeliefEstimator estimator(Model(), Start(), options);
