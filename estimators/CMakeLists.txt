@@ -10,6 +10,10 @@ hpomdp_add_library(estimators
     mlo_belief_step.cc
     belief_estimator.cc
     hybrid_belief_estimator.cc
+    censored_region_split.cc
+    hypothesis_mixture.cc
+    imm_belief_update.cc
+    imm_belief_estimator.cc
     estimator_kinds.cc
     guard_monitor.cc
     gaussian_truncation.cc

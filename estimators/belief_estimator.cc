@@ -8,8 +8,7 @@ namespace hpomdp {
 
 BeliefEstimator::BeliefEstimator(const HybridModel& model, const HybridBelief& initial_belief,
                                  BeliefEstimatorOptions options)
-    : options_(std::move(options)), num_states_(model.num_states()),
-      num_modes_(model.num_modes()) {
+    : options_(std::move(options)), num_states_(model.num_states()), num_modes_(model.num_modes()) {
   if (!(options_.period > 0) || !(options_.offset >= 0)) {
     throw std::invalid_argument("BeliefEstimator: period must be > 0 and offset >= 0");
   }
@@ -42,8 +41,7 @@ void BeliefEstimator::CheckBelief(const HybridBelief& belief) const {
     throw std::invalid_argument("BeliefEstimator '" + get_name() + "': the belief has " +
                                 std::to_string(belief.num_states()) + " states and " +
                                 std::to_string(belief.num_modes()) + " modes; the model has " +
-                                std::to_string(num_states_) + " and " +
-                                std::to_string(num_modes_));
+                                std::to_string(num_states_) + " and " + std::to_string(num_modes_));
   }
 }
 
@@ -63,7 +61,23 @@ const HybridBelief& BeliefEstimator::GetBelief(const Context& context) const {
 void BeliefEstimator::SetBelief(Context* context, const HybridBelief& belief) const {
   ValidateContext(*context);
   CheckBelief(belief);
-  context->get_mutable_abstract_state<HybridBelief>(0) = DoMakeBelief(belief);
+  DoSetBelief(context, belief);
+}
+
+void BeliefEstimator::DoSetBelief(Context* context, const HybridBelief& belief) const {
+  context->get_mutable_abstract_state<HybridBelief>(0) = belief;
+}
+
+const HybridBelief& BeliefEstimator::BeliefOf(const Context& context) {
+  return context.get_abstract_state<HybridBelief>(0);
+}
+
+HybridBelief& BeliefEstimator::MutableBeliefOf(State* state) {
+  return state->get_mutable_abstract_state<HybridBelief>(0);
+}
+
+std::mt19937_64& BeliefEstimator::MutableGeneratorOf(State* state) {
+  return state->get_mutable_abstract_state<std::mt19937_64>(1);
 }
 
 void BeliefEstimator::SetSeed(Context* context, uint64_t seed) const {
@@ -72,13 +86,10 @@ void BeliefEstimator::SetSeed(Context* context, uint64_t seed) const {
 }
 
 EventStatus BeliefEstimator::Update(const Context& context, State* state) const {
-  const HybridBelief& belief = context.get_abstract_state<HybridBelief>(0);
-  auto* rng = &state->get_mutable_abstract_state<std::mt19937_64>(1);
-  HybridBelief& next = state->get_mutable_abstract_state<HybridBelief>(0);
   const bool missing =
       options_.has_measurement_valid_input && measurement_valid_input().Eval(context)(0) == 0.0;
   const Eigen::VectorXd* z = missing ? nullptr : &measurement_input().Eval(context);
-  DoUpdate(context, belief, control_input().Eval(context), z, rng, &next);
+  DoUpdate(context, control_input().Eval(context), z, state);
   return EventStatus::Succeeded();
 }
 

@@ -40,8 +40,9 @@ struct BeliefEstimatorOptions {
 /// B = {b_x, b_q} by the update with the control held on input "u" (size m) and the measurement
 /// on input "z" (size k); the belief is abstract state 0 and travels whole on the abstract output
 /// "belief". Abstract state 1 is the block's seeded generator. Derived kinds implement the update
-/// (DoUpdate) and may keep their belief in a form of their own (DoMakeBelief: e.g. one Gaussian
-/// per mode); every kind's belief is a valid HybridBelief of the model's sizes.
+/// (DoUpdate) and may keep more state of their own (abstract states from 2 on, declared in their
+/// constructor: e.g. the hypotheses behind the belief), which SetBelief sets through DoSetBelief;
+/// every kind's belief is a valid HybridBelief of the model's sizes.
 class BeliefEstimator : public LeafSystem {
  public:
   const InputPort& control_input() const { return get_input_port(0); }
@@ -63,23 +64,28 @@ class BeliefEstimator : public LeafSystem {
   void SetSeed(Context* context, uint64_t seed) const;
 
  protected:
-  /// Declares the ports, the belief (abstract state 0, initially `initial_belief` as given: the
-  /// derived constructor passes it through DoMakeBelief's logic itself), the generator and the
-  /// periodic update. Throws std::invalid_argument for a non-positive period, a negative offset,
-  /// domain limits of the wrong size or crossed, or a belief that does not fit the model.
+  /// Declares the ports, the belief (abstract state 0, initially `initial_belief` in the derived
+  /// kind's form: the derived constructor converts it), the generator and the periodic update.
+  /// Throws std::invalid_argument for a non-positive period, a negative offset, domain limits of
+  /// the wrong size or crossed, or a belief that does not fit the model.
   BeliefEstimator(const HybridModel& model, const HybridBelief& initial_belief,
                   BeliefEstimatorOptions options);
 
-  /// One update: `next` from `belief`, the control `u` and the measurement `z` (null when it is
-  /// missing: predict only). `next` is not `&belief`.
-  virtual void DoUpdate(const Context& context, const HybridBelief& belief,
-                        const Eigen::VectorXd& u, const Eigen::VectorXd* z, std::mt19937_64* rng,
-                        HybridBelief* next) const = 0;
-  /// The belief `belief` (validated, of the model's sizes) in this kind's form. Default: as is.
-  virtual HybridBelief DoMakeBelief(const HybridBelief& belief) const { return belief; }
+  /// One update from `context` (its belief, BeliefOf(context), and any state of the kind) with the
+  /// control `u` and the measurement `z` (null when it is missing: predict only) into `state`:
+  /// MutableBeliefOf(state) and the kind's own state. The state starts as a copy of the context's.
+  virtual void DoUpdate(const Context& context, const Eigen::VectorXd& u, const Eigen::VectorXd* z,
+                        State* state) const = 0;
+  /// SetBelief's work: `belief` (validated, of the model's sizes) into the context's state in this
+  /// kind's form. Default: abstract state 0 = belief.
+  virtual void DoSetBelief(Context* context, const HybridBelief& belief) const;
 
   /// Validates `belief` and its sizes against the model (std::invalid_argument naming the block).
   void CheckBelief(const HybridBelief& belief) const;
+
+  static const HybridBelief& BeliefOf(const Context& context);
+  static HybridBelief& MutableBeliefOf(State* state);
+  static std::mt19937_64& MutableGeneratorOf(State* state);
 
  private:
   EventStatus Update(const Context& context, State* state) const;

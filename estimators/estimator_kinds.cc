@@ -4,16 +4,22 @@
 #include <utility>
 
 #include "hpomdp/estimators/hybrid_belief_estimator.h"
+#include "hpomdp/estimators/imm_belief_estimator.h"
 
 namespace hpomdp {
 
 const std::vector<EstimatorKind>& EstimatorKinds() {
   static const std::vector<EstimatorKind> kinds = {
-      {"gpb1",
-       "the paper's filter: every component through every mode, collapsed to one Gaussian",
+      {"gpb1", "the paper's filter: every component through every mode, collapsed to one Gaussian",
        [](HybridModel model, HybridBelief initial, const BeliefEstimatorOptions& options) {
          return std::make_unique<HybridBeliefEstimator>(std::move(model), std::move(initial),
                                                         options);
+       }},
+      {"imm",
+       "one Gaussian per mode hypothesis, the walls in the prediction, mixed through eq. (4) (the "
+       "interacting multiple model filter)",
+       [](HybridModel model, HybridBelief initial, const BeliefEstimatorOptions& options) {
+         return std::make_unique<ImmBeliefEstimator>(std::move(model), initial, options);
        }},
   };
   return kinds;
@@ -27,8 +33,8 @@ const EstimatorKind& FindEstimatorKind(std::string_view name) {
     if (kind.name == name) return kind;
     known += (known.empty() ? "" : ", ") + kind.name;
   }
-  throw std::invalid_argument("unknown estimator kind '" + std::string(name) + "' (known: " +
-                              known + ")");
+  throw std::invalid_argument("unknown estimator kind '" + std::string(name) +
+                              "' (known: " + known + ")");
 }
 
 }  // namespace hpomdp

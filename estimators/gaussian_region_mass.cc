@@ -270,8 +270,46 @@ template <class Scalar>
 Scalar GaussianRegionMass::ExactBoxMass(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                                         const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
                                         RegionMassWorkspace<Scalar>* ws) const {
-  const GuardSet box = GuardSet::Box(lower, upper);
-  return Mass(MassEstimator::kExact, box, mean, cov, ws);
+  if (lower.size() != n_ || upper.size() != n_ || mean.size() != n_ || cov.rows() != n_ ||
+      cov.cols() != n_) {
+    throw std::invalid_argument(
+        "GaussianRegionMass::ExactBoxMass: bounds " + std::to_string(lower.size()) + " and " +
+        std::to_string(upper.size()) + ", mean size " + std::to_string(mean.size()) +
+        ", covariance " + std::to_string(cov.rows()) + "x" + std::to_string(cov.cols()) +
+        ", expected " + std::to_string(n_));
+  }
+  if (ws->capacity_ < capacity_) {
+    throw std::logic_error("GaussianRegionMass::ExactBoxMass: workspace made by another object");
+  }
+  ws->full_mean_ = mean;
+  ws->full_cov_ = cov;
+  const int D = std::max(MaxDerivativeSize(mean), MaxDerivativeSize(cov));
+  if (D > 0) {
+    MakeCoherentAll(&ws->full_mean_, D);
+    MakeCoherentAll(&ws->full_cov_, D);
+  }
+  return BoxLimitsMass(MassEstimator::kExact, lower, upper, ws);
+}
+
+template <class Scalar>
+Scalar GaussianRegionMass::BoxLimitsMass(MassEstimator estimator, const Eigen::VectorXd& lower,
+                                         const Eigen::VectorXd& upper,
+                                         RegionMassWorkspace<Scalar>* ws) const {
+  const VectorX<Scalar>& mean = ws->full_mean_;
+  const MatrixX<Scalar>& cov = ws->full_cov_;
+  // Coordinates unbounded on both sides are marginalized out (exact).
+  int r = 0;
+  for (int i = 0; i < n_; ++i) {
+    if (lower(i) != -kInf || upper(i) != kInf) ws->index_(r++) = i;
+  }
+  for (int a = 0; a < r; ++a) {
+    const int i = ws->index_(a);
+    ws->mean_(a) = mean(i);
+    ws->lo_(a) = lower(i);
+    ws->hi_(a) = upper(i);
+    for (int b = 0; b < r; ++b) ws->cov_(a, b) = cov(i, ws->index_(b));
+  }
+  return LimitsMass(estimator, r, ws);
 }
 
 template <class Scalar>
@@ -342,21 +380,8 @@ Scalar GaussianRegionMass::CoherentMass(MassEstimator estimator, const GuardSet&
   const VectorX<Scalar>& mean = ws->full_mean_;
   const MatrixX<Scalar>& cov = ws->full_cov_;
   switch (region.kind()) {
-    case GuardKind::kBox: {
-      // Coordinates unbounded on both sides are marginalized out (exact).
-      int r = 0;
-      for (int i = 0; i < n_; ++i) {
-        if (region.lower()(i) != -kInf || region.upper()(i) != kInf) ws->index_(r++) = i;
-      }
-      for (int a = 0; a < r; ++a) {
-        const int i = ws->index_(a);
-        ws->mean_(a) = mean(i);
-        ws->lo_(a) = region.lower()(i);
-        ws->hi_(a) = region.upper()(i);
-        for (int b = 0; b < r; ++b) ws->cov_(a, b) = cov(i, ws->index_(b));
-      }
-      return LimitsMass(estimator, r, ws);
-    }
+    case GuardKind::kBox:
+      return BoxLimitsMass(estimator, region.lower(), region.upper(), ws);
     case GuardKind::kPolytope: {
       const Eigen::MatrixXd& A = region.A();
       const int r = static_cast<int>(A.rows());

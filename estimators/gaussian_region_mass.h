@@ -110,7 +110,8 @@ class GaussianRegionMass {
   Scalar Mass(MassEstimator estimator, const GuardSet& region, const VectorX<Scalar>& mean,
               const MatrixX<Scalar>& cov, RegionMassWorkspace<Scalar>* ws) const;
 
-  /// Mass of N(mean, cov) in the box lower <= x <= upper (exact estimator (a)).
+  /// Mass of N(mean, cov) in the box lower <= x <= upper (exact estimator (a)), without allocating.
+  /// Throws std::invalid_argument if the sizes differ from num_states.
   template <class Scalar>
   Scalar ExactBoxMass(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                       const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
@@ -137,6 +138,10 @@ class GaussianRegionMass {
   Scalar SovMass(int r, const Eigen::MatrixXd& points, RegionMassWorkspace<Scalar>* ws) const;
   template <class Scalar>
   Scalar LimitsMass(MassEstimator estimator, int r, RegionMassWorkspace<Scalar>* ws) const;
+  // Mass of the box lower <= x <= upper of the Gaussian in ws->full_mean_, ws->full_cov_.
+  template <class Scalar>
+  Scalar BoxLimitsMass(MassEstimator estimator, const Eigen::VectorXd& lower,
+                       const Eigen::VectorXd& upper, RegionMassWorkspace<Scalar>* ws) const;
   template <class Scalar>
   Scalar FixedSampleIndicatorMass(const GuardSet& region, const VectorX<Scalar>& mean,
                                   const MatrixX<Scalar>& cov,

@@ -213,4 +213,34 @@ int TruncateGaussianToBox(const Eigen::VectorXd& lower, const Eigen::VectorXd& u
   return applied;
 }
 
+double TruncateGaussianToHalfSpace(const Eigen::VectorXd& a, double beta, Eigen::VectorXd* mean,
+                                   Eigen::MatrixXd* cov, Eigen::VectorXd* scratch) {
+  const Eigen::Index n = mean->size();
+  if (a.size() != n || cov->rows() != n || cov->cols() != n) {
+    throw std::invalid_argument("TruncateGaussianToHalfSpace: sizes disagree (mean " +
+                                std::to_string(n) + ", normal " + std::to_string(a.size()) + ")");
+  }
+  scratch->resize(n);
+  scratch->noalias() = cov->lazyProduct(a);  // Sigma a
+  const double var = a.dot(*scratch), center = a.dot(*mean);
+  const double scale = std::fmax(1.0, std::abs(center));
+  if (!(var > kPointVariance * scale * scale)) {
+    return center <= beta ? 0.0 : -kInf;  // a'x is known: inside or not
+  }
+  const double sd = std::sqrt(var);
+  const TruncatedNormalMoments t = StandardTruncatedNormalMoments(-kInf, (beta - center) / sd);
+  if (!std::isfinite(t.log_mass)) return t.log_mass;
+  *mean += *scratch * (t.mean / sd);
+  // Sigma - (Sigma a)(Sigma a)' (1 - ratio) / var, written symmetric.
+  const double gain = (1.0 - t.variance) / var;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i) {
+      const double v = (*cov)(i, j) - gain * (*scratch)(i) * (*scratch)(j);
+      (*cov)(i, j) = v;
+      (*cov)(j, i) = v;
+    }
+  }
+  return t.log_mass;
+}
+
 }  // namespace hpomdp

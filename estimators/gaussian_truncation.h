@@ -37,4 +37,12 @@ TruncatedNormalMoments StandardTruncatedNormalMoments(double a, double b);
 int TruncateGaussianToBox(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                           Eigen::VectorXd* mean, Eigen::MatrixXd* cov);
 
+/// Conditions N(mean, cov) on the half-space a'x <= beta in place, exactly (a one-dimensional
+/// truncation of a'x, the rest following through the correlations), without allocating. Returns
+/// log P(a'x <= beta) of the Gaussian before conditioning; when that is -inf (a degenerate
+/// Gaussian entirely outside) the Gaussian is left unchanged. Throws std::invalid_argument if the
+/// sizes differ.
+double TruncateGaussianToHalfSpace(const Eigen::VectorXd& a, double beta, Eigen::VectorXd* mean,
+                                   Eigen::MatrixXd* cov, Eigen::VectorXd* scratch);
+
 }  // namespace hpomdp

@@ -35,6 +35,28 @@ HybridBelief HybridBelief::Gaussian(Eigen::VectorXd mean, Eigen::MatrixXd covari
                       std::move(mode_probabilities));
 }
 
+HybridBelief HybridBelief::ModeConditioned(Eigen::VectorXd weights,
+                                           std::vector<int> component_modes,
+                                           std::vector<Eigen::VectorXd> means,
+                                           std::vector<Eigen::MatrixXd> covariances,
+                                           int num_modes) {
+  if (num_modes < 1) throw std::invalid_argument("HybridBelief: num_modes must be >= 1");
+  HybridBelief b;
+  b.weights_ = std::move(weights);
+  b.means_ = std::move(means);
+  b.covariances_ = std::move(covariances);
+  b.component_modes_ = std::move(component_modes);
+  b.mode_probabilities_ = Eigen::VectorXd::Zero(num_modes);
+  for (std::size_t l = 0; l < b.component_modes_.size(); ++l) {
+    const int q = b.component_modes_[l];
+    if (q >= 0 && q < num_modes && static_cast<Eigen::Index>(l) < b.weights_.size()) {
+      b.mode_probabilities_(q) += b.weights_(static_cast<Eigen::Index>(l));
+    }
+  }
+  b.Validate();
+  return b;
+}
+
 Eigen::VectorXd HybridBelief::MixtureMean() const {
   Eigen::VectorXd mu;
   CalcMixtureMean(&mu);
@@ -91,6 +113,7 @@ void HybridBelief::Validate(double tol) const {
         "HybridBelief: mode probabilities must be non-empty, finite, >= 0 and sum to 1 (sum " +
         std::to_string(mode_probabilities_.sum()) + ")");
   }
+  ValidateComponentModes(tol);
   const Eigen::Index n = means_[0].size();
   if (n < 1) throw std::invalid_argument("HybridBelief: mean 0 is empty");
   for (int l = 0; l < L; ++l) {
@@ -119,6 +142,31 @@ void HybridBelief::Validate(double tol) const {
                                   " is not positive semi-definite (smallest eigenvalue " +
                                   std::to_string(eig.eigenvalues()(0)) + ")");
     }
+  }
+}
+
+void HybridBelief::ValidateComponentModes(double tol) const {
+  if (component_modes_.empty()) return;
+  const int L = num_components(), Q = num_modes();
+  if (static_cast<int>(component_modes_.size()) != L) {
+    throw std::invalid_argument("HybridBelief: " + std::to_string(component_modes_.size()) +
+                                " component modes for " + std::to_string(L) + " components");
+  }
+  Eigen::VectorXd sums = Eigen::VectorXd::Zero(Q);
+  for (int l = 0; l < L; ++l) {
+    const int q = component_modes_[l];
+    if (q < 0 || q >= Q) {
+      throw std::invalid_argument("HybridBelief: component " + std::to_string(l) + "'s mode " +
+                                  std::to_string(q) + " is not in [0, " + std::to_string(Q) + ")");
+    }
+    sums(q) += weights_(l);
+  }
+  const double off = (sums - mode_probabilities_).cwiseAbs().maxCoeff();
+  if (off > tol * L + 1e-12) {
+    throw std::invalid_argument(
+        "HybridBelief: the mode probabilities differ from the component weights summed per mode "
+        "by " +
+        std::to_string(off));
   }
 }
 

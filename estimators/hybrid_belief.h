@@ -30,6 +30,14 @@ class HybridBelief {
   static HybridBelief Gaussian(Eigen::VectorXd mean, Eigen::MatrixXd covariance,
                                Eigen::VectorXd mode_probabilities);
 
+  /// A mode-conditioned mixture: component l is the belief over the state given that the mode is
+  /// component_modes[l] (one Gaussian per mode hypothesis, as the interacting-multiple-model
+  /// estimator keeps it), and the mode probabilities are the weights summed per mode. Validated
+  /// (throws std::invalid_argument naming the field).
+  static HybridBelief ModeConditioned(Eigen::VectorXd weights, std::vector<int> component_modes,
+                                      std::vector<Eigen::VectorXd> means,
+                                      std::vector<Eigen::MatrixXd> covariances, int num_modes);
+
   int num_components() const { return static_cast<int>(means_.size()); }
   int num_states() const { return means_.empty() ? 0 : static_cast<int>(means_[0].size()); }
   int num_modes() const { return static_cast<int>(mode_probabilities_.size()); }
@@ -39,11 +47,16 @@ class HybridBelief {
   const Eigen::VectorXd& mean(int l) const { return means_[l]; }
   const Eigen::MatrixXd& covariance(int l) const { return covariances_[l]; }
   const Eigen::VectorXd& mode_probabilities() const { return mode_probabilities_; }
+  /// The mode each component is conditioned on (ModeConditioned), or empty when the components
+  /// are not tied to modes.
+  const std::vector<int>& component_modes() const { return component_modes_; }
+  bool is_mode_conditioned() const { return !component_modes_.empty(); }
 
   Eigen::VectorXd& mutable_weights() { return weights_; }
   Eigen::VectorXd& mutable_mean(int l) { return means_[l]; }
   Eigen::MatrixXd& mutable_covariance(int l) { return covariances_[l]; }
   Eigen::VectorXd& mutable_mode_probabilities() { return mode_probabilities_; }
+  std::vector<int>& mutable_component_modes() { return component_modes_; }
 
   /// Mean of the mixture sum_l alpha_l mu_l.
   Eigen::VectorXd MixtureMean() const;
@@ -58,15 +71,20 @@ class HybridBelief {
 
   /// Checks: L >= 1, consistent sizes, finite entries, weights >= 0 summing to 1 (within tol), mode
   /// probabilities >= 0 summing to 1 (within tol), covariances symmetric (relative tol) and
-  /// positive semi-definite (smallest eigenvalue >= -tol * scale). Throws std::invalid_argument
-  /// naming the field and component, e.g. "HybridBelief: covariance 0 is not symmetric".
+  /// positive semi-definite (smallest eigenvalue >= -tol * scale); for a mode-conditioned belief,
+  /// one mode index in [0, Q) per component and mode probabilities equal to the weights summed per
+  /// mode (within tol). Throws std::invalid_argument naming the field and component, e.g.
+  /// "HybridBelief: covariance 0 is not symmetric".
   void Validate(double tol = 1e-9) const;
 
  private:
+  void ValidateComponentModes(double tol) const;
+
   Eigen::VectorXd weights_;
   std::vector<Eigen::VectorXd> means_;
   std::vector<Eigen::MatrixXd> covariances_;
   Eigen::VectorXd mode_probabilities_;
+  std::vector<int> component_modes_;
 };
 
 }  // namespace hpomdp

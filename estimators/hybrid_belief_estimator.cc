@@ -29,9 +29,11 @@ HybridBeliefEstimator::HybridBeliefEstimator(HybridModel model, HybridBelief ini
   workspace_index_ = DeclareCacheEntry(update_.MakeWorkspace(initial_belief.num_components()));
 }
 
-void HybridBeliefEstimator::DoUpdate(const Context& context, const HybridBelief& belief,
-                                     const Eigen::VectorXd& u, const Eigen::VectorXd* z,
-                                     std::mt19937_64* rng, HybridBelief* next) const {
+void HybridBeliefEstimator::DoUpdate(const Context& context, const Eigen::VectorXd& u,
+                                     const Eigen::VectorXd* z, State* state) const {
+  const HybridBelief& belief = BeliefOf(context);
+  HybridBelief* next = &MutableBeliefOf(state);
+  std::mt19937_64* rng = &MutableGeneratorOf(state);
   auto& workspace = get_mutable_cache_value<BeliefUpdateWorkspace>(context, workspace_index_);
   if (z == nullptr) {
     update_.Predict(belief, u, &workspace, next, rng);

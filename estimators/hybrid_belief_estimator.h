@@ -33,8 +33,8 @@ class HybridBeliefEstimator final : public BeliefEstimator {
   const HybridBeliefUpdate& belief_update() const { return update_; }
 
  private:
-  void DoUpdate(const Context& context, const HybridBelief& belief, const Eigen::VectorXd& u,
-                const Eigen::VectorXd* z, std::mt19937_64* rng, HybridBelief* next) const override;
+  void DoUpdate(const Context& context, const Eigen::VectorXd& u, const Eigen::VectorXd* z,
+                State* state) const override;
 
   HybridBeliefUpdate update_;
   int workspace_index_ = 0;

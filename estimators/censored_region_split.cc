@@ -1,0 +1,307 @@
+#include "hpomdp/estimators/censored_region_split.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "hpomdp/estimators/gaussian_truncation.h"
+#include "hpomdp/estimators/normal_distribution.h"
+
+namespace hpomdp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A coordinate state (below / inside / above the walls), a piece or a part with less mass than
+// this is left out.
+constexpr double kPieceFloor = 1e-14;
+constexpr int kBelow = 0, kInside = 1, kAbove = 2;
+// Pieces per split: three coordinates at a wall at once (3^3); more are left out.
+constexpr int kMaxPieces = 27;
+
+bool IsPointCoordinate(double mean, double var) {
+  const double scale = std::fmax(1.0, std::abs(mean));
+  return !(var > 1e-24 * scale * scale);
+}
+
+// P(a < X < b) of N(mean, sd^2) for a <= b (infinite allowed), without cancellation in the tails.
+double IntervalMass(double mean, double sd, double a, double b) {
+  if (!(a < b)) return 0.0;
+  const double lo = (a - mean) / sd, hi = (b - mean) / sd;
+  if (lo >= 0.0) return NormalCdf(-lo) - NormalCdf(-hi);
+  if (hi <= 0.0) return NormalCdf(hi) - NormalCdf(lo);
+  return 1.0 - NormalCdf(lo) - NormalCdf(-hi);
+}
+
+}  // namespace
+
+CensoredSplitWorkspace::CensoredSplitWorkspace(int n, int Q, int capacity,
+                                               RegionMassWorkspace<double> mass_ws)
+    : masses(Eigen::VectorXd::Zero(Q)),
+      parts(capacity,
+            CensoredPart{0, 0, 0, 0.0, Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, n),
+                         Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)}),
+      mass_ws_(std::move(mass_ws)),
+      box_lo_(Eigen::VectorXd::Zero(n)),
+      box_hi_(Eigen::VectorXd::Zero(n)),
+      support_lo_(Eigen::VectorXd::Constant(n, -kInf)),
+      support_hi_(Eigen::VectorXd::Constant(n, kInf)),
+      below_(Eigen::VectorXi::Zero(n)),
+      inside_(Eigen::VectorXi::Zero(n)),
+      above_(Eigen::VectorXi::Zero(n)),
+      state_(Eigen::VectorXi::Zero(n)),
+      piece_mean_(Eigen::VectorXd::Zero(n)),
+      piece_cov_(Eigen::MatrixXd::Zero(n, n)),
+      piece_lo_(Eigen::VectorXd::Zero(n)),
+      piece_hi_(Eigen::VectorXd::Zero(n)),
+      moments_mean_(Eigen::VectorXd::Zero(n)),
+      moments_cov_(Eigen::MatrixXd::Zero(n, n)),
+      scratch_(Eigen::VectorXd::Zero(n)),
+      normal_(Eigen::VectorXd::Zero(n)) {}
+
+CensoredRegionSplit::CensoredRegionSplit(const HybridModel& model, Eigen::VectorXd lower,
+                                         Eigen::VectorXd upper, Eigen::VectorXd default_lower,
+                                         Eigen::VectorXd default_upper, RegionMassOptions mass)
+    : lower_(std::move(lower)),
+      upper_(std::move(upper)),
+      default_lower_(std::move(default_lower)),
+      default_upper_(std::move(default_upper)),
+      default_mode_(model.default_mode()),
+      mass_(model.num_states(), mass, model.max_polytope_rows()) {
+  const int n = model.num_states();
+  if (lower_.size() == 0 && upper_.size() == 0) {
+    lower_ = Eigen::VectorXd::Constant(n, -kInf);
+    upper_ = Eigen::VectorXd::Constant(n, kInf);
+  }
+  if (default_lower_.size() == 0 && default_upper_.size() == 0) {
+    default_lower_ = lower_;
+    default_upper_ = upper_;
+  }
+  if (lower_.size() != n || upper_.size() != n || default_lower_.size() != n ||
+      default_upper_.size() != n) {
+    throw std::invalid_argument(
+        "CensoredRegionSplit: walls or default box of " + std::to_string(lower_.size()) + ", " +
+        std::to_string(upper_.size()) + ", " + std::to_string(default_lower_.size()) + " and " +
+        std::to_string(default_upper_.size()) + " entries, expected " + std::to_string(n) +
+        " (or both of a pair empty)");
+  }
+  if ((lower_.array() > upper_.array()).any() ||
+      (default_lower_.array() > default_upper_.array()).any()) {
+    throw std::invalid_argument("CensoredRegionSplit: a lower bound exceeds its upper bound");
+  }
+  for (int q = 0; q < model.num_modes(); ++q) regions_.push_back(model.mode(q).region);
+}
+
+CensoredSplitWorkspace CensoredRegionSplit::MakeWorkspace() const {
+  return CensoredSplitWorkspace(static_cast<int>(lower_.size()), num_modes(),
+                                kMaxPieces * num_modes(), mass_.MakeWorkspace<double>());
+}
+
+void CensoredRegionSplit::Split(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                                const Eigen::VectorXd& support_lower,
+                                const Eigen::VectorXd& support_upper,
+                                CensoredSplitWorkspace* ws) const {
+  ws->support_lo_ = support_lower;
+  ws->support_hi_ = support_upper;
+  ws->masses.setZero();
+  ws->num_parts = 0;
+  ws->pieces = 0;
+  ChooseStates(mean, cov, ws);
+  const Eigen::Index n = mean.size();
+  auto allowed = [ws](Eigen::Index k, int s) {
+    return (s == kBelow ? ws->below_(k) : s == kInside ? ws->inside_(k) : ws->above_(k)) != 0;
+  };
+  auto first = [&](Eigen::Index k) {
+    int s = kBelow;
+    while (!allowed(k, s)) ++s;
+    return s;
+  };
+  for (Eigen::Index k = 0; k < n; ++k) ws->state_(k) = first(k);
+  // The law's mass in the support: the pieces' masses are divided by it.
+  const double support_mass = std::fmax(
+      mass_.ExactBoxMass(ws->support_lo_, ws->support_hi_, mean, cov, &ws->mass_ws_), 1e-300);
+  for (;;) {
+    if (ws->pieces < kMaxPieces && PieceBox(nullptr, ws)) {
+      const double mass = mass_.ExactBoxMass(ws->box_lo_, ws->box_hi_, mean, cov, &ws->mass_ws_);
+      if (mass > kPieceFloor * support_mass) {
+        ++ws->pieces;
+        SplitPiece(mean, cov, mass / support_mass, support_mass, ws);
+      }
+    }
+    // Next piece: advance the odometer over the allowed states.
+    Eigen::Index k = 0;
+    for (; k < n; ++k) {
+      int s = ws->state_(k) + 1;
+      while (s <= kAbove && !allowed(k, s)) ++s;
+      if (s <= kAbove) {
+        ws->state_(k) = s;
+        break;
+      }
+      ws->state_(k) = first(k);
+    }
+    if (k == n) return;
+  }
+}
+
+void CensoredRegionSplit::ChooseStates(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                                       CensoredSplitWorkspace* ws) const {
+  for (Eigen::Index k = 0; k < mean.size(); ++k) {
+    const double m = mean(k), var = cov(k, k), lo = lower_(k), hi = upper_(k);
+    const double slo = ws->support_lo_(k), shi = ws->support_hi_(k);
+    if (IsPointCoordinate(m, var)) {
+      ws->below_(k) = m < lo;
+      ws->above_(k) = m > hi;
+      ws->inside_(k) = !ws->below_(k) && !ws->above_(k);
+      continue;
+    }
+    // The marginal masses of the three states within the support, relative to the support's.
+    const double sd = std::sqrt(var);
+    const double scale = std::fmax(IntervalMass(m, sd, slo, shi), 1e-300);
+    ws->below_(k) = IntervalMass(m, sd, slo, std::fmin(lo, shi)) > kPieceFloor * scale;
+    ws->above_(k) = IntervalMass(m, sd, std::fmax(hi, slo), shi) > kPieceFloor * scale;
+    ws->inside_(k) =
+        IntervalMass(m, sd, std::fmax(lo, slo), std::fmin(hi, shi)) > kPieceFloor * scale ||
+        (!ws->below_(k) && !ws->above_(k));
+  }
+}
+
+bool CensoredRegionSplit::PieceBox(const GuardSet* box_region, CensoredSplitWorkspace* ws) const {
+  for (Eigen::Index k = 0; k < lower_.size(); ++k) {
+    const double lo = lower_(k), hi = upper_(k);
+    const double a = box_region ? box_region->lower()(k) : -kInf;
+    const double b = box_region ? box_region->upper()(k) : kInf;
+    switch (ws->state_(k)) {
+      case kBelow:  // Y_k = lo: in the region when the wall is
+        if (lo < a || lo > b) return false;
+        ws->box_lo_(k) = -kInf;
+        ws->box_hi_(k) = lo;
+        break;
+      case kAbove:
+        if (hi < a || hi > b) return false;
+        ws->box_lo_(k) = hi;
+        ws->box_hi_(k) = kInf;
+        break;
+      default:
+        ws->box_lo_(k) = std::fmax(lo, a);
+        ws->box_hi_(k) = std::fmin(hi, b);
+    }
+    ws->box_lo_(k) = std::fmax(ws->box_lo_(k), ws->support_lo_(k));
+    ws->box_hi_(k) = std::fmin(ws->box_hi_(k), ws->support_hi_(k));
+    if (ws->box_lo_(k) > ws->box_hi_(k)) return false;
+  }
+  return true;
+}
+
+void CensoredRegionSplit::PieceGaussian(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                                        CensoredSplitWorkspace* ws) const {
+  ws->piece_mean_ = mean;
+  ws->piece_cov_ = cov;
+  // Condition on each pinned coordinate's interval of X (the others keep their box), then put the
+  // coordinate on its wall.
+  for (Eigen::Index k = 0; k < mean.size(); ++k) {
+    ws->piece_lo_(k) = ws->box_lo_(k);
+    ws->piece_hi_(k) = ws->box_hi_(k);
+    if (ws->state_(k) == kInside) continue;
+    ws->scratch_.setConstant(-kInf);
+    ws->normal_.setConstant(kInf);
+    ws->scratch_(k) = ws->box_lo_(k);
+    ws->normal_(k) = ws->box_hi_(k);
+    try {
+      TruncateGaussianToBox(ws->scratch_, ws->normal_, &ws->piece_mean_, &ws->piece_cov_);
+    } catch (const std::runtime_error&) {
+      // Too ill-conditioned to condition: the coordinate is put on its wall all the same.
+    }
+    const double wall = ws->state_(k) == kBelow ? lower_(k) : upper_(k);
+    ws->piece_mean_(k) = wall;
+    ws->piece_cov_.row(k).setZero();
+    ws->piece_cov_.col(k).setZero();
+    ws->piece_lo_(k) = wall;
+    ws->piece_hi_(k) = wall;
+  }
+}
+
+void CensoredRegionSplit::SplitPiece(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                                     double mass, double support_mass,
+                                     CensoredSplitWorkspace* ws) const {
+  PieceGaussian(mean, cov, ws);
+  const int Q = num_modes();
+  double rest = mass;  // what the regions leave to the default mode
+  for (int q = 0; q < Q; ++q) {
+    if (q == default_mode_ || !regions_[q]) continue;
+    if (regions_[q]->kind() != GuardKind::kBox) {
+      rest -= AddNonBoxPart(q, mass, ws);
+      continue;
+    }
+    if (!PieceBox(&*regions_[q], ws)) continue;
+    const double m =
+        mass_.ExactBoxMass(ws->box_lo_, ws->box_hi_, mean, cov, &ws->mass_ws_) / support_mass;
+    rest -= m;
+    // The part's box: the region's restriction in the inside coordinates, the walls in the pinned.
+    for (Eigen::Index k = 0; k < ws->box_lo_.size(); ++k) {
+      if (ws->state_(k) != kInside) ws->box_lo_(k) = ws->box_hi_(k) = ws->piece_lo_(k);
+    }
+    AddPart(q, m, ws->box_lo_, ws->box_hi_, ws->piece_mean_, ws->piece_cov_, ws);
+  }
+  if (default_mode_ < 0) return;
+  for (Eigen::Index k = 0; k < ws->box_lo_.size(); ++k) {
+    ws->box_lo_(k) = std::fmax(ws->piece_lo_(k), std::fmin(default_lower_(k), ws->piece_hi_(k)));
+    ws->box_hi_(k) = std::fmin(ws->piece_hi_(k), std::fmax(default_upper_(k), ws->piece_lo_(k)));
+  }
+  AddPart(default_mode_, rest, ws->box_lo_, ws->box_hi_, ws->piece_mean_, ws->piece_cov_, ws);
+}
+
+void CensoredRegionSplit::AddPart(int mode, double mass, const Eigen::VectorXd& lo,
+                                  const Eigen::VectorXd& hi, const Eigen::VectorXd& mean,
+                                  const Eigen::MatrixXd& cov, CensoredSplitWorkspace* ws) const {
+  if (!(mass > kPieceFloor) || ws->num_parts >= static_cast<int>(ws->parts.size())) return;
+  CensoredPart& part = ws->parts[ws->num_parts++];
+  part.mode = mode;
+  part.mass = mass;
+  part.mean = mean;
+  part.covariance = cov;
+  part.lower = lo;
+  part.upper = hi;
+  // A coordinate whose box is a wall's point rests on that wall, whether the clamp put it there
+  // this step or it already was: its mean is the wall and its variance 0.
+  part.pinned_low = part.pinned_high = 0;
+  for (Eigen::Index k = 0; k < lo.size(); ++k) {
+    if (!(lo(k) == hi(k))) continue;
+    if (lo(k) == lower_(k)) part.pinned_low |= uint64_t{1} << k;
+    if (lo(k) == upper_(k)) part.pinned_high |= uint64_t{1} << k;
+    part.mean(k) = lo(k);
+    part.covariance.row(k).setZero();
+    part.covariance.col(k).setZero();
+  }
+  ws->masses(mode) += mass;
+}
+
+double CensoredRegionSplit::AddNonBoxPart(int q, double mass, CensoredSplitWorkspace* ws) const {
+  const GuardSet& region = *regions_[q];
+  // The piece's truncated moments, conditioned on the region's half-spaces.
+  ws->moments_mean_ = ws->piece_mean_;
+  ws->moments_cov_ = ws->piece_cov_;
+  try {
+    TruncateGaussianToBox(ws->piece_lo_, ws->piece_hi_, &ws->moments_mean_, &ws->moments_cov_);
+  } catch (const std::runtime_error&) {
+    ws->moments_mean_ = ws->moments_mean_.cwiseMax(ws->piece_lo_).cwiseMin(ws->piece_hi_);
+  }
+  const MassEstimator estimator = region.kind() == GuardKind::kPredicate ||
+                                          mass_.options().estimator == MassEstimator::kMonteCarlo
+                                      ? MassEstimator::kFixedSamples
+                                      : mass_.options().estimator;
+  const double share =
+      mass_.Mass(estimator, region, ws->moments_mean_, ws->moments_cov_, &ws->mass_ws_);
+  if (region.kind() == GuardKind::kPolytope) {
+    const Eigen::MatrixXd& A = region.A();
+    for (Eigen::Index r = 0; r < A.rows(); ++r) {
+      ws->normal_ = A.row(r).transpose();
+      TruncateGaussianToHalfSpace(ws->normal_, region.b()(r), &ws->moments_mean_, &ws->moments_cov_,
+                                  &ws->scratch_);
+    }
+  }
+  AddPart(q, mass * share, ws->piece_lo_, ws->piece_hi_, ws->moments_mean_, ws->moments_cov_, ws);
+  return mass * share;
+}
+
+}  // namespace hpomdp
