@@ -19,9 +19,12 @@ hpomdp_add_test(estimator_kinds_test SOURCES estimator_kinds_test.cc LIBS hpomdp
 
 # The reference filters and the scripted-sequence harness the estimator kinds are judged against
 # (exact_posterior.h, particle_filter.h, consistency_harness.h): test helpers, one library.
-add_library(hpomdp_estimator_references STATIC exact_posterior.cc scripted_sequences.cc)
+add_library(hpomdp_estimator_references STATIC exact_posterior.cc particle_filter.cc
+  scripted_sequences.cc)
 target_include_directories(hpomdp_estimator_references PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hpomdp_estimator_references PUBLIC hpomdp::estimators
   PRIVATE hpomdp_options)
 hpomdp_add_test(exact_posterior_test SOURCES exact_posterior_test.cc
+  LIBS hpomdp_estimator_references)
+hpomdp_add_test(particle_filter_test SOURCES particle_filter_test.cc
   LIBS hpomdp_estimator_references)
