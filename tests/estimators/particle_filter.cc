@@ -14,15 +14,16 @@
 namespace hpomdp::testing {
 namespace {
 
-// The weighted particles' moments and mode probabilities (weights normalized).
+// The weighted particles' moments and mode probabilities (weights normalized; modes[i] is the
+// mode of particle i).
 ReferenceBelief Moments(const HybridModel& model, const std::vector<Eigen::VectorXd>& particles,
-                        const Eigen::VectorXd& weights) {
+                        const std::vector<int>& modes, const Eigen::VectorXd& weights) {
   const int n = model.num_states();
   ReferenceBelief belief{Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, n),
                          Eigen::VectorXd::Zero(model.num_modes())};
   for (size_t i = 0; i < particles.size(); ++i) {
     belief.mean += weights(i) * particles[i];
-    belief.mode_probabilities(model.ActiveMode(particles[i])) += weights(i);
+    belief.mode_probabilities(modes[i]) += weights(i);
   }
   Eigen::VectorXd d(n);
   for (size_t i = 0; i < particles.size(); ++i) {
@@ -34,21 +35,23 @@ ReferenceBelief Moments(const HybridModel& model, const std::vector<Eigen::Vecto
 
 // Systematic resampling: one uniform u in [0, 1/N), the particles at u + j/N of the weights'
 // cumulative sum.
-std::vector<Eigen::VectorXd> ResampleSystematic(const std::vector<Eigen::VectorXd>& particles,
-                                                const Eigen::VectorXd& weights,
-                                                std::mt19937_64* rng) {
-  const int N = static_cast<int>(particles.size());
+void ResampleSystematic(const Eigen::VectorXd& weights, std::mt19937_64* rng,
+                        std::vector<Eigen::VectorXd>* particles, std::vector<int>* modes) {
+  const int N = static_cast<int>(particles->size());
   const double u = DrawUniform53(rng) / N;
   std::vector<Eigen::VectorXd> resampled;
+  std::vector<int> resampled_modes;
   resampled.reserve(N);
   double cumulative = weights(0);
   int i = 0;
   for (int j = 0; j < N; ++j) {
     const double target = u + static_cast<double>(j) / N;
     while (cumulative < target && i < N - 1) cumulative += weights(++i);
-    resampled.push_back(particles[i]);
+    resampled.push_back((*particles)[i]);
+    resampled_modes.push_back((*modes)[i]);
   }
-  return resampled;
+  particles->swap(resampled);
+  modes->swap(resampled_modes);
 }
 
 }  // namespace
@@ -121,9 +124,11 @@ std::vector<ParticleFilterStep> ParticleFilter::Run(
   }
   const int N = options_.num_particles;
   std::vector<Eigen::VectorXd> particles = DrawStarts(rng);
+  std::vector<int> modes;
+  for (const Eigen::VectorXd& x : particles) modes.push_back(model_.ActiveMode(x));
   Eigen::VectorXd log_w = Eigen::VectorXd::Zero(N), w = Eigen::VectorXd::Constant(N, 1.0 / N);
   std::vector<ParticleFilterStep> steps = {
-      {Moments(model_, particles, w), static_cast<double>(N), false}};
+      {Moments(model_, particles, modes, w), static_cast<double>(N), false}};
   Eigen::VectorXd next(model_.num_states()), xi(model_.num_states()), h, r;
   for (size_t t = 0; t < controls.size(); ++t) {
     if (controls[t].size() != model_.num_inputs() ||
@@ -133,17 +138,20 @@ std::vector<ParticleFilterStep> ParticleFilter::Run(
     }
     for (int i = 0; i < N; ++i) {
       Eigen::VectorXd& x = particles[i];
-      const int q = model_.ActiveMode(x);
+      const int q = modes[i];
       model_.CalcDynamics(q, x, controls[t], &next);
       DrawStandardNormals(rng, xi);
-      next += noise_factors_[q] * xi;
-      x = domain_lower_.size()
-              ? Eigen::VectorXd(next.cwiseMax(domain_lower_).cwiseMin(domain_upper_))
-              : next;
-      const int q_next = model_.ActiveMode(x);
-      model_.CalcObservation(q_next, x, &h);
+      next.noalias() += noise_factors_[q] * xi;
+      if (domain_lower_.size()) {
+        x = next.cwiseMax(domain_lower_).cwiseMin(domain_upper_);
+      } else {
+        x = next;
+      }
+      modes[i] = model_.ActiveMode(x);
+      model_.CalcObservation(modes[i], x, &h);
       r = measurements[t] - h;
-      log_w(i) += observation_log_norms_[q_next] - 0.5 * r.dot(observation_precisions_[q_next] * r);
+      log_w(i) +=
+          observation_log_norms_[modes[i]] - 0.5 * r.dot(observation_precisions_[modes[i]] * r);
     }
     w = (log_w.array() - log_w.maxCoeff()).exp();
     const double sum = w.sum();
@@ -152,9 +160,9 @@ std::vector<ParticleFilterStep> ParticleFilter::Run(
                                std::to_string(t + 1));
     }
     w /= sum;
-    ParticleFilterStep step{Moments(model_, particles, w), 1.0 / w.squaredNorm(), false};
+    ParticleFilterStep step{Moments(model_, particles, modes, w), 1.0 / w.squaredNorm(), false};
     if (step.effective_sample_size < options_.resample_below * N) {
-      particles = ResampleSystematic(particles, w, rng);
+      ResampleSystematic(w, rng, &particles, &modes);
       log_w.setZero();
       step.resampled = true;
     } else {
