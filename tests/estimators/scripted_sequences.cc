@@ -119,11 +119,11 @@ std::vector<ScriptedSequence> ScriptedSequences() {
   s.push_back(
       Walled("walled: free space out and back", Controls2({{0.3, 0.3, 10}, {-0.3, -0.3, 10}})));
   s.push_back(Walled("walled: push into the left wall hard, then slide down",
-                     Controls2({{-1, 0, 12}, {-0.2, -0.5, 10}})));
+                     Controls2({{-1, 0, 12}, {-1, -0.5, 10}})));
   s.push_back(Walled("walled: push into the left wall gently, then slide down",
-                     Controls2({{-1, 0, 5}, {-0.25, 0, 9}, {-0.1, -0.5, 8}})));
+                     Controls2({{-1, 0, 5}, {-0.25, 0, 9}, {-0.25, -0.5, 8}})));
   s.push_back(Walled("walled: push into the bottom wall, then slide left",
-                     Controls2({{0, -1, 12}, {-0.5, -0.2, 10}})));
+                     Controls2({{0, -1, 12}, {-0.5, -1, 10}})));
   s.push_back(
       Walled("walled: drive into the corner and stop", Controls2({{-1, -1, 12}, {0, 0, 10}})));
   s.push_back(Walled("walled: stop just short of the left wall",
@@ -137,9 +137,9 @@ std::vector<ScriptedSequence> ScriptedSequences() {
   s.push_back(Strip("strip: approached, not entered", Controls2({{0.2, 0, 12}, {0, 0, 10}})));
   s.push_back(Strip("strip: entered and crossed", Controls2({{0.25, 0, 24}})));
   s.push_back(Walled("noisy walled: push into the left wall hard, then slide down",
-                     Controls2({{-1, 0, 12}, {-0.2, -0.5, 10}}), 0.01));
+                     Controls2({{-1, 0, 12}, {-1, -0.5, 10}}), 0.01));
   s.push_back(Walled("noisy walled: push into the bottom wall, then slide left",
-                     Controls2({{0, -1, 12}, {-0.5, -0.2, 10}}), 0.01));
+                     Controls2({{0, -1, 12}, {-0.5, -1, 10}}), 0.01));
   return s;
 }
 
