@@ -42,6 +42,7 @@ add_executable(contact_consistency_report contact_consistency_report.cc)
 target_link_libraries(contact_consistency_report PRIVATE hpomdp_estimator_references
   hpomdp_options)
 # Every scripted sequence, 200 seeds, against the reference (one CTest test per sequence; about
-# 25 s of CPU in all in the release build): labelled long.
+# 25 s in all in the release build on an idle machine, the two particle-filter sequences 6-7 s
+# each): labelled long.
 hpomdp_add_test(contact_consistency_test SOURCES contact_consistency_test.cc
   LIBS hpomdp_estimator_references LABELS long)

@@ -51,7 +51,9 @@ struct ConsistencySummary {
   double miss_fraction() const { return Fraction(misses, confident); }
 
  private:
-  static double Fraction(int count, int of) { return of > 0 ? double(count) / of : 0.0; }
+  static double Fraction(int count, int of) {
+    return of > 0 ? static_cast<double>(count) / of : 0.0;
+  }
 };
 
 /// Kind `kind` (an index into run.kinds) over the steps first_step..last_step (1-based,
