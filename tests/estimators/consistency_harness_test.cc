@@ -90,10 +90,9 @@ class ThrowsAtTheThirdUpdate final : public BeliefEstimator {
   std::string kind() const override { return "throws"; }
 
  private:
-  void DoUpdate(const Context& context, const HybridBelief& belief, const Eigen::VectorXd&,
-                const Eigen::VectorXd*, std::mt19937_64*, HybridBelief* next) const override {
+  void DoUpdate(const Context& context, const Eigen::VectorXd&, const Eigen::VectorXd*,
+                State*) const override {
     if (context.get_time() > 2.5) throw std::runtime_error("no third update");
-    *next = belief;
   }
 };
 
