@@ -34,13 +34,53 @@ double IntervalMass(double mean, double sd, double a, double b) {
   return 1.0 - NormalCdf(lo) - NormalCdf(-hi);
 }
 
+// The boxes that tile what the (disjoint) box regions of the modes other than `skip` leave of
+// the box [lower, upper]: each region cuts every box it overlaps (with positive volume) into the
+// slabs around it, coordinate by coordinate, and the part inside it is dropped.
+std::vector<GuardSet> ComplementCells(const HybridModel& model, int skip,
+                                      const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> cells{{lower, upper}};
+  const Eigen::Index n = lower.size();
+  for (int q = 0; q < model.num_modes(); ++q) {
+    const std::optional<GuardSet>& r = model.mode(q).region;
+    if (q == skip || !r || r->kind() != GuardKind::kBox) continue;
+    std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> next;
+    for (auto [lo, hi] : cells) {
+      bool overlaps = true;
+      for (Eigen::Index k = 0; k < n && overlaps; ++k) {
+        overlaps = r->lower()(k) < hi(k) && r->upper()(k) > lo(k);
+      }
+      if (!overlaps) {
+        next.emplace_back(std::move(lo), std::move(hi));
+        continue;
+      }
+      for (Eigen::Index k = 0; k < n; ++k) {
+        if (lo(k) < r->lower()(k)) {
+          next.emplace_back(lo, hi);
+          next.back().second(k) = r->lower()(k);
+          lo(k) = r->lower()(k);
+        }
+        if (hi(k) > r->upper()(k)) {
+          next.emplace_back(lo, hi);
+          next.back().first(k) = r->upper()(k);
+          hi(k) = r->upper()(k);
+        }
+      }
+    }
+    cells = std::move(next);
+  }
+  std::vector<GuardSet> boxes;
+  for (auto& [lo, hi] : cells) boxes.push_back(GuardSet::Box(lo, hi));
+  return boxes;
+}
+
 }  // namespace
 
-CensoredSplitWorkspace::CensoredSplitWorkspace(int n, int Q, int capacity,
+CensoredSplitWorkspace::CensoredSplitWorkspace(int n, int Q, int cells, int capacity,
                                                RegionMassWorkspace<double> mass_ws)
     : masses(Eigen::VectorXd::Zero(Q)),
       parts(capacity,
-            CensoredPart{0, 0, 0, 0.0, Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, n),
+            CensoredPart{0, 0, 0, 0, -1, 0.0, Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, n),
                          Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)}),
       mass_ws_(std::move(mass_ws)),
       box_lo_(Eigen::VectorXd::Zero(n)),
@@ -58,15 +98,13 @@ CensoredSplitWorkspace::CensoredSplitWorkspace(int n, int Q, int capacity,
       moments_mean_(Eigen::VectorXd::Zero(n)),
       moments_cov_(Eigen::MatrixXd::Zero(n, n)),
       scratch_(Eigen::VectorXd::Zero(n)),
-      normal_(Eigen::VectorXd::Zero(n)) {}
+      normal_(Eigen::VectorXd::Zero(n)),
+      cell_masses_(Eigen::VectorXd::Zero(cells)) {}
 
 CensoredRegionSplit::CensoredRegionSplit(const HybridModel& model, Eigen::VectorXd lower,
-                                         Eigen::VectorXd upper, Eigen::VectorXd default_lower,
-                                         Eigen::VectorXd default_upper, RegionMassOptions mass)
+                                         Eigen::VectorXd upper, RegionMassOptions mass)
     : lower_(std::move(lower)),
       upper_(std::move(upper)),
-      default_lower_(std::move(default_lower)),
-      default_upper_(std::move(default_upper)),
       default_mode_(model.default_mode()),
       mass_(model.num_states(), mass, model.max_polytope_rows()) {
   const int n = model.num_states();
@@ -74,28 +112,22 @@ CensoredRegionSplit::CensoredRegionSplit(const HybridModel& model, Eigen::Vector
     lower_ = Eigen::VectorXd::Constant(n, -kInf);
     upper_ = Eigen::VectorXd::Constant(n, kInf);
   }
-  if (default_lower_.size() == 0 && default_upper_.size() == 0) {
-    default_lower_ = lower_;
-    default_upper_ = upper_;
+  if (lower_.size() != n || upper_.size() != n) {
+    throw std::invalid_argument("CensoredRegionSplit: walls of " + std::to_string(lower_.size()) +
+                                " and " + std::to_string(upper_.size()) + " entries, expected " +
+                                std::to_string(n) + " (or both empty)");
   }
-  if (lower_.size() != n || upper_.size() != n || default_lower_.size() != n ||
-      default_upper_.size() != n) {
-    throw std::invalid_argument(
-        "CensoredRegionSplit: walls or default box of " + std::to_string(lower_.size()) + ", " +
-        std::to_string(upper_.size()) + ", " + std::to_string(default_lower_.size()) + " and " +
-        std::to_string(default_upper_.size()) + " entries, expected " + std::to_string(n) +
-        " (or both of a pair empty)");
-  }
-  if ((lower_.array() > upper_.array()).any() ||
-      (default_lower_.array() > default_upper_.array()).any()) {
-    throw std::invalid_argument("CensoredRegionSplit: a lower bound exceeds its upper bound");
+  if ((lower_.array() > upper_.array()).any()) {
+    throw std::invalid_argument("CensoredRegionSplit: a lower wall exceeds its upper wall");
   }
   for (int q = 0; q < model.num_modes(); ++q) regions_.push_back(model.mode(q).region);
+  if (default_mode_ >= 0) cells_ = ComplementCells(model, default_mode_, lower_, upper_);
 }
 
 CensoredSplitWorkspace CensoredRegionSplit::MakeWorkspace() const {
-  return CensoredSplitWorkspace(static_cast<int>(lower_.size()), num_modes(),
-                                kMaxPieces * num_modes(), mass_.MakeWorkspace<double>());
+  const int cells = static_cast<int>(cells_.size());
+  return CensoredSplitWorkspace(static_cast<int>(lower_.size()), num_modes(), cells,
+                                kMaxPieces * (num_modes() + cells), mass_.MakeWorkspace<double>());
 }
 
 void CensoredRegionSplit::Split(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
@@ -237,26 +269,46 @@ void CensoredRegionSplit::SplitPiece(const Eigen::VectorXd& mean, const Eigen::M
     const double m =
         mass_.ExactBoxMass(ws->box_lo_, ws->box_hi_, mean, cov, &ws->mass_ws_) / support_mass;
     rest -= m;
-    // The part's box: the region's restriction in the inside coordinates, the walls in the pinned.
-    for (Eigen::Index k = 0; k < ws->box_lo_.size(); ++k) {
-      if (ws->state_(k) != kInside) ws->box_lo_(k) = ws->box_hi_(k) = ws->piece_lo_(k);
-    }
-    AddPart(q, m, ws->box_lo_, ws->box_hi_, ws->piece_mean_, ws->piece_cov_, ws);
+    RegionPartBox(ws);
+    AddPart(q, -1, m, ws->box_lo_, ws->box_hi_, ws->piece_mean_, ws->piece_cov_, ws);
   }
-  if (default_mode_ < 0) return;
-  for (Eigen::Index k = 0; k < ws->box_lo_.size(); ++k) {
-    ws->box_lo_(k) = std::fmax(ws->piece_lo_(k), std::fmin(default_lower_(k), ws->piece_hi_(k)));
-    ws->box_hi_(k) = std::fmin(ws->piece_hi_(k), std::fmax(default_upper_(k), ws->piece_lo_(k)));
-  }
-  AddPart(default_mode_, rest, ws->box_lo_, ws->box_hi_, ws->piece_mean_, ws->piece_cov_, ws);
+  if (default_mode_ >= 0) AddDefaultParts(mean, cov, rest, support_mass, ws);
 }
 
-void CensoredRegionSplit::AddPart(int mode, double mass, const Eigen::VectorXd& lo,
+void CensoredRegionSplit::RegionPartBox(CensoredSplitWorkspace* ws) const {
+  for (Eigen::Index k = 0; k < ws->box_lo_.size(); ++k) {
+    if (ws->state_(k) != kInside) ws->box_lo_(k) = ws->box_hi_(k) = ws->piece_lo_(k);
+  }
+}
+
+void CensoredRegionSplit::AddDefaultParts(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                                          double rest, double support_mass,
+                                          CensoredSplitWorkspace* ws) const {
+  const int cells = static_cast<int>(cells_.size());
+  double total = 0.0;
+  for (int c = 0; c < cells; ++c) {
+    ws->cell_masses_(c) =
+        PieceBox(&cells_[c], ws)
+            ? mass_.ExactBoxMass(ws->box_lo_, ws->box_hi_, mean, cov, &ws->mass_ws_) / support_mass
+            : 0.0;
+    total += ws->cell_masses_(c);
+  }
+  if (!(total > 0.0)) return;
+  for (int c = 0; c < cells; ++c) {
+    if (!(ws->cell_masses_(c) > 0.0) || !PieceBox(&cells_[c], ws)) continue;
+    RegionPartBox(ws);
+    AddPart(default_mode_, c, rest * ws->cell_masses_(c) / total, ws->box_lo_, ws->box_hi_,
+            ws->piece_mean_, ws->piece_cov_, ws);
+  }
+}
+
+void CensoredRegionSplit::AddPart(int mode, int cell, double mass, const Eigen::VectorXd& lo,
                                   const Eigen::VectorXd& hi, const Eigen::VectorXd& mean,
                                   const Eigen::MatrixXd& cov, CensoredSplitWorkspace* ws) const {
   if (!(mass > kPieceFloor) || ws->num_parts >= static_cast<int>(ws->parts.size())) return;
   CensoredPart& part = ws->parts[ws->num_parts++];
   part.mode = mode;
+  part.cell = cell;
   part.mass = mass;
   part.mean = mean;
   part.covariance = cov;
@@ -264,9 +316,10 @@ void CensoredRegionSplit::AddPart(int mode, double mass, const Eigen::VectorXd& 
   part.upper = hi;
   // A coordinate whose box is a wall's point rests on that wall, whether the clamp put it there
   // this step or it already was: its mean is the wall and its variance 0.
-  part.pinned_low = part.pinned_high = 0;
+  part.pinned_low = part.pinned_high = part.fixed = 0;
   for (Eigen::Index k = 0; k < lo.size(); ++k) {
     if (!(lo(k) == hi(k))) continue;
+    part.fixed |= uint64_t{1} << k;
     if (lo(k) == lower_(k)) part.pinned_low |= uint64_t{1} << k;
     if (lo(k) == upper_(k)) part.pinned_high |= uint64_t{1} << k;
     part.mean(k) = lo(k);
@@ -300,7 +353,8 @@ double CensoredRegionSplit::AddNonBoxPart(int q, double mass, CensoredSplitWorks
                                   &ws->scratch_);
     }
   }
-  AddPart(q, mass * share, ws->piece_lo_, ws->piece_hi_, ws->moments_mean_, ws->moments_cov_, ws);
+  AddPart(q, -1, mass * share, ws->piece_lo_, ws->piece_hi_, ws->moments_mean_, ws->moments_cov_,
+          ws);
   return mass * share;
 }
 

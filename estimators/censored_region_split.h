@@ -23,6 +23,12 @@ struct CensoredPart {
   /// Bit k: coordinate k rests on its lower (upper) wall: its box is the wall's point, its mean
   /// the wall, its variance 0.
   uint64_t pinned_low = 0, pinned_high = 0;
+  /// Bit k: coordinate k is known exactly (its box is a point: on a wall, or carried from one by a
+  /// motion without noise).
+  uint64_t fixed = 0;
+  /// For the default mode, the cell of its region the part lies in (CensoredRegionSplit's
+  /// cells()); -1 for the other modes.
+  int cell = -1;
   /// The part's probability (the parts of a law sum to 1, but for the pieces below the floor).
   double mass = 0.0;
   Eigen::VectorXd mean;
@@ -46,7 +52,8 @@ class CensoredSplitWorkspace {
 
  private:
   friend class CensoredRegionSplit;
-  CensoredSplitWorkspace(int n, int Q, int capacity, RegionMassWorkspace<double> mass_ws);
+  CensoredSplitWorkspace(int n, int Q, int cells, int capacity,
+                         RegionMassWorkspace<double> mass_ws);
 
   RegionMassWorkspace<double> mass_ws_;
   Eigen::VectorXd box_lo_, box_hi_;          // n: one piece's box of X
@@ -59,6 +66,7 @@ class CensoredSplitWorkspace {
   Eigen::VectorXd moments_mean_;             // n: a piece's truncated moments (non-box regions)
   Eigen::MatrixXd moments_cov_;              // n x n
   Eigen::VectorXd scratch_, normal_;         // n
+  Eigen::VectorXd cell_masses_;              // cells: one piece's box masses in each cell
 };
 
 /// Y = clamp(X) with X ~ N(mean, cov) truncated to a support box: the plant's walls stop the
@@ -80,22 +88,26 @@ class CensoredSplitWorkspace {
 /// (TruncateGaussianToHalfSpace: exact for one half-space) and takes the result as the part's
 /// Gaussian on the piece's box, with the piece's mass times that Gaussian's region mass; a
 /// predicate region takes the fixed-sample mass and the piece's Gaussian as it is. The default
-/// mode's part of a piece is what the other (disjoint) regions leave of its mass, on the piece's
-/// box within `default_lower`, `default_upper` (the box the other regions leave). Pieces and parts
-/// with less than 1e-14 of the mass are dropped. Without walls (both bounds empty) Y = X.
+/// mode's region within the walls is tiled by boxes, its cells (each box region cuts the boxes it
+/// overlaps into the slabs around it), and the default mode has one part per cell a piece reaches:
+/// the piece restricted to the cell, with what the other (disjoint) regions leave of the piece's
+/// mass shared among its cells in proportion to their box masses (the proportion is 1 without
+/// regions that are not boxes). Pieces and parts with less than 1e-14 of the mass are dropped.
+/// Without walls (both bounds empty) Y = X.
 class CensoredRegionSplit {
  public:
-  /// `lower`, `upper`: the walls (both empty: none; infinite sides allowed); `default_lower`,
-  /// `default_upper`: the box of the default mode's part (both empty: the walls); `mass`: the
-  /// region masses of non-box regions. Throws std::invalid_argument if sizes differ or a lower
-  /// bound exceeds its upper bound.
+  /// `lower`, `upper`: the walls (both empty: none; infinite sides allowed); `mass`: the region
+  /// masses of non-box regions. Throws std::invalid_argument if sizes differ or a lower bound
+  /// exceeds its upper bound.
   CensoredRegionSplit(const HybridModel& model, Eigen::VectorXd lower, Eigen::VectorXd upper,
-                      Eigen::VectorXd default_lower = {}, Eigen::VectorXd default_upper = {},
                       RegionMassOptions mass = {});
 
   int num_modes() const { return static_cast<int>(regions_.size()); }
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }
+  /// The boxes that tile the default mode's region within the walls (empty without a default
+  /// mode).
+  const std::vector<GuardSet>& cells() const { return cells_; }
 
   CensoredSplitWorkspace MakeWorkspace() const;
 
@@ -121,17 +133,22 @@ class CensoredRegionSplit {
   // `support_mass`; ws->box_* holds its box of X).
   void SplitPiece(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, double mass,
                   double support_mass, CensoredSplitWorkspace* ws) const;
-  // Appends a part with ws->piece_*'s Gaussian on the box [lo, hi] (ws->box_* for the box
-  // regions).
-  void AddPart(int mode, double mass, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
-               const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+  // Appends a part of the Gaussian (mean, cov) on the box [lo, hi].
+  void AddPart(int mode, int cell, double mass, const Eigen::VectorXd& lo,
+               const Eigen::VectorXd& hi, const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
                CensoredSplitWorkspace* ws) const;
+  // The part's box for a box region (or cell) whose box of X is in ws->box_*: the box in the
+  // inside coordinates, the walls in the pinned ones.
+  void RegionPartBox(CensoredSplitWorkspace* ws) const;
+  // The default mode's parts of the piece: one per cell, sharing the mass `rest`.
+  void AddDefaultParts(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, double rest,
+                       double support_mass, CensoredSplitWorkspace* ws) const;
   // The part of the non-box region q, of a piece of mass `mass`; returns the part's mass.
   double AddNonBoxPart(int q, double mass, CensoredSplitWorkspace* ws) const;
 
   Eigen::VectorXd lower_, upper_;
-  Eigen::VectorXd default_lower_, default_upper_;
   std::vector<std::optional<GuardSet>> regions_;
+  std::vector<GuardSet> cells_;
   int default_mode_ = -1;
   GaussianRegionMass mass_;
 };

@@ -21,6 +21,7 @@ HypothesisMixture::HypothesisMixture(int num_groups, int slots_per_group, int nu
   Hypothesis empty{0,
                    0,
                    0,
+                   0,
                    0.0,
                    Eigen::VectorXd::Zero(num_states),
                    Eigen::MatrixXd::Identity(num_states, num_states),

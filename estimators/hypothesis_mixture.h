@@ -14,12 +14,13 @@
 namespace hpomdp {
 
 /// One hypothesis: the state is in mode `mode`, resting on the walls of `pinned_low` and
-/// `pinned_high` (bit k: coordinate k on its lower / upper wall), distributed as the Gaussian
-/// N(mean, covariance) (its parent) truncated to the box [lower, upper] (infinite sides allowed;
-/// a pinned coordinate's interval is the wall's point). Weight 0: an empty slot.
+/// `pinned_high` (bit k: coordinate k on its lower / upper wall), with the coordinates of `fixed`
+/// known exactly (their interval a point: on a wall, or carried from one without noise),
+/// distributed as the Gaussian N(mean, covariance) (its parent) truncated to the box
+/// [lower, upper] (infinite sides allowed). Weight 0: an empty slot.
 struct Hypothesis {
   int mode = 0;
-  uint64_t pinned_low = 0, pinned_high = 0;
+  uint64_t pinned_low = 0, pinned_high = 0, fixed = 0;
   double weight = 0.0;
   Eigen::VectorXd mean;
   Eigen::MatrixXd covariance;

@@ -14,37 +14,6 @@ namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
-// The bounding box of what the box regions of the other modes leave of [*lower, *upper]: a
-// region that covers the box in every coordinate but one cuts that coordinate's interval from the
-// side it covers (a slab), repeated until nothing changes. Regions that are not boxes, and boxes
-// inside, leave it as it is (the box then bounds the mode's region without being it).
-void ShrinkToComplement(const HybridModel& model, int mode, Eigen::VectorXd* lower,
-                        Eigen::VectorXd* upper) {
-  const Eigen::Index n = lower->size();
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (int q = 0; q < model.num_modes(); ++q) {
-      const std::optional<GuardSet>& r = model.mode(q).region;
-      if (q == mode || !r || r->kind() != GuardKind::kBox) continue;
-      int open = -1, uncovered = 0;
-      for (Eigen::Index k = 0; k < n; ++k) {
-        if (!(r->lower()(k) <= (*lower)(k) && r->upper()(k) >= (*upper)(k))) {
-          open = static_cast<int>(k);
-          ++uncovered;
-        }
-      }
-      if (uncovered != 1) continue;
-      if (r->lower()(open) <= (*lower)(open) && r->upper()(open) > (*lower)(open)) {
-        (*lower)(open) = std::fmin(r->upper()(open), (*upper)(open));
-        changed = true;
-      } else if (r->upper()(open) >= (*upper)(open) && r->lower()(open) < (*upper)(open)) {
-        (*upper)(open) = std::fmax(r->lower()(open), (*lower)(open));
-        changed = true;
-      }
-    }
-  }
-}
-
 CensoredRegionSplit MakeSplit(const HybridModel& model, const ImmBeliefUpdateOptions& options) {
   if (options.transition.mass.estimator == MassEstimator::kMonteCarlo) {
     throw std::invalid_argument(
@@ -64,12 +33,7 @@ CensoredRegionSplit MakeSplit(const HybridModel& model, const ImmBeliefUpdateOpt
                                 std::to_string(upper.size()) + " entries, expected " +
                                 std::to_string(n) + " (or both empty)");
   }
-  Eigen::VectorXd default_lower = lower, default_upper = upper;
-  if (model.default_mode() >= 0) {
-    ShrinkToComplement(model, model.default_mode(), &default_lower, &default_upper);
-  }
-  return CensoredRegionSplit(model, lower, upper, default_lower, default_upper,
-                             options.transition.mass);
+  return CensoredRegionSplit(model, lower, upper, options.transition.mass);
 }
 
 }  // namespace
@@ -90,7 +54,7 @@ ImmWorkspace::ImmWorkspace(int n, int m, int k, int Q, int L, int H, CensoredSpl
       z_hat_(Eigen::VectorXd::Zero(k)),
       source_lo_(Eigen::VectorXd::Zero(n)),
       source_hi_(Eigen::VectorXd::Zero(n)),
-      entries_(Q + 4 * H * Q, Entry{0, 0, 0, 0.0, Eigen::VectorXd::Zero(n),
+      entries_(Q + 4 * H * Q, Entry{0, -1, 0, 0, 0, 0.0, Eigen::VectorXd::Zero(n),
                                     Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, n),
                                     Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)}),
       order_(Q + 4 * H * Q, 0),
@@ -178,6 +142,8 @@ HypothesisMixture ImmBeliefUpdate::MakeMixture(const HybridBelief& belief) const
                                          : belief.mode_probabilities()(q));
       h.mean = belief.mean(l);
       h.covariance = belief.covariance(l);
+      h.lower = split_.lower();  // the state starts inside the walls
+      h.upper = split_.upper();
       total += h.weight;
     }
   }
@@ -254,40 +220,43 @@ bool ImmBeliefUpdate::TransitionRow(int c, int q, ImmWorkspace* ws) const {
   return fallback;
 }
 
-void ImmBeliefUpdate::AddToEntry(int mode, uint64_t low, uint64_t high, double w,
-                                 const Eigen::VectorXd& m, const Eigen::MatrixXd& P,
-                                 const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
-                                 ImmWorkspace* ws) {
+void ImmBeliefUpdate::AddToEntry(const CensoredPart& part, double w, ImmWorkspace* ws) {
   if (!(w > 0.0)) return;
   ImmWorkspace::Entry* e = nullptr;
   for (int i = 0; i < ws->num_entries_ && e == nullptr; ++i) {
     ImmWorkspace::Entry& x = ws->entries_[i];
-    if (x.mode == mode && x.low == low && x.high == high) e = &x;
+    if (x.mode == part.mode && x.cell == part.cell && x.low == part.pinned_low &&
+        x.high == part.pinned_high && x.fixed == part.fixed) {
+      e = &x;
+    }
   }
   if (e == nullptr && ws->num_entries_ < static_cast<int>(ws->entries_.size())) {
     e = &ws->entries_[ws->num_entries_++];
-    e->mode = mode;
-    e->low = low;
-    e->high = high;
+    e->mode = part.mode;
+    e->cell = part.cell;
+    e->low = part.pinned_low;
+    e->high = part.pinned_high;
+    e->fixed = part.fixed;
     e->a0 = 0.0;
   }
-  if (e == nullptr) e = &ws->entries_[mode];  // full: fold into the mode's unpinned entry
+  if (e == nullptr) e = &ws->entries_[part.mode];  // full: fold into the mode's unpinned entry
+  const Eigen::VectorXd& m = part.mean;
   if (e->a0 == 0.0) {
     e->reference = m;
     e->a1.setZero();
     e->a2.setZero();
-    e->lower = lo;
-    e->upper = hi;
+    e->lower = part.lower;
+    e->upper = part.upper;
   }
-  e->lower = e->lower.cwiseMin(lo);
-  e->upper = e->upper.cwiseMax(hi);
+  e->lower = e->lower.cwiseMin(part.lower);
+  e->upper = e->upper.cwiseMax(part.upper);
   const Eigen::Index n = m.size();
   e->a0 += w;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double di = m(i) - e->reference(i);
     e->a1(i) += w * di;
     for (Eigen::Index j = 0; j < n; ++j) {
-      e->a2(i, j) += w * (P(i, j) + di * (m(j) - e->reference(j)));
+      e->a2(i, j) += w * (part.covariance(i, j) + di * (m(j) - e->reference(j)));
     }
   }
 }
@@ -310,9 +279,7 @@ void ImmBeliefUpdate::PredictHypothesis(int c, const Hypothesis& h, const Eigen:
     const CensoredPart& part = split.parts[p];
     const double mode_mass = split.masses(part.mode);
     if (!(mode_mass > 0.0)) continue;
-    AddToEntry(part.mode, part.pinned_low, part.pinned_high,
-               w * ws->transition(c, part.mode) * part.mass / mode_mass, part.mean, part.covariance,
-               part.lower, part.upper, ws);
+    AddToEntry(part, w * ws->transition(c, part.mode) * part.mass / mode_mass, ws);
   }
 }
 
@@ -363,6 +330,7 @@ void ImmBeliefUpdate::AssignSlots(int l, ImmWorkspace* ws) const {
       }
       into.a0 += e.a0;
       into.low &= e.low;
+      into.fixed &= e.fixed;
       into.high &= e.high;
       into.lower = into.lower.cwiseMin(e.lower);
       into.upper = into.upper.cwiseMax(e.upper);
@@ -386,13 +354,14 @@ void ImmBeliefUpdate::AssignSlots(int l, ImmWorkspace* ws) const {
       }
     }
     for (Eigen::Index k = 0; k < n; ++k) {  // a hypothesis on a wall sits exactly on it
-      if (!((e.low | e.high) >> k & 1u)) continue;
+      if (!(e.fixed >> k & 1u)) continue;
       h.covariance.row(k).setZero();
       h.covariance.col(k).setZero();
     }
     h.mode = e.mode;
     h.pinned_low = e.low;
     h.pinned_high = e.high;
+    h.fixed = e.fixed;
     h.weight = e.a0;
     h.lower = e.lower;
     h.upper = e.upper;
@@ -420,7 +389,8 @@ void ImmBeliefUpdate::Predict(const HypothesisMixture& mixture, const Eigen::Vec
     for (int q = 0; q < Q; ++q) {  // the unpinned entries first, one per mode (empty)
       ImmWorkspace::Entry& e = ws->entries_[ws->num_entries_++];
       e.mode = q;
-      e.low = e.high = 0;
+      e.low = e.high = e.fixed = 0;
+      e.cell = -1;
       e.a0 = 0.0;
     }
     for (int s = 0; s < H; ++s) {

@@ -71,7 +71,8 @@ class ImmWorkspace {
   // walls it rests on, and the hull of its parts' boxes.
   struct Entry {
     int mode = 0;
-    uint64_t low = 0, high = 0;
+    int cell = -1;
+    uint64_t low = 0, high = 0, fixed = 0;
     double a0 = 0.0;
     Eigen::VectorXd reference, a1;
     Eigen::MatrixXd a2;
@@ -112,7 +113,8 @@ class ImmWorkspace {
 ///   lies in its mode's region; a row that kept its mode but has no part there hands on only its
 ///   epsilons.
 /// - Mixing (IMM): the parts of every source hypothesis of a start component that land in the
-///   same mode on the same walls become one hypothesis, weighted by source weight times
+///   same mode (and cell of the default mode's region) on the same walls with the same
+///   coordinates known exactly become one hypothesis, weighted by source weight times
 ///   transition probability times the part's share: their parents moment-matched, their boxes'
 ///   hull its box. The heaviest hypotheses keep slots (every mode's heaviest first); the rest merge
 ///   into their mode's heaviest.
@@ -137,10 +139,11 @@ class ImmBeliefUpdate {
 
   /// `belief` as a mixture: every component l becomes start component l with Q hypotheses
   /// (l, q) of weight alpha_l b_q[q] (for a mode-conditioned belief, its component's own mode with
-  /// weight alpha_l), component l's mean and covariance as their parent and an unbounded box (the
-  /// first prediction conditions them on the regions), and H - Q empty slots. Its summary has the
-  /// belief's mixture mean, covariance and mode probabilities. Throws std::invalid_argument if the
-  /// belief does not fit the model.
+  /// weight alpha_l), component l's mean and covariance as their parent truncated to the walls (the
+  /// state is inside them; the first prediction conditions the hypotheses on the regions), and
+  /// H - Q empty slots. Its summary has the belief's mode probabilities and, within the walls, its
+  /// mixture mean and covariance. Throws std::invalid_argument if the belief does not fit the
+  /// model.
   HypothesisMixture MakeMixture(const HybridBelief& belief) const;
 
   /// The prediction with control u into *prior (may not alias `mixture`). Throws
@@ -169,10 +172,9 @@ class ImmBeliefUpdate {
   void MoveBox(int q, const Hypothesis& h, const Eigen::VectorXd& u, ImmWorkspace* ws) const;
   // Row c of the transition from the split of its prediction; returns whether it fell back.
   bool TransitionRow(int c, int q, ImmWorkspace* ws) const;
-  // Adds weight w of a Gaussian (m, P) on the box [lo, hi] to the entry of (mode, low, high).
-  static void AddToEntry(int mode, uint64_t low, uint64_t high, double w, const Eigen::VectorXd& m,
-                         const Eigen::MatrixXd& P, const Eigen::VectorXd& lo,
-                         const Eigen::VectorXd& hi, ImmWorkspace* ws);
+  // Adds weight w of part's Gaussian on its box to the entry of its mode, walls and fixed
+  // coordinates.
+  static void AddToEntry(const CensoredPart& part, double w, ImmWorkspace* ws);
   // Source hypothesis c's prediction, split and routed into the entries.
   void PredictHypothesis(int c, const Hypothesis& h, const Eigen::VectorXd& u,
                          ImmWorkspace* ws) const;
