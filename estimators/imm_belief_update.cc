@@ -13,6 +13,8 @@ namespace hpomdp {
 namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+// Process noise up to this share of a coordinate's parent variance leaves its bounds in place.
+constexpr double kNoiseShare = 0.01;
 
 CensoredRegionSplit MakeSplit(const HybridModel& model, const ImmBeliefUpdateOptions& options) {
   if (options.transition.mass.estimator == MassEstimator::kMonteCarlo) {
@@ -52,8 +54,11 @@ ImmWorkspace::ImmWorkspace(int n, int m, int k, int Q, int L, int H, CensoredSpl
       F_u_(Eigen::MatrixXd::Zero(n, m)),
       H_(Eigen::MatrixXd::Zero(k, n)),
       z_hat_(Eigen::VectorXd::Zero(k)),
+      source_mean_(Eigen::VectorXd::Zero(n)),
+      source_cov_(Eigen::MatrixXd::Zero(n, n)),
       source_lo_(Eigen::VectorXd::Zero(n)),
       source_hi_(Eigen::VectorXd::Zero(n)),
+      keeps_bound_(n, 0),
       entries_(Q + 4 * H * Q, Entry{0, -1, 0, 0, 0, 0.0, Eigen::VectorXd::Zero(n),
                                     Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, n),
                                     Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)}),
@@ -103,11 +108,10 @@ ImmBeliefUpdate::ImmBeliefUpdate(HybridModel model, ImmBeliefUpdateOptions optio
     }
     data.V = spec.V;
     data.W = spec.W;
-    data.keeps_bound.assign(n, false);
+    data.maps_alone.assign(n, false);
     for (int k = 0; data.affine_dynamics && k < n; ++k) {
       const double a = data.A(k, k);
-      data.keeps_bound[k] = a != 0.0 && data.A.row(k).cwiseAbs().sum() == std::abs(a) &&
-                            data.V.row(k).cwiseAbs().sum() == 0.0;
+      data.maps_alone[k] = a != 0.0 && data.A.row(k).cwiseAbs().sum() == std::abs(a);
     }
     modes_.push_back(std::move(data));
   }
@@ -186,6 +190,31 @@ void ImmBeliefUpdate::PredictSource(int q, const Eigen::VectorXd& mu, const Eige
   }
 }
 
+void ImmBeliefUpdate::KeepOrMatchBounds(int q, const Hypothesis& h, ImmWorkspace* ws) const {
+  const ModeData& md = modes_[q];
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  ws->source_mean_ = h.mean;
+  ws->source_cov_ = h.covariance;
+  bool any_dropped = false;
+  for (Eigen::Index k = 0; k < h.mean.size(); ++k) {
+    // A bound stays a bound when the mode maps the coordinate alone and its noise is small beside
+    // the coordinate's spread (the box's edges are then blurred by less than 1 % of the variance);
+    // otherwise the coordinate's truncation is folded into the parent first (its moments).
+    const bool finite = std::isfinite(h.lower(k)) || std::isfinite(h.upper(k));
+    ws->keeps_bound_[k] = md.maps_alone[k] && md.V(k, k) <= kNoiseShare * h.covariance(k, k);
+    const bool drop = finite && !ws->keeps_bound_[k];
+    ws->source_lo_(k) = drop ? h.lower(k) : -kInf;
+    ws->source_hi_(k) = drop ? h.upper(k) : kInf;
+    any_dropped = any_dropped || drop;
+  }
+  if (!any_dropped) return;
+  try {
+    TruncateGaussianToBox(ws->source_lo_, ws->source_hi_, &ws->source_mean_, &ws->source_cov_);
+  } catch (const std::runtime_error&) {
+    ws->source_mean_ = ws->source_mean_.cwiseMax(ws->source_lo_).cwiseMin(ws->source_hi_);
+  }
+}
+
 void ImmBeliefUpdate::MoveBox(int q, const Hypothesis& h, const Eigen::VectorXd& u,
                               ImmWorkspace* ws) const {
   const ModeData& md = modes_[q];
@@ -193,7 +222,7 @@ void ImmBeliefUpdate::MoveBox(int q, const Hypothesis& h, const Eigen::VectorXd&
   for (Eigen::Index k = 0; k < ws->source_lo_.size(); ++k) {
     ws->source_lo_(k) = -kInf;
     ws->source_hi_(k) = kInf;
-    if (!md.keeps_bound[k]) continue;
+    if (!ws->keeps_bound_[k]) continue;
     // x_k' = a x_k + (B u + c)_k: the bounds move with the state (a < 0 swaps them).
     const double a = md.A(k, k), shift = md.B.row(k).dot(u) + md.c(k);
     const double l = a * h.lower(k) + shift, hi = a * h.upper(k) + shift;
@@ -265,7 +294,8 @@ void ImmBeliefUpdate::PredictHypothesis(int c, const Hypothesis& h, const Eigen:
                                         ImmWorkspace* ws) const {
   const int q = h.mode;
   const double w = h.weight;
-  PredictSource(q, h.mean, h.covariance, u, ws);
+  KeepOrMatchBounds(q, h, ws);
+  PredictSource(q, ws->source_mean_, ws->source_cov_, u, ws);
   MoveBox(q, h, u, ws);
   const CensoredSplitWorkspace& split = ws->split_;
   split_.Split(ws->predicted_mean_, ws->predicted_cov_, ws->source_lo_, ws->source_hi_,

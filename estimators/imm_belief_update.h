@@ -86,7 +86,10 @@ class ImmWorkspace {
   Eigen::MatrixXd predicted_cov_;          // n x n
   Eigen::MatrixXd F_x_, F_u_, H_;          // Jacobians of a nonlinear mode
   Eigen::VectorXd z_hat_;                  // k
+  Eigen::VectorXd source_mean_;            // n: the source's parent before the motion
+  Eigen::MatrixXd source_cov_;             // n x n
   Eigen::VectorXd source_lo_, source_hi_;  // n: the source's box after the motion
+  std::vector<char> keeps_bound_;          // n: whether each coordinate keeps its bounds
   std::vector<Entry> entries_;             // the predicted hypotheses of one start component
   int num_entries_ = 0;
   std::vector<int> order_;     // entries by decreasing weight
@@ -167,8 +170,11 @@ class ImmBeliefUpdate {
   // One source hypothesis's prediction through its mode (into ws->predicted_*).
   void PredictSource(int q, const Eigen::VectorXd& mu, const Eigen::MatrixXd& Sigma,
                      const Eigen::VectorXd& u, ImmWorkspace* ws) const;
-  // The source's box after the motion of mode q: its bounds moved in the coordinates that mode q
-  // only shifts or scales without noise, unbounded in the others.
+  // Which coordinates of hypothesis h keep their bounds through mode q's motion
+  // (ws->keeps_bound_), and its parent with the others' truncation folded in (ws->source_*).
+  void KeepOrMatchBounds(int q, const Hypothesis& h, ImmWorkspace* ws) const;
+  // The source's box after the motion of mode q: the kept bounds moved with the state, unbounded
+  // in the other coordinates.
   void MoveBox(int q, const Hypothesis& h, const Eigen::VectorXd& u, ImmWorkspace* ws) const;
   // Row c of the transition from the split of its prediction; returns whether it fell back.
   bool TransitionRow(int c, int q, ImmWorkspace* ws) const;
@@ -191,9 +197,9 @@ class ImmBeliefUpdate {
     bool affine_observation = false;
     Eigen::MatrixXd A, B, C, V, W;
     Eigen::VectorXd c, d;
-    // Per coordinate: whether the mode maps it alone (row k of A is a_k e_k', no noise into it),
-    // so that a bound on it stays a bound.
-    std::vector<bool> keeps_bound;
+    // Per coordinate: whether the mode maps it alone (row k of A is a_k e_k'), so that a bound on
+    // it can stay a bound.
+    std::vector<bool> maps_alone;
   };
 
   HybridModel model_;
