@@ -1,6 +1,7 @@
 #include "hpomdp/estimators/censored_region_split.h"
 
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -19,19 +20,12 @@ constexpr double kPieceFloor = 1e-14;
 constexpr int kBelow = 0, kInside = 1, kAbove = 2;
 // Pieces per split: three coordinates at a wall at once (3^3); more are left out.
 constexpr int kMaxPieces = 27;
+// Distinct bounds per coordinate whose tails a split keeps (walls, regions, cells, support).
+constexpr int kTailCache = 24;
 
 bool IsPointCoordinate(double mean, double var) {
   const double scale = std::fmax(1.0, std::abs(mean));
   return !(var > 1e-24 * scale * scale);
-}
-
-// P(a < X < b) of N(mean, sd^2) for a <= b (infinite allowed), without cancellation in the tails.
-double IntervalMass(double mean, double sd, double a, double b) {
-  if (!(a < b)) return 0.0;
-  const double lo = (a - mean) / sd, hi = (b - mean) / sd;
-  if (lo >= 0.0) return NormalCdf(-lo) - NormalCdf(-hi);
-  if (hi <= 0.0) return NormalCdf(hi) - NormalCdf(lo);
-  return 1.0 - NormalCdf(lo) - NormalCdf(-hi);
 }
 
 // The boxes that tile what the (disjoint) box regions of the modes other than `skip` leave of
@@ -99,7 +93,12 @@ CensoredSplitWorkspace::CensoredSplitWorkspace(int n, int Q, int cells, int capa
       moments_cov_(Eigen::MatrixXd::Zero(n, n)),
       scratch_(Eigen::VectorXd::Zero(n)),
       normal_(Eigen::VectorXd::Zero(n)),
-      cell_masses_(Eigen::VectorXd::Zero(cells)) {}
+      cell_masses_(Eigen::VectorXd::Zero(cells)),
+      sd_(Eigen::VectorXd::Zero(n)),
+      tail_values_(Eigen::MatrixXd::Zero(n, kTailCache)),
+      tail_below_(Eigen::MatrixXd::Zero(n, kTailCache)),
+      tail_above_(Eigen::MatrixXd::Zero(n, kTailCache)),
+      tail_count_(Eigen::VectorXi::Zero(n)) {}
 
 CensoredRegionSplit::CensoredRegionSplit(const HybridModel& model, Eigen::VectorXd lower,
                                          Eigen::VectorXd upper, RegionMassOptions mass)
@@ -139,8 +138,16 @@ void CensoredRegionSplit::Split(const Eigen::VectorXd& mean, const Eigen::Matrix
   ws->masses.setZero();
   ws->num_parts = 0;
   ws->pieces = 0;
-  ChooseStates(mean, cov, ws);
   const Eigen::Index n = mean.size();
+  ws->uncorrelated_ = true;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    ws->sd_(i) = std::sqrt(std::fmax(cov(i, i), 0.0));
+    ws->tail_count_(i) = 0;
+    for (Eigen::Index j = 0; j < i && ws->uncorrelated_; ++j) {
+      ws->uncorrelated_ = std::abs(cov(i, j)) <= 1e-12 * ws->sd_(i) * ws->sd_(j);
+    }
+  }
+  ChooseStates(mean, cov, ws);
   auto allowed = [ws](Eigen::Index k, int s) {
     return (s == kBelow ? ws->below_(k) : s == kInside ? ws->inside_(k) : ws->above_(k)) != 0;
   };
@@ -151,11 +158,12 @@ void CensoredRegionSplit::Split(const Eigen::VectorXd& mean, const Eigen::Matrix
   };
   for (Eigen::Index k = 0; k < n; ++k) ws->state_(k) = first(k);
   // The law's mass in the support: the pieces' masses are divided by it.
-  const double support_mass = std::fmax(
-      mass_.ExactBoxMass(ws->support_lo_, ws->support_hi_, mean, cov, &ws->mass_ws_), 1e-300);
+  const double support_mass =
+      std::fmax(BoxMass(mean, cov, ws->support_lo_, ws->support_hi_, 0.0, ws), 1e-300);
   for (;;) {
     if (ws->pieces < kMaxPieces && PieceBox(nullptr, ws)) {
-      const double mass = mass_.ExactBoxMass(ws->box_lo_, ws->box_hi_, mean, cov, &ws->mass_ws_);
+      const double mass =
+          BoxMass(mean, cov, ws->box_lo_, ws->box_hi_, kPieceFloor * support_mass, ws);
       if (mass > kPieceFloor * support_mass) {
         ++ws->pieces;
         SplitPiece(mean, cov, mass / support_mass, support_mass, ws);
@@ -188,12 +196,11 @@ void CensoredRegionSplit::ChooseStates(const Eigen::VectorXd& mean, const Eigen:
       continue;
     }
     // The marginal masses of the three states within the support, relative to the support's.
-    const double sd = std::sqrt(var);
-    const double scale = std::fmax(IntervalMass(m, sd, slo, shi), 1e-300);
-    ws->below_(k) = IntervalMass(m, sd, slo, std::fmin(lo, shi)) > kPieceFloor * scale;
-    ws->above_(k) = IntervalMass(m, sd, std::fmax(hi, slo), shi) > kPieceFloor * scale;
+    const double scale = std::fmax(CachedInterval(k, m, slo, shi, ws), 1e-300);
+    ws->below_(k) = CachedInterval(k, m, slo, std::fmin(lo, shi), ws) > kPieceFloor * scale;
+    ws->above_(k) = CachedInterval(k, m, std::fmax(hi, slo), shi, ws) > kPieceFloor * scale;
     ws->inside_(k) =
-        IntervalMass(m, sd, std::fmax(lo, slo), std::fmin(hi, shi)) > kPieceFloor * scale ||
+        CachedInterval(k, m, std::fmax(lo, slo), std::fmin(hi, shi), ws) > kPieceFloor * scale ||
         (!ws->below_(k) && !ws->above_(k));
   }
 }
@@ -235,14 +242,9 @@ void CensoredRegionSplit::PieceGaussian(const Eigen::VectorXd& mean, const Eigen
     ws->piece_lo_(k) = ws->box_lo_(k);
     ws->piece_hi_(k) = ws->box_hi_(k);
     if (ws->state_(k) == kInside) continue;
-    ws->scratch_.setConstant(-kInf);
-    ws->normal_.setConstant(kInf);
-    ws->scratch_(k) = ws->box_lo_(k);
-    ws->normal_(k) = ws->box_hi_(k);
-    try {
-      TruncateGaussianToBox(ws->scratch_, ws->normal_, &ws->piece_mean_, &ws->piece_cov_);
-    } catch (const std::runtime_error&) {
-      // Too ill-conditioned to condition: the coordinate is put on its wall all the same.
+    if (ws->box_lo_(k) < ws->box_hi_(k)) {
+      TruncateGaussianCoordinate(static_cast<int>(k), ws->box_lo_(k), ws->box_hi_(k),
+                                 &ws->piece_mean_, &ws->piece_cov_);
     }
     const double wall = ws->state_(k) == kBelow ? lower_(k) : upper_(k);
     ws->piece_mean_(k) = wall;
@@ -267,7 +269,7 @@ void CensoredRegionSplit::SplitPiece(const Eigen::VectorXd& mean, const Eigen::M
     }
     if (!PieceBox(&*regions_[q], ws)) continue;
     const double m =
-        mass_.ExactBoxMass(ws->box_lo_, ws->box_hi_, mean, cov, &ws->mass_ws_) / support_mass;
+        BoxMass(mean, cov, ws->box_lo_, ws->box_hi_, kPieceFloor * support_mass, ws) / support_mass;
     rest -= m;
     RegionPartBox(ws);
     AddPart(q, -1, m, ws->box_lo_, ws->box_hi_, ws->piece_mean_, ws->piece_cov_, ws);
@@ -289,7 +291,8 @@ void CensoredRegionSplit::AddDefaultParts(const Eigen::VectorXd& mean, const Eig
   for (int c = 0; c < cells; ++c) {
     ws->cell_masses_(c) =
         PieceBox(&cells_[c], ws)
-            ? mass_.ExactBoxMass(ws->box_lo_, ws->box_hi_, mean, cov, &ws->mass_ws_) / support_mass
+            ? BoxMass(mean, cov, ws->box_lo_, ws->box_hi_, kPieceFloor * support_mass, ws) /
+                  support_mass
             : 0.0;
     total += ws->cell_masses_(c);
   }
@@ -300,6 +303,67 @@ void CensoredRegionSplit::AddDefaultParts(const Eigen::VectorXd& mean, const Eig
     AddPart(default_mode_, c, rest * ws->cell_masses_(c) / total, ws->box_lo_, ws->box_hi_,
             ws->piece_mean_, ws->piece_cov_, ws);
   }
+}
+
+double CensoredRegionSplit::CachedInterval(Eigen::Index k, double mean, double a, double b,
+                                           CensoredSplitWorkspace* ws) {
+  if (!(a < b)) return 0.0;
+  const double sd = ws->sd_(k);
+  // The tails at a bound: the smaller one by erfc, the other as its complement, once per bound.
+  auto tails = [&](double v, double* below, double* above) {
+    if (v == -kInf || v == kInf) {
+      *below = v == kInf ? 1.0 : 0.0;
+      *above = 1.0 - *below;
+      return;
+    }
+    const int count = ws->tail_count_(k);
+    for (int i = 0; i < count; ++i) {
+      if (ws->tail_values_(k, i) == v) {
+        *below = ws->tail_below_(k, i);
+        *above = ws->tail_above_(k, i);
+        return;
+      }
+    }
+    const double z = (v - mean) / (sd * std::numbers::sqrt2);
+    if (z < 0.0) {
+      *below = 0.5 * std::erfc(-z);
+      *above = 1.0 - *below;
+    } else {
+      *above = 0.5 * std::erfc(z);
+      *below = 1.0 - *above;
+    }
+    if (count < kTailCache) {
+      ws->tail_values_(k, count) = v;
+      ws->tail_below_(k, count) = *below;
+      ws->tail_above_(k, count) = *above;
+      ws->tail_count_(k) = count + 1;
+    }
+  };
+  double a_below, a_above, b_below, b_above;
+  tails(a, &a_below, &a_above);
+  tails(b, &b_below, &b_above);
+  // The difference in the tail the interval lies in, without cancellation.
+  if (a >= mean) return std::fmax(a_above - b_above, 0.0);
+  if (b <= mean) return std::fmax(b_below - a_below, 0.0);
+  return std::fmax(1.0 - a_below - b_above, 0.0);
+}
+
+double CensoredRegionSplit::BoxMass(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                                    const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                                    double negligible, CensoredSplitWorkspace* ws) const {
+  if (!ws->uncorrelated_) return mass_.ExactBoxMass(lo, hi, mean, cov, &ws->mass_ws_, negligible);
+  double mass = 1.0;
+  for (Eigen::Index k = 0; k < mean.size(); ++k) {
+    if (lo(k) == -kInf && hi(k) == kInf) continue;
+    if (!(ws->sd_(k) > 0.0)) {  // known exactly: in the box or not
+      if (mean(k) < lo(k) || mean(k) > hi(k)) return 0.0;
+      continue;
+    }
+    const double inside = CachedInterval(k, mean(k), lo(k), hi(k), ws);
+    if (!(inside > 0.0) || inside < negligible) return 0.0;
+    mass *= inside;
+  }
+  return mass;
 }
 
 void CensoredRegionSplit::AddPart(int mode, int cell, double mass, const Eigen::VectorXd& lo,

@@ -67,6 +67,12 @@ class CensoredSplitWorkspace {
   Eigen::MatrixXd moments_cov_;              // n x n
   Eigen::VectorXd scratch_, normal_;         // n
   Eigen::VectorXd cell_masses_;              // cells: one piece's box masses in each cell
+  // Per coordinate of the law's Gaussian: its sd, and the tails P(X_k < v), P(X_k > v) of the
+  // bounds v met in this split (a box mass of an uncorrelated Gaussian is a product of them).
+  Eigen::VectorXd sd_;
+  bool uncorrelated_ = false;
+  Eigen::MatrixXd tail_values_, tail_below_, tail_above_;  // n x kTailCache
+  Eigen::VectorXi tail_count_;                             // n
 };
 
 /// Y = clamp(X) with X ~ N(mean, cov) truncated to a support box: the plant's walls stop the
@@ -133,6 +139,13 @@ class CensoredRegionSplit {
   // `support_mass`; ws->box_* holds its box of X).
   void SplitPiece(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, double mass,
                   double support_mass, CensoredSplitWorkspace* ws) const;
+  // P(X in [lo, hi]) of the law's Gaussian (mean, cov): from the cached tails when it is
+  // uncorrelated, else ExactBoxMass; 0 when some coordinate holds less than `negligible`.
+  double BoxMass(const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, const Eigen::VectorXd& lo,
+                 const Eigen::VectorXd& hi, double negligible, CensoredSplitWorkspace* ws) const;
+  // P(a < X_k < b) from the cached tails of coordinate k.
+  static double CachedInterval(Eigen::Index k, double mean, double a, double b,
+                               CensoredSplitWorkspace* ws);
   // Appends a part of the Gaussian (mean, cov) on the box [lo, hi].
   void AddPart(int mode, int cell, double mass, const Eigen::VectorXd& lo,
                const Eigen::VectorXd& hi, const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <numbers>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -269,7 +271,7 @@ Scalar GaussianRegionMass::LimitsMass(MassEstimator estimator, int r,
 template <class Scalar>
 Scalar GaussianRegionMass::ExactBoxMass(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                                         const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
-                                        RegionMassWorkspace<Scalar>* ws) const {
+                                        RegionMassWorkspace<Scalar>* ws, double negligible) const {
   if (lower.size() != n_ || upper.size() != n_ || mean.size() != n_ || cov.rows() != n_ ||
       cov.cols() != n_) {
     throw std::invalid_argument(
@@ -281,6 +283,9 @@ Scalar GaussianRegionMass::ExactBoxMass(const Eigen::VectorXd& lower, const Eige
   if (ws->capacity_ < capacity_) {
     throw std::logic_error("GaussianRegionMass::ExactBoxMass: workspace made by another object");
   }
+  if constexpr (std::is_same_v<Scalar, double>) {
+    return RelaxedBoxMass(lower, upper, mean, cov, negligible, ws);
+  }
   ws->full_mean_ = mean;
   ws->full_cov_ = cov;
   const int D = std::max(MaxDerivativeSize(mean), MaxDerivativeSize(cov));
@@ -289,6 +294,64 @@ Scalar GaussianRegionMass::ExactBoxMass(const Eigen::VectorXd& lower, const Eige
     MakeCoherentAll(&ws->full_cov_, D);
   }
   return BoxLimitsMass(MassEstimator::kExact, lower, upper, ws);
+}
+
+double GaussianRegionMass::RelaxedBoxMass(const Eigen::VectorXd& lower,
+                                          const Eigen::VectorXd& upper,
+                                          const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
+                                          double negligible, RegionMassWorkspace<double>* ws) const {
+  // A coordinate whose marginal puts less than 1e-17 beyond its bounds is taken as unbounded (the
+  // mass changes by less than that), and a known one (variance 0, so its covariances are 0 too)
+  // inside its bounds drops out: the correlated integral then has only the coordinates that cut.
+  // Each remaining coordinate's interval mass bounds the box's: below `negligible`, it is 0.
+  constexpr double kNegligible = 1e-17;
+  int r = 0;
+  double product = 1.0;
+  for (int i = 0; i < n_; ++i) {
+    const double lo = lower(i), hi = upper(i), m = mean(i), var = cov(i, i);
+    if (lo == -kInf && hi == kInf) continue;
+    if (!(var > 0.0)) {
+      if (m < lo || m > hi) return 0.0;
+      continue;
+    }
+    const double sd = std::sqrt(var), k = 1.0 / (sd * std::numbers::sqrt2);
+    // A bound 9 sd beyond the mean cuts off less than 1e-18; an interval 9 sd out holds less.
+    if (lo > m + 9.0 * sd || hi < m - 9.0 * sd) {
+      if (negligible >= 1e-18) return 0.0;
+    }
+    const double below = lo < m - 9.0 * sd ? 0.0 : 0.5 * std::erfc((m - lo) * k);
+    const double above = hi > m + 9.0 * sd ? 0.0 : 0.5 * std::erfc((hi - m) * k);
+    if (below <= kNegligible && above <= kNegligible) continue;
+    // The interval's mass without cancellation: a difference of the tail the interval lies in.
+    double inside = 1.0 - below - above;
+    if (lo > m) inside = 0.5 * std::erfc((lo - m) * k) - above;
+    if (hi < m) inside = 0.5 * std::erfc((m - hi) * k) - below;
+    inside = std::fmax(inside, 0.0);
+    if (!(inside >= negligible) || inside == 0.0) return 0.0;
+    product *= inside;
+    ws->lo_(r) = inside;  // kept for the one-coordinate and diagonal cases below
+    ws->index_(r++) = i;
+  }
+  if (r <= 1) return r == 0 ? 1.0 : ws->lo_(0);
+  // Correlations below 1e-12 (round-off of a moment match) change the mass by less than that:
+  // the coordinates are then independent.
+  bool diagonal = true;
+  for (int a = 0; a < r && diagonal; ++a) {
+    const int i = ws->index_(a);
+    for (int b = 0; b < a && diagonal; ++b) {
+      const int j = ws->index_(b);
+      diagonal = std::abs(cov(i, j)) <= 1e-12 * std::sqrt(cov(i, i) * cov(j, j));
+    }
+  }
+  if (diagonal) return product;
+  for (int a = 0; a < r; ++a) {
+    const int i = ws->index_(a);
+    ws->mean_(a) = mean(i);
+    ws->lo_(a) = lower(i);
+    ws->hi_(a) = upper(i);
+    for (int b = 0; b < r; ++b) ws->cov_(a, b) = cov(i, ws->index_(b));
+  }
+  return LimitsMass(MassEstimator::kExact, r, ws);
 }
 
 template <class Scalar>
@@ -457,7 +520,7 @@ void GaussianRegionMass::MonteCarloMasses(const std::vector<std::optional<GuardS
                                          const MatrixX<S>&, RegionMassWorkspace<S>*) const;      \
   template S GaussianRegionMass::ExactBoxMass<S>(const Eigen::VectorXd&, const Eigen::VectorXd&, \
                                                  const VectorX<S>&, const MatrixX<S>&,           \
-                                                 RegionMassWorkspace<S>*) const;
+                                                 RegionMassWorkspace<S>*, double) const;
 
 HPOMDP_INSTANTIATE(double)
 HPOMDP_INSTANTIATE(AutoDiff)

@@ -111,11 +111,14 @@ class GaussianRegionMass {
               const MatrixX<Scalar>& cov, RegionMassWorkspace<Scalar>* ws) const;
 
   /// Mass of N(mean, cov) in the box lower <= x <= upper (exact estimator (a)), without allocating.
-  /// Throws std::invalid_argument if the sizes differ from num_states.
+  /// In double, a bound that cuts off less than 1e-17 of its coordinate's marginal is left out
+  /// (the mass changes by less than that), so that only the coordinates that cut enter the
+  /// correlated integral, and a box some coordinate of which holds less than `negligible` of its
+  /// marginal gets 0. Throws std::invalid_argument if the sizes differ from num_states.
   template <class Scalar>
   Scalar ExactBoxMass(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                       const VectorX<Scalar>& mean, const MatrixX<Scalar>& cov,
-                      RegionMassWorkspace<Scalar>* ws) const;
+                      RegionMassWorkspace<Scalar>* ws, double negligible = 0.0) const;
 
   /// Monte-Carlo estimator (c): draws num_samples points mean + L xi from *rng once and returns in
   /// (*masses)(i) the fraction inside regions[i] (the same samples for all regions, as in the
@@ -138,6 +141,10 @@ class GaussianRegionMass {
   Scalar SovMass(int r, const Eigen::MatrixXd& points, RegionMassWorkspace<Scalar>* ws) const;
   template <class Scalar>
   Scalar LimitsMass(MassEstimator estimator, int r, RegionMassWorkspace<Scalar>* ws) const;
+  // ExactBoxMass in double, with the coordinates that do not cut left out.
+  double RelaxedBoxMass(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                        const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov, double negligible,
+                        RegionMassWorkspace<double>* ws) const;
   // Mass of the box lower <= x <= upper of the Gaussian in ws->full_mean_, ws->full_cov_.
   template <class Scalar>
   Scalar BoxLimitsMass(MassEstimator estimator, const Eigen::VectorXd& lower,

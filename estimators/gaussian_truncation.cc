@@ -77,6 +77,13 @@ Violation MarginalViolation(double lower, double upper, double mean, double var)
   const double sd = std::sqrt(var);
   const double a = (lower - mean) / sd, b = (upper - mean) / sd;
   Violation v;
+  // Both bounds more than 9 standard deviations out: less than 1e-18 outside, far below the
+  // tolerance, whatever erfc would say (the same decision without its cost).
+  if (a < -9.0 && b > 9.0) {
+    v.outside = 0.0;
+    v.log_inside = 0.0;
+    return v;
+  }
   v.outside = 0.5 * std::erfc(b / std::numbers::sqrt2) + 0.5 * std::erfc(-a / std::numbers::sqrt2);
   v.log_inside =
       v.outside < 0.5 ? std::log1p(-v.outside) : StandardTruncatedNormalMoments(a, b).log_mass;
@@ -241,6 +248,19 @@ double TruncateGaussianToHalfSpace(const Eigen::VectorXd& a, double beta, Eigen:
     }
   }
   return t.log_mass;
+}
+
+void TruncateGaussianCoordinate(int i, double lower, double upper, Eigen::VectorXd* mean,
+                                Eigen::MatrixXd* cov) {
+  if (i < 0 || i >= mean->size() || cov->rows() != mean->size() || cov->cols() != mean->size()) {
+    throw std::invalid_argument("TruncateGaussianCoordinate: coordinate " + std::to_string(i) +
+                                " of a Gaussian of " + std::to_string(mean->size()) + " states");
+  }
+  if (!(lower < upper)) {
+    throw std::invalid_argument("TruncateGaussianCoordinate: need lower < upper");
+  }
+  if (IsPoint((*mean)(i), (*cov)(i, i))) return;
+  TruncateCoordinate(i, lower, upper, mean, cov);
 }
 
 }  // namespace hpomdp

@@ -37,6 +37,13 @@ TruncatedNormalMoments StandardTruncatedNormalMoments(double a, double b);
 int TruncateGaussianToBox(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                           Eigen::VectorXd* mean, Eigen::MatrixXd* cov);
 
+/// Conditions N(mean, cov) on coordinate i lying in [lower, upper] (lower < upper, either may be
+/// infinite) in place, exactly: coordinate i's truncated-normal mean and variance, the others
+/// following through the correlations (one step of TruncateGaussianToBox). A coordinate of
+/// variance 0 is left as it is. Throws std::invalid_argument for a bad index or interval.
+void TruncateGaussianCoordinate(int i, double lower, double upper, Eigen::VectorXd* mean,
+                                Eigen::MatrixXd* cov);
+
 /// Conditions N(mean, cov) on the half-space a'x <= beta in place, exactly (a one-dimensional
 /// truncation of a'x, the rest following through the correlations), without allocating. Returns
 /// log P(a'x <= beta) of the Gaussian before conditioning; when that is -inf (a degenerate

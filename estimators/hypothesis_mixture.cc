@@ -56,6 +56,12 @@ void HypothesisMixture::CalcSummary(int num_modes, HybridBelief* summary) const 
     summary->mutable_component_modes()[c] = h.mode;
     b(h.mode) += h.weight;
     if (!(h.weight > 0.0)) continue;
+    bool binds = false;  // a bound within 9 sd cuts off more than 1e-18
+    for (Eigen::Index k = 0; k < n && !binds; ++k) {
+      const double reach = 9.0 * std::sqrt(std::fmax(h.covariance(k, k), 0.0));
+      binds = h.lower(k) > h.mean(k) - reach || h.upper(k) < h.mean(k) + reach;
+    }
+    if (!binds) continue;
     try {
       TruncateGaussianToBox(h.lower, h.upper, &mean, &cov);
     } catch (const std::runtime_error&) {
