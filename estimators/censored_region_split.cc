@@ -1,8 +1,8 @@
 #include "hpomdp/estimators/censored_region_split.h"
 
 #include <cmath>
-#include <numbers>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -289,11 +289,10 @@ void CensoredRegionSplit::AddDefaultParts(const Eigen::VectorXd& mean, const Eig
   const int cells = static_cast<int>(cells_.size());
   double total = 0.0;
   for (int c = 0; c < cells; ++c) {
-    ws->cell_masses_(c) =
-        PieceBox(&cells_[c], ws)
-            ? BoxMass(mean, cov, ws->box_lo_, ws->box_hi_, kPieceFloor * support_mass, ws) /
-                  support_mass
-            : 0.0;
+    ws->cell_masses_(c) = PieceBox(&cells_[c], ws) ? BoxMass(mean, cov, ws->box_lo_, ws->box_hi_,
+                                                             kPieceFloor * support_mass, ws) /
+                                                         support_mass
+                                                   : 0.0;
     total += ws->cell_masses_(c);
   }
   if (!(total > 0.0)) return;

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
-#include <numbers>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "hpomdp/estimators/normal_distribution.h"
 #include "hpomdp/framework/math/cholesky.h"
@@ -297,9 +297,9 @@ Scalar GaussianRegionMass::ExactBoxMass(const Eigen::VectorXd& lower, const Eige
 }
 
 double GaussianRegionMass::RelaxedBoxMass(const Eigen::VectorXd& lower,
-                                          const Eigen::VectorXd& upper,
-                                          const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov,
-                                          double negligible, RegionMassWorkspace<double>* ws) const {
+                                          const Eigen::VectorXd& upper, const Eigen::VectorXd& mean,
+                                          const Eigen::MatrixXd& cov, double negligible,
+                                          RegionMassWorkspace<double>* ws) const {
   // A coordinate whose marginal puts less than 1e-17 beyond its bounds is taken as unbounded (the
   // mass changes by less than that), and a known one (variance 0, so its covariances are 0 too)
   // inside its bounds drops out: the correlated integral then has only the coordinates that cut.

@@ -46,3 +46,10 @@ target_link_libraries(contact_consistency_report PRIVATE hpomdp_estimator_refere
 # each): labelled long.
 hpomdp_add_test(contact_consistency_test SOURCES contact_consistency_test.cc
   LIBS hpomdp_estimator_references LABELS long)
+hpomdp_add_test(censored_region_split_test SOURCES censored_region_split_test.cc
+  LIBS hpomdp_estimator_references hpomdp::estimators)
+hpomdp_add_test(imm_belief_update_test SOURCES imm_belief_update_test.cc
+  LIBS hpomdp_estimator_references hpomdp::estimators)
+hpomdp_add_test(imm_belief_estimator_test SOURCES imm_belief_estimator_test.cc
+  LIBS hpomdp_estimator_references hpomdp::estimators)
+hpomdp_add_test(hypothesis_mixture_test SOURCES hypothesis_mixture_test.cc LIBS hpomdp::estimators)
