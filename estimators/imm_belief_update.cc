@@ -320,8 +320,16 @@ void ImmBeliefUpdate::AssignSlots(int l, ImmWorkspace* ws) const {
     ws->slot_of_[i] = -1;
     if (ws->entries_[i].a0 > 0.0) ws->order_[used++] = i;
   }
-  std::stable_sort(ws->order_.begin(), ws->order_.begin() + used,
-                   [ws](int a, int b) { return ws->entries_[a].a0 > ws->entries_[b].a0; });
+  // By decreasing weight, ties in the order the entries were made (an insertion sort: stable and,
+  // unlike std::stable_sort, without a buffer to allocate).
+  for (int r = 1; r < used; ++r) {
+    const int i = ws->order_[r];
+    int t = r;
+    for (; t > 0 && ws->entries_[ws->order_[t - 1]].a0 < ws->entries_[i].a0; --t) {
+      ws->order_[t] = ws->order_[t - 1];
+    }
+    ws->order_[t] = i;
+  }
   // Every mode's heaviest hypothesis gets a slot, then the heaviest others while slots remain.
   int slots = 0;
   for (int pass = 0; pass < 2; ++pass) {

@@ -27,8 +27,8 @@ HybridModel OneDimensionalBand() {
   const Eigen::MatrixXd one = Eigen::MatrixXd::Identity(1, 1);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(1);
   std::vector<ModeSpec> modes;
-  modes.push_back(ModeSpec::Affine("free", one, one, zero, one, zero, 0 * one, 15 * one,
-                                   std::nullopt));
+  modes.push_back(
+      ModeSpec::Affine("free", one, one, zero, one, zero, 0 * one, 15 * one, std::nullopt));
   modes.push_back(ModeSpec::Affine(
       "band", one, one, zero, one, zero, 0 * one, 0.01 * one,
       GuardSet::Box(Eigen::VectorXd::Constant(1, -kInf), Eigen::VectorXd::Constant(1, -1.9))));

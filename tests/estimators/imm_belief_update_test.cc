@@ -49,8 +49,7 @@ TEST(ImmBeliefUpdateTest, OneModeWithoutWallsIsTheTextbookKalmanFilter) {
   const ImmBeliefUpdate update(s.Model());
   Eigen::Vector2d x(1.0, -0.5);
   Eigen::Matrix2d P{{2.0, 0.3}, {0.3, 1.0}};
-  HypothesisMixture b =
-      update.MakeMixture(HybridBelief::Gaussian(x, P, Eigen::VectorXd::Ones(1)));
+  HypothesisMixture b = update.MakeMixture(HybridBelief::Gaussian(x, P, Eigen::VectorXd::Ones(1)));
   ImmWorkspace ws = update.MakeWorkspace(1);
   const std::vector<double> controls = {1.0, -0.5, 0.25, 2.0, 0.0, -1.5};
   const std::vector<double> measurements = {1.7, 0.4, -0.9, 2.2, 1.1, 0.0};
