@@ -59,6 +59,7 @@ ImmWorkspace::ImmWorkspace(int n, int m, int k, int Q, int L, int H, CensoredSpl
       source_lo_(Eigen::VectorXd::Zero(n)),
       source_hi_(Eigen::VectorXd::Zero(n)),
       keeps_bound_(n, 0),
+      row_(Eigen::VectorXd::Zero(Q)),
       entries_(Q + 4 * H * Q, Entry{0, -1, 0, 0, 0, 0.0, Eigen::VectorXd::Zero(n),
                                     Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, n),
                                     Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)}),
@@ -115,6 +116,17 @@ ImmBeliefUpdate::ImmBeliefUpdate(HybridModel model, ImmBeliefUpdateOptions optio
     }
     modes_.push_back(std::move(data));
   }
+  other_dynamics_.assign(Q, {});
+  for (int i = 0; i < Q; ++i) {
+    for (int j = 0; j < Q; ++j) {
+      if (j != i && !SameDynamics(modes_[i], modes_[j])) other_dynamics_[i].push_back(j);
+    }
+  }
+}
+
+bool ImmBeliefUpdate::SameDynamics(const ModeData& a, const ModeData& b) {
+  return a.affine_dynamics && b.affine_dynamics && a.A == b.A && a.B == b.B && a.c == b.c &&
+         a.V == b.V;
 }
 
 ImmWorkspace ImmBeliefUpdate::MakeWorkspace(int num_groups) const {
@@ -231,7 +243,7 @@ void ImmBeliefUpdate::MoveBox(int q, const Hypothesis& h, const Eigen::VectorXd&
   }
 }
 
-bool ImmBeliefUpdate::TransitionRow(int c, int q, ImmWorkspace* ws) const {
+bool ImmBeliefUpdate::TransitionRow(int q, ImmWorkspace* ws) const {
   const int Q = model_.num_modes();
   const double eps = options_.transition.epsilon;
   const Eigen::VectorXd& masses = ws->split_.masses;
@@ -244,7 +256,7 @@ bool ImmBeliefUpdate::TransitionRow(int c, int q, ImmWorkspace* ws) const {
     if (edges_(q, j)) {
       p = fallback ? (j == q ? along_edges : 0.0) : along_edges * masses(j) / edge_mass;
     }
-    ws->transition(c, j) = p;
+    ws->row_(j) = p;
   }
   return fallback;
 }
@@ -290,18 +302,16 @@ void ImmBeliefUpdate::AddToEntry(const CensoredPart& part, double w, ImmWorkspac
   }
 }
 
-void ImmBeliefUpdate::PredictHypothesis(int c, const Hypothesis& h, const Eigen::VectorXd& u,
-                                        ImmWorkspace* ws) const {
-  const int q = h.mode;
-  const double w = h.weight;
-  KeepOrMatchBounds(q, h, ws);
-  PredictSource(q, ws->source_mean_, ws->source_cov_, u, ws);
-  MoveBox(q, h, u, ws);
+bool ImmBeliefUpdate::PredictBy(int d, const Hypothesis& h, double w, const Eigen::VectorXd& u,
+                                ImmWorkspace* ws) const {
+  KeepOrMatchBounds(d, h, ws);
+  PredictSource(d, ws->source_mean_, ws->source_cov_, u, ws);
+  MoveBox(d, h, u, ws);
   const CensoredSplitWorkspace& split = ws->split_;
   split_.Split(ws->predicted_mean_, ws->predicted_cov_, ws->source_lo_, ws->source_hi_,
                &ws->split_);
   ws->split_pieces += split.pieces;
-  if (TransitionRow(c, q, ws)) ++ws->fallback_rows;
+  const bool fallback = TransitionRow(h.mode, ws);
   // Every transition carries the prediction's part in its target's region: along an edge with
   // the edge's probability, without one with epsilon; a row that kept its mode but has no part in
   // it hands on only its epsilons.
@@ -309,8 +319,20 @@ void ImmBeliefUpdate::PredictHypothesis(int c, const Hypothesis& h, const Eigen:
     const CensoredPart& part = split.parts[p];
     const double mode_mass = split.masses(part.mode);
     if (!(mode_mass > 0.0)) continue;
-    AddToEntry(part, w * ws->transition(c, part.mode) * part.mass / mode_mass, ws);
+    AddToEntry(part, w * ws->row_(part.mode) * part.mass / mode_mass, ws);
   }
+  return fallback;
+}
+
+void ImmBeliefUpdate::PredictHypothesis(int c, const Hypothesis& h, const Eigen::VectorXd& u,
+                                        ImmWorkspace* ws) const {
+  // Its own mode's motion, and with epsilon each the motion of every mode whose dynamics differ.
+  const std::vector<int>& others = other_dynamics_[h.mode];
+  const double eps = options_.transition.epsilon;
+  const double own = h.weight * (1.0 - eps * static_cast<double>(others.size()));
+  if (PredictBy(h.mode, h, own, u, ws)) ++ws->fallback_rows;
+  ws->transition.row(c) = ws->row_.transpose();
+  for (int d : others) PredictBy(d, h, h.weight * eps, u, ws);
 }
 
 void ImmBeliefUpdate::AssignSlots(int l, ImmWorkspace* ws) const {

@@ -90,6 +90,7 @@ class ImmWorkspace {
   Eigen::MatrixXd source_cov_;             // n x n
   Eigen::VectorXd source_lo_, source_hi_;  // n: the source's box after the motion
   std::vector<char> keeps_bound_;          // n: whether each coordinate keeps its bounds
+  Eigen::VectorXd row_;                    // Q: one motion's transition row
   std::vector<Entry> entries_;             // the predicted hypotheses of one start component
   int num_entries_ = 0;
   std::vector<int> order_;     // entries by decreasing weight
@@ -114,7 +115,11 @@ class ImmWorkspace {
 ///   its mode (probability 1 - epsilon times the number of modes without an edge). Every
 ///   transition carries the prediction's part in its target's region, so that a hypothesis always
 ///   lies in its mode's region; a row that kept its mode but has no part there hands on only its
-///   epsilons.
+///   epsilons. The paper's epsilon also covers a motion the model does not foresee: with
+///   probability epsilon each, a hypothesis moves by the dynamics of every other mode whose
+///   dynamics differ from its own (the paper's wall dynamics are wrong when the control pulls away
+///   from the wall: the wall hypothesis would stay on it, refuted by every reading, with nothing
+///   to take its place).
 /// - Mixing (IMM): the parts of every source hypothesis of a start component that land in the
 ///   same mode (and cell of the default mode's region) on the same walls with the same
 ///   coordinates known exactly become one hypothesis, weighted by source weight times
@@ -176,8 +181,14 @@ class ImmBeliefUpdate {
   // The source's box after the motion of mode q: the kept bounds moved with the state, unbounded
   // in the other coordinates.
   void MoveBox(int q, const Hypothesis& h, const Eigen::VectorXd& u, ImmWorkspace* ws) const;
-  // Row c of the transition from the split of its prediction; returns whether it fell back.
-  bool TransitionRow(int c, int q, ImmWorkspace* ws) const;
+  // The transition row of a hypothesis of mode q from the split of its prediction into ws->row_;
+  // returns whether it fell back (kept its mode).
+  bool TransitionRow(int q, ImmWorkspace* ws) const;
+  // One motion of hypothesis h by mode d's dynamics, of weight w: its clamped prediction split
+  // and routed into the entries by h's mode's transition row; returns whether that row kept its
+  // mode.
+  bool PredictBy(int d, const Hypothesis& h, double w, const Eigen::VectorXd& u,
+                 ImmWorkspace* ws) const;
   // Adds weight w of part's Gaussian on its box to the entry of its mode, walls and fixed
   // coordinates.
   static void AddToEntry(const CensoredPart& part, double w, ImmWorkspace* ws);
@@ -191,6 +202,10 @@ class ImmBeliefUpdate {
                            HypothesisMixture* posterior) const;
   // Posterior weights from ws->log_joint_ (log-sum-exp), pruned.
   void Reweight(ImmWorkspace* ws, HypothesisMixture* posterior) const;
+
+  struct ModeData;
+  // Whether two modes move the state alike (both affine with the same A, B, c and V).
+  static bool SameDynamics(const ModeData& a, const ModeData& b);
 
   struct ModeData {
     bool affine_dynamics = false;
@@ -209,6 +224,8 @@ class ImmBeliefUpdate {
   std::vector<ModeData> modes_;
   Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> edges_;
   std::vector<int> non_edges_;  // Q: modes without an edge from each mode
+  // Q: the modes whose dynamics differ from each mode's (the motions tried with epsilon).
+  std::vector<std::vector<int>> other_dynamics_;
   GaussianRegionMass mass_;
 };
 

@@ -117,9 +117,9 @@ void BM_Sequence(benchmark::State& state, bool imm) {
       benchmark::DoNotOptimize(g.mean(0).data());
     }
   }
-  state.counters["per_update"] = benchmark::Counter(
-      static_cast<double>(T), benchmark::Counter::kIsIterationInvariantRate |
-                                  benchmark::Counter::kInvert);
+  state.counters["per_update"] =
+      benchmark::Counter(static_cast<double>(T), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
 }
 void BM_ImmSequence(benchmark::State& s) { BM_Sequence(s, true); }
 void BM_Gpb1Sequence(benchmark::State& s) { BM_Sequence(s, false); }

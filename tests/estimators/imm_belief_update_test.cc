@@ -44,6 +44,15 @@ HybridBelief Summary(const HypothesisMixture& mixture, int num_modes) {
   return summary;
 }
 
+// The component of a summary with positive weight in mode q (the test's mixtures have one).
+int ComponentOfMode(const HybridBelief& summary, int q) {
+  for (int l = 0; l < summary.num_components(); ++l) {
+    if (summary.component_modes()[l] == q && summary.weight(l) > 0.0) return l;
+  }
+  ADD_FAILURE() << "no component of mode " << q;
+  return 0;
+}
+
 TEST(ImmBeliefUpdateTest, OneModeWithoutWallsIsTheTextbookKalmanFilter) {
   const LinearGaussian s;
   const ImmBeliefUpdate update(s.Model());
@@ -151,6 +160,56 @@ TEST(ImmBeliefUpdateTest, AMixtureKeepsTheBeliefsModeProbabilitiesAndItsMomentsI
   // The walls are 10 sd away: the moments are the Gaussian's.
   EXPECT_LT((summary.MixtureMean() - Eigen::Vector2d(5, 5)).norm(), 1e-12);
   EXPECT_LT((summary.MixtureCovariance() - 0.5 * Eigen::Matrix2d::Identity()).norm(), 1e-12);
+}
+
+TEST(ImmBeliefUpdateTest, AHypothesisMovesByAnotherModesDynamicsWithEpsilon) {
+  // 1-D: "stuck" (B = 0, x <= 0) beside "free" (B = 1). A stuck hypothesis N(-3, 0.04) under
+  // u = 5 stays at -3 with 1 - epsilon and moves by the free dynamics to N(2, 0.04) with
+  // epsilon (the paper's epsilon for a motion the model does not foresee). A reading z = 0 of
+  // noise 1 weighs the two by their predictive densities N(0; -3, 1.04) and N(0; 2, 1.04); the
+  // moved hypothesis is then the Kalman posterior of N(2, 0.04). Its box [0, inf) is 10 sd away.
+  const auto mode = [](const char* name, double B, std::optional<GuardSet> region) {
+    const Eigen::MatrixXd one = Eigen::MatrixXd::Identity(1, 1);
+    return ModeSpec::Affine(name, one, Eigen::MatrixXd::Constant(1, 1, B), Eigen::VectorXd::Zero(1),
+                            one, Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Zero(1, 1), one,
+                            std::move(region));
+  };
+  std::vector<ModeSpec> modes;
+  modes.push_back(mode("free", 1.0, std::nullopt));
+  modes.push_back(
+      mode("stuck", 0.0,
+           GuardSet::Box(Eigen::VectorXd::Constant(1, -kInf), Eigen::VectorXd::Constant(1, 0.0))));
+  const HybridModel model(1, 1, 1, std::move(modes));
+  ImmBeliefUpdateOptions options;
+  options.domain_lower = Eigen::VectorXd::Constant(1, -100);
+  options.domain_upper = Eigen::VectorXd::Constant(1, 100);
+  const double eps = options.transition.epsilon;
+  const ImmBeliefUpdate update(model, options);
+  HypothesisMixture b(1, update.hypotheses_per_group(), 1);
+  Hypothesis& h = b.mutable_hypothesis(0);
+  h.mode = 1;
+  h.weight = 1.0;
+  h.mean = Eigen::VectorXd::Constant(1, -3.0);
+  h.covariance = Eigen::MatrixXd::Constant(1, 1, 0.04);
+  h.lower = Eigen::VectorXd::Constant(1, -kInf);
+  h.upper = Eigen::VectorXd::Constant(1, 0.0);
+  ImmWorkspace ws = update.MakeWorkspace(1);
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 5.0);
+  update.Predict(b, u, &ws, &ws.prior);
+  const HybridBelief prior = Summary(ws.prior, 2);
+  EXPECT_NEAR(prior.mode_probabilities()(0), eps, 1e-15);
+  EXPECT_NEAR(prior.mean(ComponentOfMode(prior, 0))(0), 2.0, 1e-12);
+  EXPECT_NEAR(prior.mean(ComponentOfMode(prior, 1))(0), -3.0, 1e-12);
+  HypothesisMixture posterior = b;
+  update.Update(b, u, Eigen::VectorXd::Zero(1), &ws, &posterior);
+  const double moved = eps * std::exp(-4.0 / 2.08);
+  const double stayed = (1.0 - eps) * std::exp(-9.0 / 2.08);
+  const HybridBelief summary = Summary(posterior, 2);
+  EXPECT_NEAR(summary.mode_probabilities()(0), moved / (moved + stayed), 1e-12);
+  const int moved_component = ComponentOfMode(summary, 0);
+  EXPECT_NEAR(summary.mean(moved_component)(0), 2.0 - 0.04 / 1.04 * 2.0, 1e-12);
+  EXPECT_NEAR(summary.covariance(moved_component)(0, 0), 0.04 - 0.04 * 0.04 / 1.04, 1e-12);
+  EXPECT_NEAR(summary.mean(ComponentOfMode(summary, 1))(0), -3.0 + 0.04 / 1.04 * 3.0, 1e-12);
 }
 
 TEST(ImmBeliefUpdateTest, BadInputIsNamed) {
