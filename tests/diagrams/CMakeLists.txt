@@ -8,14 +8,21 @@ target_compile_definitions(experiment_test PRIVATE
 target_compile_definitions(experiment_summary_test PRIVATE
   HPOMDP_OUTPUTS_DOC="${PROJECT_SOURCE_DIR}/docs/outputs.md")
 
-# Behaviour identity of the walled experiment (see golden_check.cmake). About 20 s in the release
-# build; labelled long, so the sanitizer pass skips it.
-add_test(NAME walled_golden_outputs
-  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:hpomdp>
-    -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1
-    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/walled_golden_outputs
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_check.cmake)
-set_tests_properties(walled_golden_outputs PROPERTIES LABELS long TIMEOUT 600)
+# Behaviour identity (see golden_check.cmake): walled, 20 runs of both planners (about 21 s on 2
+# threads in the release build, 13 s of it the hierarchical runs added to the direct ones checked
+# before), and insertion, 10 runs of both planners (about 7 s). Labelled long, so the sanitizer
+# pass skips them.
+foreach(golden walled:20 insertion:10)
+  string(REPLACE ":" ";" golden ${golden})
+  list(GET golden 0 scenario)
+  list(GET golden 1 runs)
+  add_test(NAME ${scenario}_golden_outputs
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:hpomdp> -DSCENARIO=${scenario} -DRUNS=${runs}
+      -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${scenario}_seed1
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${scenario}_golden_outputs
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_check.cmake)
+  set_tests_properties(${scenario}_golden_outputs PROPERTIES LABELS long TIMEOUT 600)
+endforeach()
 # The closed loop's steady-state step, planner aside, allocates nothing (the counter is
 # hpomdp::benchmarking's).
 hpomdp_add_test(closed_loop_allocation_test SOURCES closed_loop_allocation_test.cc

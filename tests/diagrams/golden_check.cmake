@@ -1,35 +1,37 @@
-# Behaviour identity: runs `hpomdp run walled --planner direct --runs 20 --seed 1` and compares its outputs with the
-# committed ones in golden/walled_seed1: every CSV log byte for byte, and summary.json with the timing
-# fields (plan_time_s, total_time_s, and the run records' times) and the command line removed. A refactoring must pass this unchanged; a change that
-# is meant to change results regenerates the folder in the same commit and says why.
-#   cmake -DTOOL=<hpomdp> -DGOLDEN=<dir> -DOUT=<dir> -P golden_check.cmake
-foreach(var TOOL GOLDEN OUT)
+# Behaviour identity: runs `hpomdp run SCENARIO --planner both --runs RUNS --seed 1 --threads 2` and
+# compares its outputs with the committed ones in GOLDEN: every CSV log and SVG figure byte for
+# byte, and summary.json with the timing fields (plan_time_s, total_time_s, and the run records'
+# times) and the command line removed. A refactoring must pass this unchanged; a change that is
+# meant to change results regenerates the folder in the same commit and says why (the command is
+# the one above with --out GOLDEN --no-progress).
+#   cmake -DTOOL=<hpomdp> -DSCENARIO=<name> -DRUNS=<n> -DGOLDEN=<dir> -DOUT=<dir> -P golden_check.cmake
+foreach(var TOOL SCENARIO RUNS GOLDEN OUT)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "golden_check: -D${var}=... is required")
   endif()
 endforeach()
 
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${TOOL} run walled --planner direct --runs 20 --seed 1 --threads 2
+execute_process(COMMAND ${TOOL} run ${SCENARIO} --planner both --runs ${RUNS} --seed 1 --threads 2
   --out ${OUT} --no-progress
   RESULT_VARIABLE status OUTPUT_QUIET)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "golden_check: hpomdp run exited with ${status}")
 endif()
 
-file(GLOB expected RELATIVE ${GOLDEN} ${GOLDEN}/*.csv)
-file(GLOB actual RELATIVE ${OUT} ${OUT}/*.csv)
+file(GLOB expected RELATIVE ${GOLDEN} ${GOLDEN}/*.csv ${GOLDEN}/*.svg)
+file(GLOB actual RELATIVE ${OUT} ${OUT}/*.csv ${OUT}/*.svg)
 list(SORT expected)
 list(SORT actual)
 if(NOT expected STREQUAL actual)
-  message(FATAL_ERROR "golden_check: CSV files differ: expected ${expected}, got ${actual}")
+  message(FATAL_ERROR "golden_check: the files differ: expected ${expected}, got ${actual}")
 endif()
 set(failures "")
-foreach(csv IN LISTS expected)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${GOLDEN}/${csv} ${OUT}/${csv}
+foreach(file IN LISTS expected)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${GOLDEN}/${file} ${OUT}/${file}
     RESULT_VARIABLE differs)
   if(differs)
-    list(APPEND failures ${csv})
+    list(APPEND failures ${file})
   endif()
 endforeach()
 
@@ -64,4 +66,5 @@ endif()
 if(failures)
   message(FATAL_ERROR "golden_check: outputs differ from ${GOLDEN}: ${failures}")
 endif()
-message(STATUS "golden_check: ${expected} and summary.json match ${GOLDEN}")
+list(LENGTH expected count)
+message(STATUS "golden_check: ${count} CSV logs and figures and summary.json match ${GOLDEN}")
