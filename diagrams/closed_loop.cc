@@ -28,16 +28,17 @@ std::shared_ptr<const BeliefDynamics> PlanningDynamics(const Scenario& scenario)
 
 DirectPlannerOptions DirectOptions(const Scenario& scenario) {
   DirectPlannerOptions options;
-  options.horizon = scenario.horizon;
-  options.num_segments = scenario.num_segments;
-  options.Q = scenario.Q;
-  options.R = scenario.R;
-  options.Q_T = Eigen::MatrixXd::Constant(1, 1, scenario.Q_T);
-  options.Lambda = Eigen::MatrixXd::Constant(1, 1, scenario.Lambda);
-  options.u_lower = scenario.u_lower;
-  options.u_upper = scenario.u_upper;
-  options.x_lower = scenario.domain_lower;
-  options.x_upper = scenario.domain_upper;
+  DirectProblemOptions& p = options.problem;
+  p.horizon = scenario.horizon;
+  p.num_segments = scenario.num_segments;
+  p.Q = scenario.Q;
+  p.R = scenario.R;
+  p.Q_T = Eigen::MatrixXd::Constant(1, 1, scenario.Q_T);
+  p.Lambda = Eigen::MatrixXd::Constant(1, 1, scenario.Lambda);
+  p.u_lower = scenario.u_lower;
+  p.u_upper = scenario.u_upper;
+  p.x_lower = scenario.domain_lower;
+  p.x_upper = scenario.domain_upper;
   return options;
 }
 

@@ -8,8 +8,7 @@ namespace hpomdp {
 
 BeliefEstimator::BeliefEstimator(const HybridModel& model, const HybridBelief& initial_belief,
                                  BeliefEstimatorOptions options)
-    : options_(std::move(options)), num_states_(model.num_states()),
-      num_modes_(model.num_modes()) {
+    : options_(std::move(options)), num_states_(model.num_states()), num_modes_(model.num_modes()) {
   if (!(options_.period > 0) || !(options_.offset >= 0)) {
     throw std::invalid_argument("BeliefEstimator: period must be > 0 and offset >= 0");
   }
@@ -42,8 +41,7 @@ void BeliefEstimator::CheckBelief(const HybridBelief& belief) const {
     throw std::invalid_argument("BeliefEstimator '" + get_name() + "': the belief has " +
                                 std::to_string(belief.num_states()) + " states and " +
                                 std::to_string(belief.num_modes()) + " modes; the model has " +
-                                std::to_string(num_states_) + " and " +
-                                std::to_string(num_modes_));
+                                std::to_string(num_states_) + " and " + std::to_string(num_modes_));
   }
 }
 

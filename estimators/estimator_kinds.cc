@@ -9,8 +9,7 @@ namespace hpomdp {
 
 const std::vector<EstimatorKind>& EstimatorKinds() {
   static const std::vector<EstimatorKind> kinds = {
-      {"gpb1",
-       "the paper's filter: every component through every mode, collapsed to one Gaussian",
+      {"gpb1", "the paper's filter: every component through every mode, collapsed to one Gaussian",
        [](HybridModel model, HybridBelief initial, const BeliefEstimatorOptions& options) {
          return std::make_unique<HybridBeliefEstimator>(std::move(model), std::move(initial),
                                                         options);
@@ -27,8 +26,8 @@ const EstimatorKind& FindEstimatorKind(std::string_view name) {
     if (kind.name == name) return kind;
     known += (known.empty() ? "" : ", ") + kind.name;
   }
-  throw std::invalid_argument("unknown estimator kind '" + std::string(name) + "' (known: " +
-                              known + ")");
+  throw std::invalid_argument("unknown estimator kind '" + std::string(name) +
+                              "' (known: " + known + ")");
 }
 
 }  // namespace hpomdp

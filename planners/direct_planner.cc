@@ -34,7 +34,7 @@ DirectPlanner::DirectPlanner(std::shared_ptr<const BeliefDynamics> dynamics,
 
 BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal) const {
   DirectTranscription::Workspace ws = problem_->MakeWorkspace(b0, goal);
-  const DirectPlannerOptions& o = problem_->options();
+  const DirectProblemOptions& o = problem_->options().problem;
   const int n = problem_->dynamics().state_size(), m = problem_->dynamics().control_size();
   const int M = problem_->num_segments();
   std::vector<Eigen::VectorXd> controls(M);
@@ -105,7 +105,7 @@ BeliefPlan DirectPlanner::WarmStart(const Eigen::VectorXd& b0, const Eigen::Vect
   }
   const int d = problem_->steps_per_segment();
   Duals duals;
-  if (options().warm_start_duals && steps_elapsed % d == 0 &&
+  if (options().solver.warm_start_duals && steps_elapsed % d == 0 &&
       ShiftDuals(previous, steps_elapsed / d, &duals)) {
     return Solve(b0, goal, SegmentControls(guess), /*warm=*/true, &duals);
   }
@@ -136,7 +136,7 @@ BeliefPlan DirectPlanner::Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd
                                 std::vector<Eigen::VectorXd> controls, bool warm,
                                 const Duals* duals) const {
   const Clock::time_point start = Clock::now();
-  const DirectPlannerOptions& o = problem_->options();
+  const DirectProblemOptions& o = problem_->options().problem;
   const BeliefDynamics& dyn = problem_->dynamics();
   const int n = dyn.state_size(), m = dyn.control_size(), nb = dyn.belief_size();
   const int M = problem_->num_segments(), steps_per_segment = problem_->steps_per_segment();

@@ -17,7 +17,7 @@ namespace hpomdp {
 
 /// Direct transcription of the belief-space planning problem over M segments,
 /// solved with Ipopt (C++ TNLP interface, exact first derivatives, sparse
-/// Jacobian, Hessian as DirectPlannerOptions::hessian says). Decision variables:
+/// Jacobian, Hessian as DirectSolverOptions::hessian says). Decision variables:
 /// the control u_i of each segment and the knot beliefs b_1..b_M; constraints
 /// b_{i+1} = Phi(b_i, u_i), Phi = steps_per_segment steps of the belief
 /// dynamics.
@@ -31,7 +31,7 @@ namespace hpomdp {
 /// The planner's problem is immutable: one object may plan on several threads at once.
 /// (Ipopt 3.11's only linear solver here, MUMPS, is not thread-safe: a solve that starts while
 /// another runs Ipopt in this process runs in one of the planner's solver worker processes, forked
-/// from this one and kept for later solves; DirectPlannerOptions::solver_process,
+/// from this one and kept for later solves; DirectSolverOptions::solver_process,
 /// docs/planners.md.)
 class DirectPlanner final : public BeliefPlanner {
  public:
@@ -89,7 +89,7 @@ class DirectPlanner final : public BeliefPlanner {
   bool ShiftDuals(const BeliefPlan& previous, int segments, Duals* duals) const;
 
   // warm: the controls come from a previous solution (Ipopt's mu_init is
-  // options().warm_start_mu_init); duals: multipliers to start from, or null.
+  // options().solver.warm_start_mu_init); duals: multipliers to start from, or null.
   BeliefPlan Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
                    std::vector<Eigen::VectorXd> segment_controls, bool warm,
                    const Duals* duals = nullptr) const;

@@ -48,8 +48,9 @@ enum class DirectPlannerProcess {
   kChildProcess,
 };
 
-/// Options of the direct belief-space planner (paper appendix A).
-struct DirectPlannerOptions {
+/// What the direct planner's problem is (paper appendix A): the horizon and its segments, the cost
+/// weights and the bounds.
+struct DirectProblemOptions {
   /// Horizon T in steps; must be a multiple of num_segments.
   int horizon = 20;
   /// Number of segments M; each holds one control over
@@ -60,14 +61,19 @@ struct DirectPlannerOptions {
   /// Knot control weight R (m x m, symmetric positive definite).
   Eigen::MatrixXd R;
   /// Terminal mean-error weight: 1x1 (scalar times identity) or n x n.
-  Eigen::MatrixXd Q_T;
+  Eigen::MatrixXd Q_T = Eigen::MatrixXd::Constant(1, 1, 1e4);
   /// Final covariance weight on s = vec(Sigma_T) (all n^2 entries, column by
   /// column, as in the paper): 1x1 (scalar times identity) or n^2 x n^2.
-  Eigen::MatrixXd Lambda;
+  Eigen::MatrixXd Lambda = Eigen::MatrixXd::Constant(1, 1, 1e7);
   /// Control bounds (size m each); empty means unbounded.
   Eigen::VectorXd u_lower, u_upper;
   /// Bounds on the knot means (the state domain, size n each); empty means unbounded.
   Eigen::VectorXd x_lower, x_upper;
+};
+
+/// How Ipopt solves the direct planner's problem: tolerances, the Hessian, warm starts, MUMPS's
+/// memory and the process a solve runs in. No choice here changes what the problem is.
+struct DirectSolverOptions {
   /// Ipopt's tol (scaled NLP error) and constr_viol_tol.
   double tolerance = 1e-6;
   double constraint_tolerance = 1e-7;
@@ -106,6 +112,13 @@ struct DirectPlannerOptions {
   /// line (read after the options above, so they override them). No options
   /// file is ever read from the working directory.
   std::string ipopt_options;
+};
+
+/// Options of the direct belief-space planner: the problem (paper appendix A) and how it is
+/// solved.
+struct DirectPlannerOptions {
+  DirectProblemOptions problem;
+  DirectSolverOptions solver;
 };
 
 }  // namespace hpomdp

@@ -61,7 +61,7 @@ DirectTranscription::DirectTranscription(std::shared_ptr<const BeliefDynamics> d
   n_ = dynamics_->state_size();
   m_ = dynamics_->control_size();
   nb_ = dynamics_->belief_size();
-  const DirectPlannerOptions& o = options_;
+  const DirectProblemOptions& o = options_.problem;
   if (o.horizon < 1 || o.num_segments < 1 || o.horizon % o.num_segments != 0) {
     throw std::invalid_argument("DirectPlanner: option horizon (" + std::to_string(o.horizon) +
                                 ") must be a positive multiple of num_segments (" +
@@ -103,19 +103,20 @@ DirectTranscription::DirectTranscription(std::shared_ptr<const BeliefDynamics> d
   Lambda_tri_ = E.transpose() * Lambda * E;
   RequireBounds(o.u_lower, o.u_upper, m_, "u");
   RequireBounds(o.x_lower, o.x_upper, n_, "x");
-  if (o.max_iterations < 0 || o.acceptable_iterations < 0 || !(o.tolerance > 0) ||
-      !(o.constraint_tolerance > 0) || !(o.acceptable_tolerance > 0)) {
+  const DirectSolverOptions& s = options_.solver;
+  if (s.max_iterations < 0 || s.acceptable_iterations < 0 || !(s.tolerance > 0) ||
+      !(s.constraint_tolerance > 0) || !(s.acceptable_tolerance > 0)) {
     throw std::invalid_argument(
         "DirectPlanner: options max_iterations and acceptable_iterations must be >= 0 and "
         "tolerance, constraint_tolerance, acceptable_tolerance > 0");
   }
-  if (o.mumps_mem_percent < 0) {
+  if (s.mumps_mem_percent < 0) {
     throw std::invalid_argument("DirectPlanner: option mumps_mem_percent must be >= 0, got " +
-                                std::to_string(o.mumps_mem_percent));
+                                std::to_string(s.mumps_mem_percent));
   }
-  if (!(o.warm_start_mu_init > 0)) {
+  if (!(s.warm_start_mu_init > 0)) {
     throw std::invalid_argument("DirectPlanner: option warm_start_mu_init must be > 0, got " +
-                                std::to_string(o.warm_start_mu_init));
+                                std::to_string(s.warm_start_mu_init));
   }
 }
 
@@ -168,7 +169,7 @@ void DirectTranscription::CalcBounds(Eigen::VectorXd* lower, Eigen::VectorXd* up
   constexpr double kInf = 2e19;
   lower->setConstant(num_variables(), -kInf);
   upper->setConstant(num_variables(), kInf);
-  const DirectPlannerOptions& o = options_;
+  const DirectProblemOptions& o = options_.problem;
   for (int i = 0; i < M_; ++i) {
     if (o.u_lower.size()) lower->segment(control_index(i), m_) = o.u_lower;
     if (o.u_upper.size()) upper->segment(control_index(i), m_) = o.u_upper;
@@ -187,9 +188,9 @@ double DirectTranscription::CalcObjective(const double* x, Workspace* ws) const 
   double f = 0.0;
   for (int i = 0; i < M_; ++i) {
     Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
-    f += u.dot(options_.R * u);
+    f += u.dot(options_.problem.R * u);
     ws->error_ = Eigen::Map<const Eigen::VectorXd>(x + knot_index(i + 1), n_) - ws->goal_;
-    f += ws->error_.dot(options_.Q * ws->error_);
+    f += ws->error_.dot(options_.problem.Q * ws->error_);
   }
   f += ws->error_.dot(Q_T_ * ws->error_);  // ws->error_ is the final knot's error
   Eigen::Map<const Eigen::VectorXd> s(x + knot_index(M_) + n_, nt);
@@ -204,9 +205,9 @@ void DirectTranscription::CalcObjectiveGradient(const double* x, Workspace* ws,
   g.setZero();
   for (int i = 0; i < M_; ++i) {
     Eigen::Map<const Eigen::VectorXd> u(x + control_index(i), m_);
-    g.segment(control_index(i), m_).noalias() = 2.0 * options_.R * u;
+    g.segment(control_index(i), m_).noalias() = 2.0 * options_.problem.R * u;
     ws->error_ = Eigen::Map<const Eigen::VectorXd>(x + knot_index(i + 1), n_) - ws->goal_;
-    g.segment(knot_index(i + 1), n_).noalias() = 2.0 * options_.Q * ws->error_;
+    g.segment(knot_index(i + 1), n_).noalias() = 2.0 * options_.problem.Q * ws->error_;
   }
   g.segment(knot_index(M_), n_).noalias() += 2.0 * Q_T_ * ws->error_;
   Eigen::Map<const Eigen::VectorXd> s(x + knot_index(M_) + n_, nt);
@@ -238,7 +239,8 @@ void DirectTranscription::CalcSegment(const Eigen::Ref<const Eigen::VectorXd>& b
 }
 
 bool DirectTranscription::shares_second_order_pass() const {
-  return options_.hessian == DirectPlannerHessian::kSecondOrder && dynamics_->has_exact_hessian();
+  return options_.solver.hessian == DirectPlannerHessian::kSecondOrder &&
+         dynamics_->has_exact_hessian();
 }
 
 bool DirectTranscription::SecondOrderDataAt(const double* x, const Workspace& ws) const {
@@ -365,8 +367,8 @@ void DirectTranscription::FillObjectiveHessian(double obj_factor, double* values
       [this](int i) { return knot_index(i); },
       [&](int, int, int block, int r, int c, int i) {
         double h = 0.0;
-        if (block == 0) h = 2.0 * options_.R(r, c);
-        if (block == 1) h = 2.0 * options_.Q(r, c) + (i == M_ - 1 ? 2.0 * Q_T_(r, c) : 0.0);
+        if (block == 0) h = 2.0 * options_.problem.R(r, c);
+        if (block == 1) h = 2.0 * options_.problem.Q(r, c) + (i == M_ - 1 ? 2.0 * Q_T_(r, c) : 0.0);
         if (block == 2) h = 2.0 * Lambda_tri_(r, c);
         values[k++] = obj_factor * h;
       });
@@ -497,11 +499,11 @@ void DirectTranscription::FillLagrangianHessian(const double* x, double obj_fact
         CalcSegmentHessian(b, u, lambda_i, ws);
       }
       ws->block_ = -ws->segment_hessian;
-      ws->block_.bottomRightCorner(m_, m_) += (2.0 * obj_factor) * options_.R;
+      ws->block_.bottomRightCorner(m_, m_) += (2.0 * obj_factor) * options_.problem.R;
       if (i == 0) {
         emit(ws->block_.bottomRightCorner(m_, m_));
       } else {
-        ws->block_.topLeftCorner(n_, n_) += (2.0 * obj_factor) * options_.Q;
+        ws->block_.topLeftCorner(n_, n_) += (2.0 * obj_factor) * options_.problem.Q;
         emit(ws->block_);
       }
     }
@@ -514,7 +516,7 @@ void DirectTranscription::FillLagrangianHessian(const double* x, double obj_fact
     ws->second_order_valid_ = true;
   }
   ws->block_.setZero();  // b_M: objective only
-  ws->block_.topLeftCorner(n_, n_) = (2.0 * obj_factor) * (options_.Q + Q_T_);
+  ws->block_.topLeftCorner(n_, n_) = (2.0 * obj_factor) * (options_.problem.Q + Q_T_);
   ws->block_.block(n_, n_, nb_ - n_, nb_ - n_) = (2.0 * obj_factor) * Lambda_tri_;
   emit(ws->block_.topLeftCorner(nb_, nb_));
   ws->hessian_time_s += Seconds(Clock::now() - start);

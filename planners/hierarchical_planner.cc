@@ -222,8 +222,8 @@ HierarchicalPlanner::HierarchicalPlanner(const HybridModel& model,
       direct_(dynamics, direct),
       leg_planner_(dynamics, [&] {
         DirectPlannerOptions leg = direct;
-        if (options_.leg_horizon > 0) leg.horizon = options_.leg_horizon;
-        if (options_.leg_segments > 0) leg.num_segments = options_.leg_segments;
+        if (options_.leg_horizon > 0) leg.problem.horizon = options_.leg_horizon;
+        if (options_.leg_segments > 0) leg.problem.num_segments = options_.leg_segments;
         return leg;
       }()) {
   if (dynamics->num_modes() != model.num_modes()) {
@@ -239,8 +239,8 @@ HierarchicalPlanner::HierarchicalPlanner(const HybridModel& model,
   }
   for (int q = 0; q < model.num_modes(); ++q) mode_names_.push_back(model.mode_name(q));
   ModeGoalOptions goals = options_.goals;
-  if (goals.lower.size() == 0) goals.lower = direct.x_lower;
-  if (goals.upper.size() == 0) goals.upper = direct.x_upper;
+  if (goals.lower.size() == 0) goals.lower = direct.problem.x_lower;
+  if (goals.upper.size() == 0) goals.upper = direct.problem.x_upper;
   const Clock::time_point start = Clock::now();
   mode_goals_.resize(model.num_modes());
   for (int q = 0; q < model.num_modes(); ++q) {

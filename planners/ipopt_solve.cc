@@ -237,10 +237,10 @@ class IpoptAdapter final : public Ipopt::TNLP {
   }
 
   bool gauss_newton() const {
-    return problem_.options().hessian == DirectPlannerHessian::kGaussNewton;
+    return problem_.options().solver.hessian == DirectPlannerHessian::kGaussNewton;
   }
   bool second_order() const {
-    return problem_.options().hessian == DirectPlannerHessian::kSecondOrder;
+    return problem_.options().solver.hessian == DirectPlannerHessian::kSecondOrder;
   }
   const Eigen::VectorXd& solution() const { return x_; }
   const Duals& solution_duals() const { return solution_duals_; }
@@ -279,7 +279,7 @@ class IpoptAdapter final : public Ipopt::TNLP {
   Duals solution_duals_;
 };
 
-void SetIpoptOptions(const DirectPlannerOptions& o, bool warm, bool duals,
+void SetIpoptOptions(const DirectSolverOptions& o, bool warm, bool duals,
                      Ipopt::OptionsList* opts) {
   opts->SetIntegerValue("print_level", o.print_level);
   opts->SetStringValue("sb", "yes");
@@ -316,8 +316,8 @@ IpoptOutcome RunIpopt(const DirectTranscription& problem, const IpoptRequest& re
   nlp->set_duals(duals ? &request.duals : nullptr);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(false);
-  SetIpoptOptions(problem.options(), request.warm, duals, Ipopt::GetRawPtr(app->Options()));
-  std::istringstream extra_options(problem.options().ipopt_options);
+  SetIpoptOptions(problem.options().solver, request.warm, duals, Ipopt::GetRawPtr(app->Options()));
+  std::istringstream extra_options(problem.options().solver.ipopt_options);
   Ipopt::ApplicationReturnStatus status = app->Initialize(extra_options);
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(nlp);
   Ipopt::SmartPtr<Ipopt::SolveStatistics> s = app->Statistics();
@@ -468,7 +468,7 @@ bool IpoptOutcome::succeeded() const {
 // is released at once in this process, and the worker solves alone.
 IpoptOutcome SolveWithIpopt(const DirectTranscription& problem, ChildProcessPool* workers,
                             IpoptRequest request) {
-  const DirectPlannerProcess where = problem.options().solver_process;
+  const DirectPlannerProcess where = problem.options().solver.solver_process;
   if (where != DirectPlannerProcess::kChildProcess) {
     const SolveHere here;
     if (where == DirectPlannerProcess::kThisProcess || here.alone() ||
@@ -491,7 +491,7 @@ ChildProcessPool::Serve ServeIpoptSolves(std::shared_ptr<const DirectTranscripti
     IpoptOutcome outcome = RunIpopt(*problem, Decode<IpoptRequest>(bytes), /*lock=*/nullptr);
     outcome.stats.child_cpu_time_s = ThreadCpuSeconds() - cpu_before;
     std::string answer = Encode(std::move(outcome));
-    if (problem->options().print_level > 0) std::fflush(stdout);  // Ipopt's log, once
+    if (problem->options().solver.print_level > 0) std::fflush(stdout);  // Ipopt's log, once
     return answer;
   };
 }

@@ -46,7 +46,7 @@ struct IpoptOutcome {
   bool succeeded() const;
 };
 
-/// Solves `request` with Ipopt where problem.options().solver_process says: in this process,
+/// Solves `request` with Ipopt where problem.options().solver.solver_process says: in this process,
 /// Ipopt's own code under the process-wide Ipopt lock (MUMPS is not thread-safe), or in one of
 /// `workers`, the problem's solver worker processes (made by ServeIpoptSolves). kAuto solves here
 /// when no other solve runs Ipopt in this process, otherwise in a worker. Either way the outcome

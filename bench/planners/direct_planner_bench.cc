@@ -35,7 +35,7 @@ void ReportPlanQuality(const BeliefPlan& plan, benchmark::State* state) {
 void BM_DirectPlanWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions(static_cast<int>(state.range(0)));
-  o.hessian = static_cast<DirectPlannerHessian>(state.range(1));
+  o.solver.hessian = static_cast<DirectPlannerHessian>(state.range(1));
   const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d mean(5, 5), goal(0, 0);
   const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
@@ -75,8 +75,8 @@ BENCHMARK(BM_DirectPlanWalled)
 void BM_DirectPlanWalledMumpsMemory(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions(5);
-  o.hessian = DirectPlannerHessian::kSecondOrder;
-  o.mumps_mem_percent = static_cast<int>(state.range(0));
+  o.solver.hessian = DirectPlannerHessian::kSecondOrder;
+  o.solver.mumps_mem_percent = static_cast<int>(state.range(0));
   const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d mean(5, 5), goal(0, 0);
   const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
@@ -100,14 +100,14 @@ BENCHMARK(BM_DirectPlanWalledMumpsMemory)
     ->ReportAggregatesOnly(true);
 
 // Throughput of first plans on walled-constrained (M = 5) from 1 or 2 threads planning at once on
-// one planner; Arg 0: Hessian as above, Arg 1: DirectPlannerOptions::solver_process (0 kAuto, 1
+// one planner; Arg 0: Hessian as above, Arg 1: DirectSolverOptions::solver_process (0 kAuto, 1
 // kThisProcess, 2 kChildProcess). With real time, items_per_second is plans per second of all
 // threads together; child_solves is the share of plans solved in a child process.
 void BM_DirectPlanWalledThroughput(benchmark::State& state) {
   static const auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions(5);
-  o.hessian = static_cast<DirectPlannerHessian>(state.range(0));
-  o.solver_process = static_cast<DirectPlannerProcess>(state.range(1));
+  o.solver.hessian = static_cast<DirectPlannerHessian>(state.range(0));
+  o.solver.solver_process = static_cast<DirectPlannerProcess>(state.range(1));
   const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d mean(5, 5), goal(0, 0);
   const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();
@@ -150,8 +150,8 @@ BENCHMARK(BM_DirectPlanWalledThroughput)
 void BM_DirectWarmReplanWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions(5);
-  o.hessian = static_cast<DirectPlannerHessian>(state.range(1));
-  o.warm_start_mu_init = state.range(2) == 0 ? 0.1 : 1e-3;
+  o.solver.hessian = static_cast<DirectPlannerHessian>(state.range(1));
+  o.solver.warm_start_mu_init = state.range(2) == 0 ? 0.1 : 1e-3;
   const DirectPlanner planner(dyn, o);
   const int k = static_cast<int>(state.range(0));
   const Eigen::Vector2d goal(0, 0);
@@ -188,9 +188,9 @@ BENCHMARK(BM_DirectWarmReplanWalled)
 void BM_DirectWarmReplanWalledDuals(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions(5);
-  o.hessian = DirectPlannerHessian::kSecondOrder;
-  o.warm_start_mu_init = 1e-3;
-  o.warm_start_duals = state.range(1) != 0;
+  o.solver.hessian = DirectPlannerHessian::kSecondOrder;
+  o.solver.warm_start_mu_init = 1e-3;
+  o.solver.warm_start_duals = state.range(1) != 0;
   const DirectPlanner planner(dyn, o);
   const int k = static_cast<int>(state.range(0));
   const Eigen::Vector2d goal(0, 0);
@@ -217,9 +217,9 @@ BENCHMARK(BM_DirectWarmReplanWalledDuals)
 void BM_LagrangianHessianWalled(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions(static_cast<int>(state.range(0)));
-  o.hessian = DirectPlannerHessian::kSecondOrder;
+  o.solver.hessian = DirectPlannerHessian::kSecondOrder;
   // The point only: without Ipopt's scaling the M = 20 first plan converges (bench/README.md).
-  o.ipopt_options = "nlp_scaling_method none\n";
+  o.solver.ipopt_options = "nlp_scaling_method none\n";
   const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d goal(0, 0);
   const Eigen::VectorXd b0 =
@@ -266,8 +266,8 @@ const char* const kIpoptVariants[] = {
 void BM_DirectPlanWalledIpoptOptions(benchmark::State& state) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions(static_cast<int>(state.range(1)));
-  o.hessian = DirectPlannerHessian::kSecondOrder;
-  o.ipopt_options = kIpoptVariants[state.range(0)];
+  o.solver.hessian = DirectPlannerHessian::kSecondOrder;
+  o.solver.ipopt_options = kIpoptVariants[state.range(0)];
   const DirectPlanner planner(dyn, o);
   const Eigen::Vector2d mean(5, 5), goal(0, 0);
   const Eigen::Matrix2d cov = Eigen::Vector2d(11.5, 11.5).asDiagonal();

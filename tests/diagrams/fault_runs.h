@@ -100,7 +100,7 @@ class ReplanFailsPlanner final : public BeliefPlanner {
  private:
   static DirectPlannerOptions OneIteration(const Scenario& scenario) {
     DirectPlannerOptions options = MakeDirectPlannerOptions(scenario);
-    options.max_iterations = 1;
+    options.solver.max_iterations = 1;
     return options;
   }
 

@@ -111,7 +111,7 @@ TEST(FaultTest, FailedReplansAreRecordedAndThePreviousPlanIsKept) {
 TEST(FaultTest, AFailedFirstPlanEndsTheRunWithTheSolverStatus) {
   const Scenario scenario = MakeWalledScenario();
   DirectPlannerOptions options = MakeDirectPlannerOptions(scenario);
-  options.max_iterations = 1;
+  options.solver.max_iterations = 1;
   const auto planner = std::make_shared<DirectPlanner>(MakePlanningDynamics(scenario), options);
   const ClosedLoop loop = BuildClosedLoop(scenario, planner);
   const EpisodeResult run = RunEpisode(scenario, loop, RunSeed(2024, 0));

@@ -193,7 +193,7 @@ TEST(ScenarioStartTest, PlantWallsApartFromTheEstimatorLimits) {
   EXPECT_EQ(u.domain_lower, Eigen::Vector2d(-3, -3));
   EXPECT_TRUE(std::isinf(u.domain_upper(0)) && u.domain_upper(0) > 0);
   // The planners keep the domain.
-  EXPECT_EQ(MakeDirectPlannerOptions(s).x_lower, Eigen::Vector2d(-2, -2));
+  EXPECT_EQ(MakeDirectPlannerOptions(s).problem.x_lower, Eigen::Vector2d(-2, -2));
   // Without the fields: the domain for both (today's closed loop).
   const Scenario d = ParseScenario(Problem(kFixed), "default.yaml");
   const ClosedLoop dl = BuildClosedLoop(d, MakeDirectPlanner(d));

@@ -19,14 +19,14 @@ using testing::MakeLinear2d;
 
 DirectPlannerOptions Options2d(int horizon, int segments) {
   DirectPlannerOptions o;
-  o.horizon = horizon;
-  o.num_segments = segments;
-  o.Q = Eigen::Vector2d(0.5, 0.3).asDiagonal();
-  o.R = Eigen::Vector2d(1.0, 2.0).asDiagonal();
-  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 50.0);
-  o.Lambda = Eigen::MatrixXd::Constant(1, 1, 3.0);
-  o.tolerance = 1e-10;
-  o.constraint_tolerance = 1e-10;
+  o.problem.horizon = horizon;
+  o.problem.num_segments = segments;
+  o.problem.Q = Eigen::Vector2d(0.5, 0.3).asDiagonal();
+  o.problem.R = Eigen::Vector2d(1.0, 2.0).asDiagonal();
+  o.problem.Q_T = Eigen::MatrixXd::Constant(1, 1, 50.0);
+  o.problem.Lambda = Eigen::MatrixXd::Constant(1, 1, 3.0);
+  o.solver.tolerance = 1e-10;
+  o.solver.constraint_tolerance = 1e-10;
   return o;
 }
 
@@ -42,7 +42,8 @@ struct LqOptimum {
 LqOptimum SolveLinearQuadratic(const LinearGaussianBeliefDynamics& dyn,
                                const DirectPlannerOptions& o, const Eigen::VectorXd& mu0,
                                const Eigen::MatrixXd& P0, const Eigen::VectorXd& goal) {
-  const int n = 2, m = 2, M = o.num_segments, d = o.horizon / o.num_segments;
+  const int n = 2, m = 2, M = o.problem.num_segments,
+            d = o.problem.horizon / o.problem.num_segments;
   Eigen::MatrixXd Ad = Eigen::MatrixXd::Identity(n, n), Bd = Eigen::MatrixXd::Zero(n, m);
   Eigen::VectorXd cd = Eigen::VectorXd::Zero(n);
   for (int k = 0; k < d; ++k) {  // segment map: mu' = Ad mu + Bd u + cd
@@ -65,10 +66,10 @@ LqOptimum SolveLinearQuadratic(const LinearGaussianBeliefDynamics& dyn,
   Eigen::MatrixXd Qb = Eigen::MatrixXd::Zero(n * M, n * M),
                   Rb = Eigen::MatrixXd::Zero(m * M, m * M);
   for (int i = 0; i < M; ++i) {
-    Qb.block(n * i, n * i, n, n) = o.Q;
-    Rb.block(m * i, m * i, m, m) = o.R;
+    Qb.block(n * i, n * i, n, n) = o.problem.Q;
+    Rb.block(m * i, m * i, m, m) = o.problem.R;
   }
-  Qb.block(n * (M - 1), n * (M - 1), n, n) += o.Q_T(0, 0) * Eigen::MatrixXd::Identity(n, n);
+  Qb.block(n * (M - 1), n * (M - 1), n, n) += o.problem.Q_T(0, 0) * Eigen::MatrixXd::Identity(n, n);
   Eigen::VectorXd gb(n * M);
   for (int i = 0; i < M; ++i) gb.segment(n * i, n) = goal;
   const Eigen::VectorXd U =
@@ -77,13 +78,13 @@ LqOptimum SolveLinearQuadratic(const LinearGaussianBeliefDynamics& dyn,
   double cost = e.dot(Qb * e) + U.dot(Rb * U);
   // Final covariance by the Kalman recursion, cost Lambda * ||Sigma_T||_F^2.
   Eigen::MatrixXd P = P0;
-  for (int t = 0; t < o.horizon; ++t) {
+  for (int t = 0; t < o.problem.horizon; ++t) {
     const Eigen::MatrixXd Pp = dyn.A() * P * dyn.A().transpose() + dyn.V();
     const Eigen::MatrixXd K =
         Pp * dyn.C().transpose() * (dyn.C() * Pp * dyn.C().transpose() + dyn.W()).inverse();
     P = (Eigen::MatrixXd::Identity(n, n) - K * dyn.C()) * Pp;
   }
-  cost += o.Lambda(0, 0) * P.squaredNorm();
+  cost += o.problem.Lambda(0, 0) * P.squaredNorm();
   LqOptimum opt;
   for (int i = 0; i < M; ++i) opt.u.push_back(U.segment(m * i, m));
   opt.cost = cost;
@@ -97,9 +98,9 @@ TEST_P(DirectPlannerLq, SolvesLinearQuadraticProblemToTheNormalEquationsOptimum)
   const auto [T, M, hessian] = GetParam();
   auto dyn = MakeLinear2d();
   DirectPlannerOptions o = Options2d(T, M);
-  o.hessian = hessian;
+  o.solver.hessian = hessian;
   const bool lbfgs = hessian == DirectPlannerHessian::kLimitedMemory;
-  if (lbfgs) o.tolerance = 1e-6;  // quasi-Newton stalls near 1e-6 to 1e-7 here
+  if (lbfgs) o.solver.tolerance = 1e-6;  // quasi-Newton stalls near 1e-6 to 1e-7 here
   DirectPlanner planner(dyn, o);
   const Eigen::Vector2d mu0(5.0, 4.0), goal(0.0, -1.0);
   const Eigen::Matrix2d P0 = Eigen::Vector2d(11.5, 6.0).asDiagonal();
@@ -147,8 +148,8 @@ TEST(DirectPlanner, SecondOrderSolvesTheLinearQuadraticProblemInOneOrTwoIteratio
   auto dyn = MakeLinear2d();
   for (const auto& [T, M] : {std::pair{12, 3}, std::pair{24, 4}, std::pair{24, 12}}) {
     DirectPlannerOptions o = Options2d(T, M);
-    o.hessian = DirectPlannerHessian::kSecondOrder;
-    o.ipopt_options = "mu_init 1e-11\n";
+    o.solver.hessian = DirectPlannerHessian::kSecondOrder;
+    o.solver.ipopt_options = "mu_init 1e-11\n";
     DirectPlanner planner(dyn, o);
     const Eigen::Vector2d mu0(5.0, 4.0), goal(0.0, -1.0);
     const Eigen::Matrix2d P0 = Eigen::Vector2d(11.5, 6.0).asDiagonal();
@@ -172,8 +173,8 @@ TEST(DirectPlanner, SecondOrderSolvesTheLinearQuadraticProblemThroughTheHybridSt
   ASSERT_TRUE(hybrid->has_exact_hessian());
   for (const auto& [T, M] : {std::pair{12, 3}, std::pair{24, 4}, std::pair{24, 12}}) {
     DirectPlannerOptions o = Options2d(T, M);
-    o.hessian = DirectPlannerHessian::kSecondOrder;
-    o.ipopt_options = "mu_init 1e-11\n";
+    o.solver.hessian = DirectPlannerHessian::kSecondOrder;
+    o.solver.ipopt_options = "mu_init 1e-11\n";
     DirectPlanner planner(hybrid, o);
     const Eigen::Vector2d mu0(5.0, 4.0), goal(0.0, -1.0);
     const Eigen::Matrix2d P0 = Eigen::Vector2d(11.5, 6.0).asDiagonal();
@@ -196,18 +197,18 @@ TEST(DirectPlanner, ActiveControlBoundIsTheOptimum) {
   auto dyn = std::make_shared<LinearGaussianBeliefDynamics>(one, one, Eigen::VectorXd::Zero(1), one,
                                                             one, 0.0 * one);
   DirectPlannerOptions o;
-  o.horizon = 1;
-  o.num_segments = 1;
-  o.Q = one;
-  o.R = 2.0 * one;
-  o.Q_T = 3.0 * one;
-  o.Lambda = 0.0 * one;
-  o.tolerance = 1e-10;
+  o.problem.horizon = 1;
+  o.problem.num_segments = 1;
+  o.problem.Q = one;
+  o.problem.R = 2.0 * one;
+  o.problem.Q_T = 3.0 * one;
+  o.problem.Lambda = 0.0 * one;
+  o.solver.tolerance = 1e-10;
   const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(1), g = Eigen::VectorXd::Constant(1, 2.0);
   const BeliefPlan free_plan = DirectPlanner(dyn, o).Plan(x0, one, g);
   EXPECT_NEAR(free_plan.controls[0](0), 4.0 * 2.0 / 6.0, 1e-7);
-  o.u_lower = Eigen::VectorXd::Constant(1, -0.5);
-  o.u_upper = Eigen::VectorXd::Constant(1, 0.5);
+  o.problem.u_lower = Eigen::VectorXd::Constant(1, -0.5);
+  o.problem.u_upper = Eigen::VectorXd::Constant(1, 0.5);
   const BeliefPlan bounded = DirectPlanner(dyn, o).Plan(x0, one, g);
   EXPECT_NEAR(bounded.controls[0](0), 0.5, 1e-7);
   EXPECT_NEAR(bounded.cost, 4.0 * 1.5 * 1.5 + 2.0 * 0.25, 1e-6);
@@ -219,16 +220,16 @@ TEST(DirectPlanner, InfeasibleStateBoundThrowsNamingIpoptStatus) {
   auto dyn = std::make_shared<LinearGaussianBeliefDynamics>(one, one, Eigen::VectorXd::Zero(1), one,
                                                             one, 0.0 * one);
   DirectPlannerOptions o;
-  o.horizon = 4;
-  o.num_segments = 2;
-  o.Q = one;
-  o.R = one;
-  o.Q_T = one;
-  o.Lambda = one;
-  o.u_lower = Eigen::VectorXd::Constant(1, -0.1);
-  o.u_upper = Eigen::VectorXd::Constant(1, 0.1);
-  o.x_lower = Eigen::VectorXd::Constant(1, 5.0);
-  o.x_upper = Eigen::VectorXd::Constant(1, 10.0);
+  o.problem.horizon = 4;
+  o.problem.num_segments = 2;
+  o.problem.Q = one;
+  o.problem.R = one;
+  o.problem.Q_T = one;
+  o.problem.Lambda = one;
+  o.problem.u_lower = Eigen::VectorXd::Constant(1, -0.1);
+  o.problem.u_upper = Eigen::VectorXd::Constant(1, 0.1);
+  o.problem.x_lower = Eigen::VectorXd::Constant(1, 5.0);
+  o.problem.x_upper = Eigen::VectorXd::Constant(1, 10.0);
   DirectPlanner planner(dyn, o);
   try {
     planner.Plan(Eigen::VectorXd::Zero(1), one, Eigen::VectorXd::Constant(1, 6.0));
@@ -253,20 +254,20 @@ TEST(DirectPlanner, BadOptionsAreRejectedWithTheirNames) {
   DirectPlannerOptions o = Options2d(20, 3);
   expect_message(o, "horizon (20) must be a positive multiple of num_segments (3)");
   o = Options2d(20, 5);
-  o.Q = Eigen::MatrixXd::Identity(3, 3);
+  o.problem.Q = Eigen::MatrixXd::Identity(3, 3);
   expect_message(o, "option Q is 3x3, expected 2x2");
   o = Options2d(20, 5);
-  o.Lambda = Eigen::MatrixXd::Identity(3, 3);
+  o.problem.Lambda = Eigen::MatrixXd::Identity(3, 3);
   expect_message(o, "option Lambda (or 1x1) is 3x3, expected 4x4");
   o = Options2d(20, 5);
-  o.x_lower = Eigen::Vector2d(0, 0);
-  o.x_upper = Eigen::Vector2d(1, -1);
+  o.problem.x_lower = Eigen::Vector2d(0, 0);
+  o.problem.x_upper = Eigen::Vector2d(1, -1);
   expect_message(o, "x_lower(1) = 0.000000 exceeds x_upper(1)");
   o = Options2d(20, 5);
-  o.warm_start_mu_init = 0.0;
+  o.solver.warm_start_mu_init = 0.0;
   expect_message(o, "option warm_start_mu_init must be > 0");
   o = Options2d(20, 5);
-  o.mumps_mem_percent = -1;
+  o.solver.mumps_mem_percent = -1;
   expect_message(o, "option mumps_mem_percent must be >= 0");
   DirectPlanner planner(dyn, Options2d(20, 5));
   EXPECT_THROW(planner.Plan(Eigen::VectorXd::Zero(4), Eigen::Vector2d(0, 0)),
@@ -280,8 +281,8 @@ TEST(DirectTranscription, ObjectiveGradientAndJacobianMatchCentralDifferences) {
   auto dyn = MakeLinear2d();
   DirectPlannerOptions o = Options2d(12, 3);
   DirectTranscription problem(dyn, o);
-  o.Lambda = 3.0 * Eigen::MatrixXd::Identity(4, 4);
-  o.Lambda(1, 2) = o.Lambda(2, 1) = 0.5;  // couples Sigma(1,0) and Sigma(0,1)
+  o.problem.Lambda = 3.0 * Eigen::MatrixXd::Identity(4, 4);
+  o.problem.Lambda(1, 2) = o.problem.Lambda(2, 1) = 0.5;  // couples Sigma(1,0) and Sigma(0,1)
   DirectTranscription problem_matrix(dyn, o);
   const int N = problem.num_variables(), C = problem.num_constraints();
   EXPECT_EQ(N, 3 * 7);
@@ -308,7 +309,7 @@ TEST(DirectTranscription, ObjectiveGradientAndJacobianMatchCentralDifferences) {
     for (int i = 0; i < 3; ++i) {
       const Eigen::VectorXd u = x.segment(problem.control_index(i), 2);
       const Eigen::VectorXd e = x.segment(problem.knot_index(i + 1), 2) - goal;
-      f += e.dot(o.Q * e) + u.dot(o.R * u);
+      f += e.dot(o.problem.Q * e) + u.dot(o.problem.R * u);
     }
     Eigen::VectorXd mu;
     Eigen::MatrixXd S;
@@ -317,7 +318,8 @@ TEST(DirectTranscription, ObjectiveGradientAndJacobianMatchCentralDifferences) {
     f += 50.0 * e.squaredNorm();
     Eigen::Map<const Eigen::VectorXd> s(S.data(), 4);
     EXPECT_NEAR(problem.CalcObjective(x.data(), &ws), f + 3.0 * S.squaredNorm(), 1e-10 * f);
-    EXPECT_NEAR(problem_matrix.CalcObjective(x.data(), &ws), f + s.dot(o.Lambda * s), 1e-10 * f);
+    EXPECT_NEAR(problem_matrix.CalcObjective(x.data(), &ws), f + s.dot(o.problem.Lambda * s),
+                1e-10 * f);
 
     Eigen::VectorXd grad(N);
     problem_matrix.CalcObjectiveGradient(x.data(), &ws, grad.data());
@@ -380,11 +382,11 @@ TEST(DirectPlanner, WarmStartFromThePreviousPlanReconvergesFaster) {
 TEST(DirectPlanner, WarmStartedReplanReachesTheColdStartOptimum) {
   auto dyn = MakeLinear2d();
   DirectPlannerOptions o = Options2d(20, 5);
-  o.hessian = DirectPlannerHessian::kSecondOrder;
-  o.warm_start_mu_init = 1e-3;
+  o.solver.hessian = DirectPlannerHessian::kSecondOrder;
+  o.solver.warm_start_mu_init = 1e-3;
   const Eigen::Vector2d goal(0.0, -1.0);
   for (bool duals : {false, true}) {  // with duals: multipliers shifted after k = 4, 8
-    o.warm_start_duals = duals;
+    o.solver.warm_start_duals = duals;
     DirectPlanner planner(dyn, o);
     const BeliefPlan first = planner.Plan(
         Eigen::Vector2d(5.0, 4.0), Eigen::Matrix2d(Eigen::Vector2d(11.5, 6.0).asDiagonal()), goal);
@@ -411,11 +413,11 @@ TEST(DirectPlanner, WarmStartedReplanReachesTheColdStartOptimum) {
 TEST(DirectPlanner, WalledWarmStartedReplanReachesTheColdStartOptimum) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions();
-  o.hessian = DirectPlannerHessian::kSecondOrder;
-  o.warm_start_mu_init = 1e-3;
+  o.solver.hessian = DirectPlannerHessian::kSecondOrder;
+  o.solver.warm_start_mu_init = 1e-3;
   const Eigen::Vector2d goal(0.0, 0.0);
   for (bool duals : {false, true}) {  // with duals: multipliers shifted after k = 4 (a segment)
-    o.warm_start_duals = duals;
+    o.solver.warm_start_duals = duals;
     DirectPlanner planner(dyn, o);
     const BeliefPlan first = planner.Plan(
         Eigen::Vector2d(5.0, 5.0), Eigen::Matrix2d(Eigen::Vector2d(11.5, 11.5).asDiagonal()), goal);
@@ -445,7 +447,7 @@ HybridBelief TwoComponentBelief() {
 TEST(DirectPlanner, AsABeliefPlannerPlansFromTheMixtureMoments) {
   auto dyn = MakeLinear2d();
   DirectPlannerOptions o = Options2d(12, 3);
-  o.hessian = DirectPlannerHessian::kGaussNewton;
+  o.solver.hessian = DirectPlannerHessian::kGaussNewton;
   const auto planner = std::make_shared<const DirectPlanner>(dyn, o);
   const BeliefPlanner& as_belief_planner = *planner;
   EXPECT_EQ(as_belief_planner.name(), "direct");
@@ -512,20 +514,20 @@ TEST(DirectPlanner, EveryProcessChoiceGivesTheSamePlanBitForBit) {
   DirectPlannerOptions o = WalledPlannerOptions();
   const Eigen::Matrix2d P0 = Eigen::Vector2d(11.5, 11.5).asDiagonal();
   const Eigen::Vector2d start(5.0, 5.0), goal(0.0, 0.0);
-  o.solver_process = DirectPlannerProcess::kThisProcess;
+  o.solver.solver_process = DirectPlannerProcess::kThisProcess;
   const BeliefPlan here = DirectPlanner(dyn, o).Plan(start, P0, goal);
   EXPECT_EQ(here.stats.child_process_solves, 0);
-  o.solver_process = DirectPlannerProcess::kChildProcess;
+  o.solver.solver_process = DirectPlannerProcess::kChildProcess;
   const DirectPlanner in_child(dyn, o);
   const BeliefPlan child = in_child.Plan(start, P0, goal);
   EXPECT_EQ(child.stats.child_process_solves, 1);
   ExpectSamePlan(here, child, "first plan");
   EXPECT_EQ(here.stats.hessian_evaluations, child.stats.hessian_evaluations);
-  EXPECT_GT(child.stats.derivatives_time_s, 0.0);  // the child's callback times come back
-  o.solver_process = DirectPlannerProcess::kAuto;  // alone: in this process
+  EXPECT_GT(child.stats.derivatives_time_s, 0.0);         // the child's callback times come back
+  o.solver.solver_process = DirectPlannerProcess::kAuto;  // alone: in this process
   EXPECT_EQ(DirectPlanner(dyn, o).Plan(start, P0, goal).stats.child_process_solves, 0);
   const Eigen::VectorXd b3 = MakeBeliefVector(here.means[3], here.covariances[3]);
-  o.solver_process = DirectPlannerProcess::kThisProcess;
+  o.solver.solver_process = DirectPlannerProcess::kThisProcess;
   ExpectSamePlan(DirectPlanner(dyn, o).WarmStart(b3, goal, here, 3),
                  in_child.WarmStart(b3, goal, child, 3), "warm replan");
   EXPECT_EQ(in_child.worker_processes(), 1);  // one worker, kept for the replan
@@ -535,10 +537,10 @@ TEST(DirectPlanner, EveryProcessChoiceGivesTheSamePlanBitForBit) {
 TEST(DirectPlanner, AFailedSolveInAChildProcessThrowsTheSameError) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = WalledPlannerOptions();
-  o.max_iterations = 2;
+  o.solver.max_iterations = 2;
   std::string messages[2];
   for (int child = 0; child < 2; ++child) {
-    o.solver_process =
+    o.solver.solver_process =
         child ? DirectPlannerProcess::kChildProcess : DirectPlannerProcess::kThisProcess;
     try {
       DirectPlanner(dyn, o).Plan(Eigen::Vector2d(5.0, 5.0),
@@ -562,7 +564,7 @@ TEST(DirectPlanner, ConcurrentPlansOnOnePlannerMatchSerialPlans) {
   const Eigen::MatrixXd P0 = Eigen::Vector2d(4.0, 9.0).asDiagonal();
   const Eigen::Vector2d start_a(5.0, 4.0), start_b(-3.0, 2.0), goal(0.0, 0.0);
   DirectPlannerOptions o = Options2d(20, 10);
-  o.solver_process = DirectPlannerProcess::kThisProcess;
+  o.solver.solver_process = DirectPlannerProcess::kThisProcess;
   const DirectPlanner serial(dyn, o);
   const BeliefPlan serial_a = serial.Plan(start_a, P0, goal);
   const BeliefPlan serial_b = serial.Plan(start_b, P0, goal);
@@ -571,7 +573,7 @@ TEST(DirectPlanner, ConcurrentPlansOnOnePlannerMatchSerialPlans) {
         !ChildProcessPool::ForkIsSafeBesideOtherThreads()) {
       continue;  // a fork while the other thread allocates could deadlock under the sanitizer
     }
-    o.solver_process = where;
+    o.solver.solver_process = where;
     const DirectPlanner planner(dyn, o);
     BeliefPlan par_a, par_b;
     std::thread ta([&] { par_a = planner.Plan(start_a, P0, goal); });

@@ -21,13 +21,13 @@ using testing::MakeLinear2d;
 
 DirectPlannerOptions Options(int horizon, int segments, double lambda) {
   DirectPlannerOptions o;
-  o.horizon = horizon;
-  o.num_segments = segments;
-  o.Q = Eigen::Vector2d(0.5, 0.3).asDiagonal();
-  o.R = Eigen::Vector2d(1.0, 2.0).asDiagonal();
-  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 50.0);
-  o.Lambda = Eigen::MatrixXd::Constant(1, 1, lambda);
-  o.hessian = DirectPlannerHessian::kSecondOrder;
+  o.problem.horizon = horizon;
+  o.problem.num_segments = segments;
+  o.problem.Q = Eigen::Vector2d(0.5, 0.3).asDiagonal();
+  o.problem.R = Eigen::Vector2d(1.0, 2.0).asDiagonal();
+  o.problem.Q_T = Eigen::MatrixXd::Constant(1, 1, 50.0);
+  o.problem.Lambda = Eigen::MatrixXd::Constant(1, 1, lambda);
+  o.solver.hessian = DirectPlannerHessian::kSecondOrder;
   return o;
 }
 
@@ -146,7 +146,7 @@ TEST(DirectTranscription, HessianAfterTheJacobianPassReusesItsSecondOrderData) {
   auto dyn = std::make_shared<HybridBeliefDynamics>(MakeWalledModel());
   DirectPlannerOptions o = Options(8, 2, 3.0);
   DirectTranscription problem(dyn, o);
-  o.hessian = DirectPlannerHessian::kLimitedMemory;
+  o.solver.hessian = DirectPlannerHessian::kLimitedMemory;
   DirectTranscription first_order(dyn, o);
   const Eigen::VectorXd b0 = MakeBeliefVector(
       Eigen::Vector2d(-1.0, 0.5), Eigen::Matrix2d(Eigen::Vector2d(1.0, 0.8).asDiagonal()));

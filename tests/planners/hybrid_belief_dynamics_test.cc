@@ -199,7 +199,7 @@ TEST(HybridBeliefDynamics, WalledDirectPlanUsesTheWallsToShrinkTheCovariance) {
   for (int i = 0; i < 5; ++i) {
     const Eigen::VectorXd& u = plan.segment_controls[i];
     UnpackBelief<double>(plan.knot_beliefs[i + 1], 2, &mu, &Sigma);
-    cost += u.dot(o.R * u) + mu.dot(o.Q * mu);
+    cost += u.dot(o.problem.R * u) + mu.dot(o.problem.Q * mu);
   }
   cost += 1e4 * mu.squaredNorm() + 1e7 * Sigma.squaredNorm();
   EXPECT_NEAR(plan.cost, cost, 1e-9 * cost);

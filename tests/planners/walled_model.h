@@ -17,14 +17,14 @@ namespace testing {
 // default.
 inline DirectPlannerOptions WalledPlannerOptions(int segments = 5) {
   DirectPlannerOptions o;
-  o.horizon = 20;
-  o.num_segments = segments;
-  o.Q = Eigen::Vector2d(0.5, 0.5).asDiagonal();
-  o.R = Eigen::Vector2d(10, 10).asDiagonal();
-  o.Q_T = Eigen::MatrixXd::Constant(1, 1, 1e4);
-  o.Lambda = Eigen::MatrixXd::Constant(1, 1, 1e7);
-  o.x_lower = Eigen::Vector2d(-2, -2);
-  o.x_upper = Eigen::Vector2d(15, 15);
+  o.problem.horizon = 20;
+  o.problem.num_segments = segments;
+  o.problem.Q = Eigen::Vector2d(0.5, 0.5).asDiagonal();
+  o.problem.R = Eigen::Vector2d(10, 10).asDiagonal();
+  o.problem.Q_T = Eigen::MatrixXd::Constant(1, 1, 1e4);
+  o.problem.Lambda = Eigen::MatrixXd::Constant(1, 1, 1e7);
+  o.problem.x_lower = Eigen::Vector2d(-2, -2);
+  o.problem.x_upper = Eigen::Vector2d(15, 15);
   return o;
 }
 
