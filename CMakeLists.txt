@@ -93,8 +93,9 @@ endforeach()
 
 # hpomdp_add_library(NAME SOURCES... PUBLIC_DEPS... PRIVATE_DEPS... [EXCLUDE_DIRS...]
 #                     [INCLUDE_SUBDIR dir]) makes hpomdp_NAME (alias hpomdp::NAME) from the sources
-# of the calling folder, installing its headers (subfolders too, but EXCLUDE_DIRS, which belong to
-# targets of their own) under include/hpomdp/NAME, or include/hpomdp/INCLUDE_SUBDIR when given.
+# of the calling folder, installing its headers (subfolders too, but EXCLUDE_DIRS: subfolders of
+# targets of their own, or internal to this one) under include/hpomdp/NAME, or
+# include/hpomdp/INCLUDE_SUBDIR when given.
 function(hpomdp_add_library name)
   cmake_parse_arguments(ARG "" "INCLUDE_SUBDIR" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS;EXCLUDE_DIRS"
     ${ARGN})

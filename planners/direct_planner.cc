@@ -6,8 +6,9 @@
 #include <string>
 
 #include "hpomdp/planners/belief_vector.h"
-#include "hpomdp/planners/child_process_pool.h"
-#include "hpomdp/planners/ipopt_solve.h"
+#include "hpomdp/planners/ipopt/child_process_pool.h"
+#include "hpomdp/planners/ipopt/ipopt_messages.h"
+#include "hpomdp/planners/ipopt/ipopt_solve.h"
 
 namespace hpomdp {
 
@@ -31,6 +32,8 @@ DirectPlanner::DirectPlanner(std::shared_ptr<const BeliefDynamics> dynamics,
     : problem_(
           std::make_shared<const DirectTranscription>(std::move(dynamics), std::move(options))),
       workers_(std::make_shared<ChildProcessPool>(ServeIpoptSolves(problem_))) {}
+
+int DirectPlanner::worker_processes() const { return workers_->size(); }
 
 BeliefPlan DirectPlanner::Plan(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal) const {
   DirectTranscription::Workspace ws = problem_->MakeWorkspace(b0, goal);

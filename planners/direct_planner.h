@@ -11,9 +11,11 @@
 #include "hpomdp/planners/belief_planner.h"
 #include "hpomdp/planners/direct_planner_options.h"
 #include "hpomdp/planners/direct_transcription.h"
-#include "hpomdp/planners/ipopt_solve.h"
 
 namespace hpomdp {
+
+class ChildProcessPool;  // planners/ipopt/child_process_pool.h, internal
+struct IpoptDuals;       // planners/ipopt/ipopt_messages.h, internal
 
 /// Direct transcription of the belief-space planning problem over M segments,
 /// solved with Ipopt (C++ TNLP interface, exact first derivatives, sparse
@@ -43,7 +45,7 @@ class DirectPlanner final : public BeliefPlanner {
   /// The nonlinear program being solved.
   const DirectTranscription& transcription() const { return *problem_; }
   /// Solver worker processes alive (DirectPlannerProcess; shared by copies of this planner).
-  int worker_processes() const { return workers_->size(); }
+  int worker_processes() const;
 
   /// Plans from N(belief's mixture mean, mixture covariance): with no
   /// `previous` plan by Plan(mean, cov, goal), otherwise by WarmStart from
@@ -52,10 +54,6 @@ class DirectPlanner final : public BeliefPlanner {
                   const BeliefPlan* previous, int steps_elapsed) const override;
   /// "direct".
   std::string name() const override { return "direct"; }
-
-  /// Multipliers of a solve: of the constraints, of the lower and of the upper variable bounds
-  /// (sizes as BeliefPlan's multiplier fields).
-  using Duals = IpoptDuals;
 
   /// Plans from belief vector b0 to the goal mean, starting from the straight
   /// line to the goal: knot means on the line, each segment's control one
@@ -80,6 +78,10 @@ class DirectPlanner final : public BeliefPlanner {
                        const BeliefPlan& previous, int steps_elapsed) const;
 
  private:
+  // Multipliers of a solve: of the constraints, of the lower and of the upper variable bounds
+  // (sizes as BeliefPlan's multiplier fields).
+  using Duals = IpoptDuals;
+
   // A segment's initial control: the mean of the per-step guess over its steps, zero past the
   // guess's end (throws std::invalid_argument naming the step of a wrongly sized control).
   std::vector<Eigen::VectorXd> SegmentControls(const std::vector<Eigen::VectorXd>& guess) const;

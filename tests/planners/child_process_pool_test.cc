@@ -1,4 +1,4 @@
-#include "hpomdp/planners/child_process_pool.h"
+#include "hpomdp/planners/ipopt/child_process_pool.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>

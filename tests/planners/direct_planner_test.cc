@@ -8,6 +8,7 @@
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/direct_transcription.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
+#include "hpomdp/planners/ipopt/child_process_pool.h"
 #include "hpomdp/planners/linear_gaussian_belief_dynamics.h"
 #include "tests/planners/linear_model.h"
 #include "tests/planners/walled_model.h"

@@ -1,4 +1,4 @@
-#include "hpomdp/planners/ipopt_solve.h"
+#include "hpomdp/planners/ipopt/ipopt_solve.h"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -7,13 +7,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 #include "hpomdp/framework/thread_cpu_time.h"
 
@@ -341,105 +339,6 @@ IpoptOutcome RunIpopt(const DirectTranscription& problem, const IpoptRequest& re
   return out;
 }
 
-// Requests to and answers from a solver worker as bytes (the same binary on both ends).
-class ByteWriter {
- public:
-  template <typename T>
-  void Put(const T& value) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    bytes_.append(reinterpret_cast<const char*>(&value), sizeof value);
-  }
-  void Put(const Eigen::VectorXd& v) {
-    Put(static_cast<std::int64_t>(v.size()));
-    if (v.size() > 0)
-      bytes_.append(reinterpret_cast<const char*>(v.data()), sizeof(double) * v.size());
-  }
-  void Put(const std::string& text) {
-    Put(static_cast<std::int64_t>(text.size()));
-    bytes_ += text;
-  }
-  std::string bytes() && { return std::move(bytes_); }
-
- private:
-  std::string bytes_;
-};
-
-class ByteReader {
- public:
-  explicit ByteReader(const std::string& bytes) : bytes_(bytes) {}
-  template <typename T>
-  void Get(T* value) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    memcpy(value, Take(sizeof *value), sizeof *value);
-  }
-  void Get(Eigen::VectorXd* v) {
-    std::int64_t size = 0;
-    Get(&size);
-    const char* data = Take(static_cast<std::int64_t>(sizeof(double)) * size);
-    v->resize(size);
-    if (size > 0) memcpy(v->data(), data, sizeof(double) * size);  // an empty one has no data
-  }
-  void Get(std::string* text) {
-    std::int64_t size = 0;
-    Get(&size);
-    text->assign(Take(size), size);
-  }
-
- private:
-  const char* Take(std::int64_t size) {
-    if (size < 0 || static_cast<std::size_t>(size) > bytes_.size() - at_) {
-      throw std::runtime_error("DirectPlanner: a message to or from a solver process is truncated");
-    }
-    const char* p = bytes_.data() + at_;
-    at_ += static_cast<std::size_t>(size);
-    return p;
-  }
-  const std::string& bytes_;
-  std::size_t at_ = 0;
-};
-
-// Both directions of an encoding in one field list per type, so that they cannot drift apart.
-template <typename Visit>
-void Fields(const Visit& s, IpoptOutcome* o) {
-  BeliefPlanStats& st = o->stats;
-  for (auto* count :
-       {&o->status, &st.iterations, &st.objective_evaluations, &st.constraint_evaluations,
-        &st.gradient_evaluations, &st.jacobian_evaluations, &st.hessian_evaluations}) {
-    s(count);
-  }
-  for (auto* time : {&st.dynamics_time_s, &st.derivatives_time_s, &st.hessian_time_s,
-                     &st.child_cpu_time_s, &o->cost}) {
-    s(time);
-  }
-  for (auto* v : {&o->x, &o->duals.constraints, &o->duals.lower, &o->duals.upper}) s(v);
-  s(&st.status);
-  s(&o->first_error);
-}
-
-template <typename Visit>
-void Fields(const Visit& s, IpoptRequest* r) {
-  for (auto* v :
-       {&r->b0, &r->goal, &r->x0, &r->duals.constraints, &r->duals.lower, &r->duals.upper}) {
-    s(v);
-  }
-  s(&r->warm);
-}
-
-template <typename T>
-std::string Encode(T value) {
-  ByteWriter w;
-  Fields([&w](auto* field) { w.Put(*field); }, &value);
-  return std::move(w).bytes();
-}
-
-template <typename T>
-T Decode(const std::string& bytes) {
-  ByteReader r(bytes);
-  T value;
-  Fields([&r](auto* field) { r.Get(field); }, &value);
-  return value;
-}
-
 // Counts a solve that runs Ipopt in this process for its lifetime; alone() says whether no other
 // was running when it started (DirectPlannerProcess::kAuto uses a worker when one was).
 class SolveHere {
@@ -460,10 +359,6 @@ class SolveHere {
 
 }  // namespace
 
-bool IpoptOutcome::succeeded() const {
-  return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-}
-
 // A worker is forked under the Ipopt lock, so that it starts with no solve inside MUMPS; the lock
 // is released at once in this process, and the worker solves alone.
 IpoptOutcome SolveWithIpopt(const DirectTranscription& problem, ChildProcessPool* workers,
@@ -478,8 +373,8 @@ IpoptOutcome SolveWithIpopt(const DirectTranscription& problem, ChildProcessPool
     }
   }
   std::optional<IpoptLock> lock;
-  IpoptOutcome outcome = Decode<IpoptOutcome>(workers->Call(
-      Encode(std::move(request)), [&] { lock.emplace(); }, [&] { lock->Release(); }));
+  IpoptOutcome outcome = DecodeIpoptOutcome(workers->Call(
+      EncodeIpoptRequest(request), [&] { lock.emplace(); }, [&] { lock->Release(); }));
   outcome.stats.lock_wait_s = lock ? lock->wait_s() : 0.0;
   outcome.stats.child_process_solves = 1;
   return outcome;
@@ -488,9 +383,9 @@ IpoptOutcome SolveWithIpopt(const DirectTranscription& problem, ChildProcessPool
 ChildProcessPool::Serve ServeIpoptSolves(std::shared_ptr<const DirectTranscription> problem) {
   return [problem](const std::string& bytes) {
     const double cpu_before = ThreadCpuSeconds();
-    IpoptOutcome outcome = RunIpopt(*problem, Decode<IpoptRequest>(bytes), /*lock=*/nullptr);
+    IpoptOutcome outcome = RunIpopt(*problem, DecodeIpoptRequest(bytes), /*lock=*/nullptr);
     outcome.stats.child_cpu_time_s = ThreadCpuSeconds() - cpu_before;
-    std::string answer = Encode(std::move(outcome));
+    std::string answer = EncodeIpoptOutcome(outcome);
     if (problem->options().solver.print_level > 0) std::fflush(stdout);  // Ipopt's log, once
     return answer;
   };

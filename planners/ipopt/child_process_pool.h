@@ -1,5 +1,8 @@
 #pragma once
 
+/// @file
+/// Internal to hpomdp::planners (the direct planner's solver workers); not installed.
+
 #include <sys/types.h>
 
 #include <functional>

@@ -1,12 +1,14 @@
 #pragma once
 
+/// @file
+/// What crosses the socket between a DirectPlanner and its solver worker processes: the request of
+/// one Ipopt solve and its outcome, as bytes (the same binary on both ends). Internal to
+/// hpomdp::planners; not installed.
+
 #include <Eigen/Dense>
-#include <memory>
 #include <string>
 
 #include "hpomdp/planners/belief_plan.h"
-#include "hpomdp/planners/child_process_pool.h"
-#include "hpomdp/planners/direct_transcription.h"
 
 namespace hpomdp {
 
@@ -46,17 +48,11 @@ struct IpoptOutcome {
   bool succeeded() const;
 };
 
-/// Solves `request` with Ipopt where problem.options().solver.solver_process says: in this process,
-/// Ipopt's own code under the process-wide Ipopt lock (MUMPS is not thread-safe), or in one of
-/// `workers`, the problem's solver worker processes (made by ServeIpoptSolves). kAuto solves here
-/// when no other solve runs Ipopt in this process, otherwise in a worker. Either way the outcome
-/// is the same bit for bit (docs/planners.md, Threads).
-IpoptOutcome SolveWithIpopt(const DirectTranscription& problem, ChildProcessPool* workers,
-                            IpoptRequest request);
-
-/// What the solver workers of `problem` run (ChildProcessPool's Serve): decodes a request, solves
-/// it on the worker's copy of the problem, encodes the outcome, with the worker's CPU time for it
-/// in stats.child_cpu_time_s.
-ChildProcessPool::Serve ServeIpoptSolves(std::shared_ptr<const DirectTranscription> problem);
+/// The request and the outcome as bytes, and back. Decoding throws std::runtime_error when the
+/// bytes are truncated.
+std::string EncodeIpoptRequest(const IpoptRequest& request);
+IpoptRequest DecodeIpoptRequest(const std::string& bytes);
+std::string EncodeIpoptOutcome(const IpoptOutcome& outcome);
+IpoptOutcome DecodeIpoptOutcome(const std::string& bytes);
 
 }  // namespace hpomdp
