@@ -27,14 +27,14 @@ find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # Bullet (the insertion scene) is in the install list and is found by the target that uses it.
-find_package(yaml-cpp REQUIRED)  # scenario files (diagrams/scenario_file.h)
+find_package(yaml-cpp REQUIRED)  # scenario files (scenario/scenario_file.h)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Pagmo REQUIRED)
 # MPI (Debian's Open MPI: libopenmpi-dev, openmpi-bin): `mpirun -n K hpomdp run ...` shares the
 # runs over K processes (docs/scaling.md). Without it the tool runs on one process and refuses a
-# launch with K > 1 (diagrams/run_distribution_local.cc).
+# launch with K > 1 (tools/hpomdp/run_distribution_local.cc).
 find_package(MPI COMPONENTS CXX QUIET)
 option(HPOMDP_WITH_MPI "Share an experiment's runs over MPI ranks (default: on when MPI is found)"
   ${MPI_CXX_FOUND})
@@ -85,7 +85,7 @@ endif()
 # include/hpomdp/<folder> links to the source folder, so only the prefixed form resolves.
 set(HPOMDP_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${HPOMDP_INCLUDE_ROOT}/hpomdp)
-foreach(folder framework systems estimators planners diagrams)
+foreach(folder framework systems estimators planners scenario diagrams experiments)
   if(NOT EXISTS ${HPOMDP_INCLUDE_ROOT}/hpomdp/${folder})
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${HPOMDP_INCLUDE_ROOT}/hpomdp/${folder} SYMBOLIC)
   endif()
@@ -127,7 +127,11 @@ add_subdirectory(framework)
 add_subdirectory(systems)
 add_subdirectory(estimators)
 add_subdirectory(planners)
+add_subdirectory(scenario)
 add_subdirectory(diagrams)
+add_subdirectory(experiments)
+# The hpomdp tool: its own sources and headers, never installed as headers (tools/hpomdp/).
+add_subdirectory(tools/hpomdp)
 
 if(HPOMDP_BUILD_TESTS)
   enable_testing()

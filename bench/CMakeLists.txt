@@ -8,7 +8,7 @@ function(hpomdp_add_benchmark name)
     hpomdp_options)
 endfunction()
 
-foreach(dir framework systems estimators planners diagrams)
+foreach(dir framework systems estimators planners diagrams experiments tools/hpomdp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

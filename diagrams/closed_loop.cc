@@ -2,12 +2,12 @@
 
 #include <tuple>
 
-#include "hpomdp/diagrams/scenario_start.h"
 #include "hpomdp/estimators/estimator_kinds.h"
 #include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/hierarchical_planner.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
+#include "hpomdp/scenario/scenario_start.h"
 
 namespace hpomdp {
 

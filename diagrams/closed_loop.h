@@ -3,7 +3,6 @@
 #include <memory>
 #include <vector>
 
-#include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/estimators/belief_estimator.h"
 #include "hpomdp/estimators/guard_monitor.h"
 #include "hpomdp/estimators/hybrid_belief.h"
@@ -14,6 +13,7 @@
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/planners/hierarchical_planner.h"
 #include "hpomdp/planners/planner_block.h"
+#include "hpomdp/scenario/scenario.h"
 #include "hpomdp/systems/hybrid_plant.h"
 #include "hpomdp/systems/noisy_sensor.h"
 #include "hpomdp/systems/sensor_dropout.h"

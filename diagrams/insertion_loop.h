@@ -2,13 +2,13 @@
 
 #include <memory>
 
-#include "hpomdp/diagrams/insertion_scenario.h"
-#include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/estimators/belief_estimator.h"
 #include "hpomdp/framework/diagram.h"
 #include "hpomdp/planners/belief_planner.h"
 #include "hpomdp/planners/blqr_controller.h"
 #include "hpomdp/planners/planner_block.h"
+#include "hpomdp/scenario/insertion_scenario.h"
+#include "hpomdp/scenario/scenario.h"
 #include "hpomdp/systems/insertion/insertion_scene.h"
 #include "hpomdp/systems/noisy_sensor.h"
 

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Fails when an include breaks the layering (docs/design.md): a folder may include only folders
-# before it in framework -> systems -> estimators -> planners -> diagrams, every project header is
-# included as "hpomdp/<folder>/...", test helpers ("tests/...") only from tests/ and bench/, and
-# benchmark helpers ("bench/...") only from bench/.
+# before it in framework -> systems -> estimators -> planners -> scenario -> diagrams ->
+# experiments, every library header is included as "hpomdp/<folder>/...", the tool's own headers
+# ("tools/...", never installed) only from tools/, tests/ and bench/, test helpers ("tests/...")
+# only from tests/ and bench/, and benchmark helpers ("bench/...") only from bench/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-order=(framework systems estimators planners diagrams)
+order=(framework systems estimators planners scenario diagrams experiments)
 rank() { local i; for i in "${!order[@]}"; do [ "${order[$i]}" = "$1" ] && echo "$i" && return; done; echo -1; }
 
 status=0
@@ -24,8 +25,12 @@ while IFS= read -r file; do
         elif [ "$here" -ge 0 ] && [ "$there" -gt "$here" ]; then
           echo "$file:$lineno: $top/ must not include the later folder $dep/ (\"$inc\")"; status=1
         fi ;;
+      tools/*)
+        if [ "$top" != tools ] && [ "$top" != tests ] && [ "$top" != bench ]; then
+          echo "$file:$lineno: only the tool, its tests and benchmarks may include the tool's headers (\"$inc\")"; status=1
+        fi ;;
       tests/*)
-        if [ "$here" -ge 0 ]; then
+        if [ "$here" -ge 0 ] || [ "$top" = tools ]; then
           echo "$file:$lineno: library code must not include test helpers (\"$inc\")"; status=1
         fi ;;
       bench/*)

@@ -14,4 +14,4 @@ bash "$root/scripts/install-deps.sh"
 cmake -S "$root" -B "$build/demo" -DCMAKE_BUILD_TYPE=Release -DHPOMDP_BUILD_TESTS=OFF \
   -DHPOMDP_BUILD_BENCH=OFF
 cmake --build "$build/demo" -j"$jobs" --target hpomdp
-"$build/demo/diagrams/hpomdp" run walled --planner both --runs 20 --seed 1 --overwrite "$@"
+"$build/demo/tools/hpomdp/hpomdp" run walled --planner both --runs 20 --seed 1 --overwrite "$@"

@@ -7,7 +7,7 @@
 # memory at 100 and at 1000 episodes can be compared (flat memory: a leak grows with N).
 #   bash scripts/soak.sh [--planners "direct hierarchical"] [--counts "100 1000"] [--seed S]
 #                        [--threads K] [--tool PATH] [--out DIR]
-# Defaults: both planners, counts "100 1000", seed 1, 1 thread, build/release/diagrams/hpomdp,
+# Defaults: both planners, counts "100 1000", seed 1, 1 thread, build/release/tools/hpomdp/hpomdp,
 # out build/soak. Not part of CI (1000 hierarchical episodes take about an hour). Prints one line
 # per experiment and a table at the end; exits 1 at the first failed check.
 set -euo pipefail
@@ -16,7 +16,7 @@ planners="direct hierarchical"
 counts="100 1000"
 seed=1
 threads=1
-tool=$root/build/release/diagrams/hpomdp
+tool=$root/build/release/tools/hpomdp/hpomdp
 out=$root/build/soak
 while [ $# -gt 0 ]; do
   case $1 in

@@ -11,7 +11,7 @@ function(hpomdp_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${ARG_LABELS}")
 endfunction()
 
-foreach(dir framework systems estimators planners diagrams)
+foreach(dir framework systems estimators planners scenario diagrams experiments tools/hpomdp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -9,11 +9,12 @@
 
 #include "bench/planners/belief_step_loop.h"
 #include "hpomdp/diagrams/closed_loop.h"
-#include "hpomdp/diagrams/insertion_scenario.h"
-#include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "hpomdp/planners/mode_goals.h"
+#include "hpomdp/scenario/insertion_scenario.h"
+#include "hpomdp/scenario/scenario.h"
+#include "tests/scenario/walled_scenario.h"
 
 namespace hpomdp {
 namespace {
@@ -32,7 +33,7 @@ void ReportPlan(const BeliefPlan& plan, benchmark::State* state) {
 
 // Algorithm 1 for both wall modes (what the planner's constructor does once per model).
 void BM_ModeGoalsWalled(benchmark::State& state) {
-  const Scenario s = MakeWalledScenario();
+  const Scenario s = test::MakeWalledScenario();
   const HybridBeliefDynamics dynamics(s.model);
   ModeGoalOptions options = s.hierarchical.goals;
   options.method = static_cast<ModeGoalMethod>(state.range(0));
@@ -50,7 +51,7 @@ BENCHMARK(BM_ModeGoalsWalled)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The first hierarchical plan: 5 candidates, 9 distinct legs. Counters split the time.
 void BM_HierarchicalPlanWalled(benchmark::State& state) {
-  const Scenario s = MakeWalledScenario();
+  const Scenario s = test::MakeWalledScenario();
   const auto planner = MakeHierarchicalPlanner(s);
   BeliefPlan plan;
   double legs_s = 0, ranking_s = 0;
@@ -80,7 +81,7 @@ void TimeDirectPlan(benchmark::State& state, const Scenario& s) {
 }
 
 void BM_DirectPlanWalledScenario(benchmark::State& state) {
-  TimeDirectPlan(state, MakeWalledScenario());
+  TimeDirectPlan(state, test::MakeWalledScenario());
 }
 BENCHMARK(BM_DirectPlanWalledScenario)->Unit(benchmark::kMillisecond);
 

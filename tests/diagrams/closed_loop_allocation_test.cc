@@ -9,14 +9,15 @@
 #include <memory>
 
 #include "hpomdp/diagrams/closed_loop.h"
-#include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/estimators/belief_estimator.h"
 #include "hpomdp/framework/benchmarking/allocation_counter.h"
 #include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/planners/blqr_controller.h"
+#include "hpomdp/scenario/scenario.h"
 #include "hpomdp/systems/hybrid_plant.h"
 #include "hpomdp/systems/noisy_sensor.h"
+#include "tests/scenario/walled_scenario.h"
 
 namespace hpomdp {
 namespace {
@@ -74,7 +75,7 @@ struct LoopAllocations {
 };
 
 LoopAllocations CountLoopAllocations() {
-  const Scenario scenario = MakeWalledScenario();
+  const Scenario scenario = test::MakeWalledScenario();
   const PlanlessLoop loop = BuildPlanlessLoop(scenario);
   Simulator simulator(*loop.diagram);
   loop.diagram->get_input_port(0).FixValue(&simulator.get_mutable_context(),

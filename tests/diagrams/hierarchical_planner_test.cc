@@ -3,9 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "hpomdp/diagrams/closed_loop.h"
-#include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/direct_planner.h"
+#include "hpomdp/scenario/scenario.h"
+#include "tests/scenario/walled_scenario.h"
 
 namespace hpomdp {
 namespace {
@@ -15,7 +16,7 @@ namespace {
 class HierarchicalWalledTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scenario_ = new Scenario(MakeWalledScenario());
+    scenario_ = new Scenario(test::MakeWalledScenario());
     planner_ = MakeHierarchicalPlanner(*scenario_);
     plan_ = new BeliefPlan(Plan(*planner_));
   }
@@ -130,7 +131,7 @@ TEST_F(HierarchicalWalledTest, ALengthPenaltyOfOnePrefersTheDirectCandidate) {
 }
 
 TEST(HierarchicalPlannerTest, AnUnknownGoalModeIsRefusedByName) {
-  Scenario scenario = MakeWalledScenario();
+  Scenario scenario = test::MakeWalledScenario();
   scenario.hierarchical.goal_mode = "target";
   try {
     MakeHierarchicalPlanner(scenario);

@@ -50,17 +50,15 @@ target_link_libraries(hpomdp_fuzz_belief_math PUBLIC Eigen3::Eigen PRIVATE hpomd
 hpomdp_add_fuzzer(belief_update_fuzz SOURCES belief_update_fuzz.cc LIBS hpomdp_fuzz_belief_math
   CORPUS corpus/belief_update)
 
-# The scenario loader alone (diagrams/scenario_file.h): its sources on the belief math above (the
+# The scenario loader alone (scenario/scenario_file.h): its sources on the belief math above (the
 # hybrid model, guard sets and region masses are all it calls), without the planners, the blocks
 # and the tool. Its seed corpus is a copy of the shipped scenarios/*.yaml.
 add_library(hpomdp_fuzz_scenario_loader STATIC
-  ${PROJECT_SOURCE_DIR}/diagrams/yaml_field.cc
-  ${PROJECT_SOURCE_DIR}/diagrams/scenario_file.cc
-  ${PROJECT_SOURCE_DIR}/diagrams/scenario_regions.cc
-  ${PROJECT_SOURCE_DIR}/diagrams/scenario_start.cc
-  ${PROJECT_SOURCE_DIR}/diagrams/scenario_writer.cc)
-target_compile_definitions(hpomdp_fuzz_scenario_loader PRIVATE
-  HPOMDP_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+  ${PROJECT_SOURCE_DIR}/scenario/yaml_field.cc
+  ${PROJECT_SOURCE_DIR}/scenario/scenario_file.cc
+  ${PROJECT_SOURCE_DIR}/scenario/scenario_regions.cc
+  ${PROJECT_SOURCE_DIR}/scenario/scenario_start.cc
+  ${PROJECT_SOURCE_DIR}/scenario/scenario_writer.cc)
 target_link_libraries(hpomdp_fuzz_scenario_loader PUBLIC hpomdp_fuzz_belief_math yaml-cpp
   PRIVATE hpomdp_options)
 

@@ -10,7 +10,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "hpomdp/diagrams/scenario_file.h"
+#include "hpomdp/scenario/scenario_file.h"
+#include "hpomdp/scenario/scenario_writer.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

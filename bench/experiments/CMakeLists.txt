@@ -1,0 +1,1 @@
+hpomdp_add_benchmark(insertion_loop_bench SOURCES insertion_loop_bench.cc LIBS hpomdp::experiments)

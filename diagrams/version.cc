@@ -1,7 +1,0 @@
-#include "hpomdp/diagrams/version.h"
-
-namespace hpomdp {
-
-const char* Version() { return HPOMDP_VERSION; }
-
-}  // namespace hpomdp

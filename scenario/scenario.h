@@ -1,0 +1,101 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "hpomdp/estimators/estimator_kinds.h"
+#include "hpomdp/estimators/gaussian_region_mass.h"
+#include "hpomdp/planners/hierarchical_planner_options.h"
+#include "hpomdp/systems/hybrid/hybrid_model.h"
+
+namespace hpomdp {
+
+/// One Gaussian of a start belief given as a mixture (Scenario::belief_components).
+struct StartComponent {
+  /// The component's weight: positive; the weights of a mixture sum to 1 (to 1e-6) and are
+  /// divided by their sum when the belief is made (StartBelief).
+  double weight = 1.0;
+  Eigen::VectorXd mean{};
+  Eigen::MatrixXd covariance{};
+};
+
+/// What simulates the true plant of a scenario: the hybrid model itself (HybridPlant, clamped
+/// to the domain), or the Bullet insertion scene (diagrams/insertion_loop.h).
+enum class PlantKind { kHybrid, kInsertion };
+
+/// Everything that defines a planning experiment: the model the estimator
+/// and planner use, the true plant, the start, the goal, the costs and the
+/// termination test. Read from a scenario file (scenario/scenario_file.h, docs/scenario-format.md);
+/// the built-in scenarios are the shipped files (scenario/built_in_scenarios.h).
+struct Scenario {
+  std::string name;
+  std::string description;
+  /// The model of the estimator and the planners.
+  HybridModel model;
+  /// The model of the true plant (often the same as `model`). For kInsertion, the model of
+  /// the sensor only (its observation noise in each contact state).
+  HybridModel plant_model;
+  PlantKind plant_kind = PlantKind::kHybrid;
+  /// The domain: the bounds of the planners' knot means and of Algorithm 1's search, and the
+  /// default of the plant's walls and of the estimator's limits (below).
+  Eigen::VectorXd domain_lower{}, domain_upper{};
+  /// Walls of the true plant: its state is clamped into this box after every step (infinite
+  /// sides allowed). Empty: the domain (PlantWalls).
+  Eigen::VectorXd plant_lower{}, plant_upper{};
+  /// The hard limits of the state the estimator knows (HybridBeliefEstimatorOptions::
+  /// domain_lower: its mode masses are taken inside them, a component whose mean leaves them is
+  /// truncated back; infinite sides allowed). Empty: the domain (EstimatorLimits).
+  Eigen::VectorXd estimator_lower{}, estimator_upper{};
+  /// The belief estimator's kind (estimators/estimator_kinds.h), e.g. "gpb1".
+  std::string estimator_kind = DefaultEstimatorKind();
+  /// Initial belief N(belief_mean, belief_covariance) when belief_components is empty. A start
+  /// belief given as a mixture is belief_components, and belief_mean and belief_covariance are
+  /// then that mixture's mean and covariance (set by the loader; read where one Gaussian is
+  /// wanted, e.g. the figure's view). StartBelief (scenario_start.h) makes the belief.
+  Eigen::VectorXd belief_mean{};
+  Eigen::MatrixXd belief_covariance{};
+  std::vector<StartComponent> belief_components{};
+  /// The start belief's mode probabilities, one per mode (summing to 1 to 1e-6; divided by their
+  /// sum when the belief is made). Empty: derived, the start belief's masses in the regions.
+  Eigen::VectorXd start_mode_probabilities{};
+  /// The true start of every run; with draw_true_start, only the plant's state before each run
+  /// draws its own (RunTrueStart, episode.h): a draw from the start belief conditioned on the
+  /// plant's walls, from the run's seed.
+  Eigen::VectorXd true_start{};
+  bool draw_true_start = false;
+  Eigen::VectorXd goal{};
+
+  // ---- planning costs (paper appendix B) ----
+  Eigen::MatrixXd Q{}, R{};
+  double Q_T = 1e4;
+  double Lambda = 1e7;
+  int horizon = 20;
+  int num_segments = 5;
+  Eigen::VectorXd u_lower{}, u_upper{};
+  /// Probability of transitions without an edge (eq. 4).
+  double epsilon = 1e-6;
+  /// The region-mass estimators (eq. 4's mode masses) of the planners' belief dynamics (exact or
+  /// fixed samples: planning needs a deterministic one) and of the belief estimator (any; Monte
+  /// Carlo draws from each run's own generator).
+  RegionMassOptions planner_region_mass{};
+  RegionMassOptions estimator_region_mass{};
+  /// The hierarchical planner's own settings (goal mode, legs, Algorithm 1, ranking); the
+  /// costs and bounds above are its legs' too.
+  HierarchicalPlannerOptions hierarchical{};
+
+  // ---- execution ----
+  /// Replan when the belief deviates from the plan by more than this (state
+  /// units; see PlannerBlock::Deviation). The paper's delta.
+  double replan_threshold = 1.0;
+  /// The paper's termination test: belief mean within goal_radius, max
+  /// covariance eigenvalue below max_covariance.
+  double goal_radius = 0.2;
+  double max_covariance = 1.0;
+  /// A run succeeds when the test holds and the true state is within
+  /// goal_tolerance of the goal, before max_steps steps.
+  double goal_tolerance = 0.2;
+  int max_steps = 200;
+};
+
+}  // namespace hpomdp

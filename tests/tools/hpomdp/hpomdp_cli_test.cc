@@ -1,0 +1,108 @@
+// The hpomdp command line as a user meets it: every bad input is status 2 with one line naming
+// what is wrong, --help shows the defaults, --version the project's version, and the progress
+// report follows the rules of docs/outputs.md. Runs the tool as a child process; only the last
+// test plans (three runs of the direct planner, a few seconds).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "tests/tools/hpomdp/tool_process.h"
+
+namespace hpomdp {
+namespace {
+
+namespace fs = std::filesystem;
+using test::RunTool;
+using test::ToolResult;
+
+// `hpomdp <args>` is bad input: status 2, one line on stderr that contains `message`.
+void ExpectBadInput(const std::vector<std::string>& args, const std::string& message) {
+  const ToolResult result = RunTool(args, "bad_input");
+  std::string command;
+  for (const auto& a : args) command += " " + a;
+  EXPECT_EQ(result.status, 2) << "hpomdp" << command << "\n" << result.err;
+  EXPECT_NE(result.err.find(message), std::string::npos) << "hpomdp" << command << "\n"
+                                                         << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  EXPECT_EQ(result.err.rfind("hpomdp: ", 0), 0u) << result.err;
+}
+
+TEST(HpomdpCliTest, SeedsOutsideUint64AreRefused) {
+  const std::string range = "is not an integer from 0 to 18446744073709551615";
+  ExpectBadInput({"run", "walled", "--seed", "-1"}, "--seed: '-1' " + range);
+  ExpectBadInput({"run", "walled", "--seed", "18446744073709551616"},
+                 "--seed: '18446744073709551616' " + range);
+  ExpectBadInput({"run", "walled", "--seed", "12abc"}, "--seed: '12abc' " + range);
+  ExpectBadInput({"run", "walled", "--seed", "+3"}, "--seed: '+3' " + range);
+  // The largest seed is accepted: the error is then the next check's (--runs 0).
+  ExpectBadInput({"run", "walled", "--seed", "18446744073709551615", "--runs", "0"},
+                 "--runs must be at least 1");
+}
+
+TEST(HpomdpCliTest, ABadOutputFolderIsBadInputNamingThePath) {
+  ExpectBadInput({"run", "walled", "--out", "/proc/hpomdp-no-such-dir"},
+                 "--out: cannot use '/proc/hpomdp-no-such-dir' as the output folder");
+  const fs::path file = test::FreshFolder("cli_out") / "a_file";
+  std::ofstream(file) << "x\n";
+  ExpectBadInput({"run", "walled", "--out", (file / "sub").string()},
+                 "--out: cannot use '" + (file / "sub").string() + "' as the output folder");
+}
+
+TEST(HpomdpCliTest, OtherBadInputs) {
+  ExpectBadInput({"frobnicate"}, "unknown subcommand 'frobnicate' (run, plan,");
+  ExpectBadInput({}, "A subcommand is required");
+  ExpectBadInput({"run", "nowhere"}, "unknown scenario 'nowhere' (built-in: corridor, insertion,");
+  ExpectBadInput({"run", "walled", "--runs", "0"}, "--runs must be at least 1");
+  ExpectBadInput({"run", "walled", "--threads", "0"}, "--threads must be at least 1");
+  ExpectBadInput({"run", "walled", "--runs", "many"}, "--runs");
+  ExpectBadInput({"run", "walled", "--planner", "random"}, "--planner");
+  ExpectBadInput({"run", "walled", "--colour"}, "--colour");
+  ExpectBadInput({"run", "walled", "--runs", "3", "--figure-run", "3"},
+                 "--figure-run 3: runs are numbered 0 to 2");
+  ExpectBadInput({"plan", "walled", "--threads", "0"}, "--threads must be at least 1");
+}
+
+TEST(HpomdpCliTest, HelpShowsTheDefaults) {
+  const ToolResult result = RunTool({"run", "--help"}, "help");
+  EXPECT_EQ(result.status, 0);
+  for (const char* shown :
+       {"--planner TEXT:{hierarchical,direct,both}=both", "--runs INT=20", "--seed UINT64=1",
+        "--threads INT=1", "hpomdp-out/<scenario>", "--overwrite", "--no-progress"}) {
+    EXPECT_NE(result.out.find(shown), std::string::npos) << shown << "\n" << result.out;
+  }
+  const ToolResult plan = RunTool({"plan", "--help"}, "help");
+  EXPECT_NE(plan.out.find("--planner TEXT:{hierarchical,direct}=direct"), std::string::npos)
+      << plan.out;
+}
+
+TEST(HpomdpCliTest, VersionIsTheProjectVersion) {
+  const ToolResult result = RunTool({"--version"}, "version");
+  EXPECT_EQ(result.status, 0);
+  EXPECT_EQ(result.out, std::string("hpomdp ") + HPOMDP_VERSION + "\n");
+}
+
+// stderr is a file here, not a terminal: one line per run, in run order although two threads
+// finish them out of order; --no-progress: nothing.
+TEST(HpomdpCliTest, ProgressLinesInRunOrderWhenNotATerminal) {
+  const fs::path out = test::FreshFolder("cli_progress");
+  const ToolResult result = RunTool({"run", "walled", "--planner", "direct", "--runs", "3",
+                                     "--threads", "2", "--out", (out / "a").string()},
+                                    "progress");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const std::regex lines(
+      "direct run 1/3: [^\n]+\ndirect run 2/3: [^\n]+\ndirect run 3/3: [^\n]+\n");
+  EXPECT_TRUE(std::regex_match(result.err, lines)) << result.err;
+  EXPECT_EQ(result.err.find('\r'), std::string::npos) << "no bar outside a terminal";
+  const ToolResult quiet = RunTool({"run", "walled", "--planner", "direct", "--runs", "1", "--out",
+                                    (out / "b").string(), "--no-progress"},
+                                   "progress");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+}
+
+}  // namespace
+}  // namespace hpomdp

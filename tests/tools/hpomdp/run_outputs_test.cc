@@ -1,0 +1,124 @@
+// What `hpomdp run` leaves in its output folder when it is interrupted, and when the folder was
+// used before. The runs are the golden experiment's (walled, direct planner, seed 1), so every
+// finished run's CSV log must equal the committed golden one byte for byte: run i depends only on
+// the seed and i (HPOMDP_GOLDEN is tests/diagrams/golden/walled_seed1).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tests/tools/hpomdp/tool_process.h"
+
+namespace hpomdp {
+namespace {
+
+namespace fs = std::filesystem;
+using test::FreshFolder;
+using test::ReadText;
+using test::ToolProcess;
+using test::ToolResult;
+
+std::set<std::string> FileNames(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
+  return names;
+}
+
+std::string RunCsv(int i) { return "direct_run" + std::to_string(i) + ".csv"; }
+
+// Starts the golden experiment (20 runs), signals it once `wait_for` exists, and checks what it
+// leaves: the exit status, a summary that says which runs are missing, and for exactly the
+// finished runs a CSV equal to the golden one.
+void InterruptAndCheck(int signal, const char* signal_name, int threads, const char* wait_for) {
+  const fs::path out = FreshFolder(std::string("interrupt_") + signal_name) / "out";
+  ToolProcess tool({"run", "walled", "--planner", "direct", "--runs", "20", "--seed", "1",
+                    "--threads", std::to_string(threads), "--out", out.string(), "--no-progress"},
+                   out.parent_path());
+  ASSERT_TRUE(test::WaitForFile(out / wait_for, 300)) << "no " << wait_for;
+  tool.Signal(signal);
+  const ToolResult result = tool.Wait();
+  EXPECT_EQ(result.status, 128 + signal) << result.err;
+  EXPECT_NE(result.err.find(std::string("interrupted by ") + signal_name), std::string::npos)
+      << result.err;
+
+  const auto summary = nlohmann::json::parse(ReadText(out / "summary.json"));
+  EXPECT_EQ(summary["interrupted"], true);
+  EXPECT_EQ(summary["signal"], signal_name);
+  EXPECT_EQ(summary["runs"], 20);
+  const auto& direct = summary["planners"]["direct"];
+  const auto missing = direct["missing_runs"].get<std::vector<int>>();
+  const int finished = direct["runs"].get<int>();
+  EXPECT_EQ(finished + static_cast<int>(missing.size()), 20);
+  EXPECT_GE(finished, 1);
+  EXPECT_LT(finished, 20) << "the signal came after the last run";
+
+  std::set<std::string> expected{"summary.json"};
+  for (int i = 0; i < 20; ++i) {
+    if (std::find(missing.begin(), missing.end(), i) == missing.end()) expected.insert(RunCsv(i));
+  }
+  if (expected.count(RunCsv(0))) expected.insert("direct.svg");  // the figure draws run 0
+  EXPECT_EQ(FileNames(out), expected) << "exactly the finished runs' files, no temporary ones";
+  for (const std::string& name : expected) {
+    if (name.rfind("direct_run", 0) != 0) continue;
+    EXPECT_EQ(ReadText(out / name), ReadText(fs::path(HPOMDP_GOLDEN) / name)) << name;
+  }
+}
+
+// Ctrl-C after two runs, one thread: runs 0 and 1 (at least) are complete, the rest missing.
+TEST(RunOutputsTest, SigintKeepsTheFinishedRunsAndSaysWhichAreMissing) {
+  InterruptAndCheck(SIGINT, "SIGINT", 1, "direct_run1.csv");
+}
+
+// SIGTERM with two threads: the finished runs need not be a prefix; status 143.
+TEST(RunOutputsTest, SigtermWithThreadsKeepsTheFinishedRuns) {
+  InterruptAndCheck(SIGTERM, "SIGTERM", 2, "direct_run0.csv");
+}
+
+// Writes files named like an earlier run's outputs (and one that is not) into a fresh folder.
+fs::path UsedFolder(const std::string& name) {
+  const fs::path out = FreshFolder(name) / "out";
+  fs::create_directories(out);
+  for (const char* file : {"summary.json", "direct_run0.csv", "direct_run5.csv", "direct.svg",
+                           ".direct_run3.csv.tmp", "notes.txt"}) {
+    std::ofstream(out / file) << "earlier\n";
+  }
+  return out;
+}
+
+TEST(RunOutputsTest, AUsedFolderIsRefused) {
+  const fs::path out = UsedFolder("refused");
+  const ToolResult result = test::RunTool(
+      {"run", "walled", "--planner", "direct", "--runs", "1", "--out", out.string()}, "refused");
+  EXPECT_EQ(result.status, 2);
+  const std::string message = out.string() + "' holds 5 files of an earlier run";
+  EXPECT_NE(result.err.find(message), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("--overwrite"), std::string::npos) << result.err;
+  EXPECT_EQ(ReadText(out / "direct_run5.csv"), "earlier\n") << "nothing was touched";
+}
+
+// With --overwrite the earlier outputs go first; a file the tool does not write stays.
+TEST(RunOutputsTest, OverwriteLeavesNoStaleFile) {
+  const fs::path out = UsedFolder("overwrite");
+  const ToolResult result =
+      test::RunTool({"run", "walled", "--planner", "direct", "--runs", "1", "--seed", "1", "--out",
+                     out.string(), "--overwrite", "--no-progress"},
+                    "overwrite");
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(FileNames(out),
+            (std::set<std::string>{"direct.svg", "direct_run0.csv", "notes.txt", "summary.json"}));
+  EXPECT_EQ(ReadText(out / "notes.txt"), "earlier\n");
+  EXPECT_EQ(ReadText(out / "direct_run0.csv"),
+            ReadText(fs::path(HPOMDP_GOLDEN) / "direct_run0.csv"));
+  const auto summary = nlohmann::json::parse(ReadText(out / "summary.json"));
+  EXPECT_EQ(summary["runs"], 1);
+  EXPECT_EQ(summary["interrupted"], false);
+}
+
+}  // namespace
+}  // namespace hpomdp

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hpomdp/experiments/episode.h"
+#include "hpomdp/experiments/insertion_episode.h"
+#include "hpomdp/scenario/insertion_scenario.h"
+#include "hpomdp/scenario/scenario.h"
+
+namespace hpomdp {
+
+/// An SVG figure of one insertion run in the wing's plane (the paper's Figure 3, right panel):
+/// the wing as Bullet has it (its boxes seen from above, the two edges bold, the hole), the
+/// paper's mode regions, the first plan's means, the belief means, and the tip's true path
+/// (localization in the plane, then the move above the hole, drawn dashed).
+std::string InsertionFigureSvg(const Scenario& scenario, const InsertionTask& task,
+                               const std::string& planner, const EpisodeResult& run,
+                               const std::vector<InsertionStepInfo>& steps);
+
+}  // namespace hpomdp
