@@ -28,17 +28,9 @@ std::shared_ptr<const BeliefDynamics> PlanningDynamics(const Scenario& scenario)
 
 DirectPlannerOptions DirectOptions(const Scenario& scenario) {
   DirectPlannerOptions options;
-  DirectProblemOptions& p = options.problem;
-  p.horizon = scenario.horizon;
-  p.num_segments = scenario.num_segments;
-  p.Q = scenario.Q;
-  p.R = scenario.R;
-  p.Q_T = Eigen::MatrixXd::Constant(1, 1, scenario.Q_T);
-  p.Lambda = Eigen::MatrixXd::Constant(1, 1, scenario.Lambda);
-  p.u_lower = scenario.u_lower;
-  p.u_upper = scenario.u_upper;
-  p.x_lower = scenario.domain_lower;
-  p.x_upper = scenario.domain_upper;
+  options.problem = scenario.planner;
+  options.problem.x_lower = scenario.domain_lower;
+  options.problem.x_upper = scenario.domain_upper;
   return options;
 }
 
@@ -76,11 +68,11 @@ BlqrControllerOptions MakeControllerOptions(const Scenario& scenario, double per
   BlqrControllerOptions options;
   options.period = period;
   options.offset = 0.2 * period;
-  options.Q = scenario.Q;
-  options.R = scenario.R;
-  options.Q_final = scenario.Q;
-  options.u_lower = scenario.u_lower;
-  options.u_upper = scenario.u_upper;
+  options.Q = scenario.planner.Q;
+  options.R = scenario.planner.R;
+  options.Q_final = scenario.planner.Q;
+  options.u_lower = scenario.planner.u_lower;
+  options.u_upper = scenario.planner.u_upper;
   return options;
 }
 
@@ -94,10 +86,10 @@ BeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, double per
   return options;
 }
 
-std::unique_ptr<BeliefEstimator> MakeEstimator(const Scenario& scenario, HybridModel model,
+std::unique_ptr<BeliefEstimator> MakeEstimator(const Scenario& scenario,
                                                const BeliefEstimatorOptions& options) {
   return FindEstimatorKind(scenario.estimator_kind)
-      .make(std::move(model), InitialBelief(scenario), options);
+      .make(scenario.estimator_model, InitialBelief(scenario), options);
 }
 
 TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
@@ -127,7 +119,7 @@ TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
 
   BeliefEstimatorOptions estimator_options = MakeEstimatorOptions(scenario, kPeriod);
   estimator_options.has_measurement_valid_input = !faults.sensor_dropout.empty();
-  auto* estimator = builder->AddSystem(MakeEstimator(scenario, scenario.model, estimator_options));
+  auto* estimator = builder->AddSystem(MakeEstimator(scenario, estimator_options));
   estimator->set_name("estimator");
 
   builder->Connect(estimator->belief_output(), controller->belief_input());

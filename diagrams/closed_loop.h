@@ -72,9 +72,9 @@ PlannerBlockOptions MakePlannerBlockOptions(const Scenario& scenario, double per
 BlqrControllerOptions MakeControllerOptions(const Scenario& scenario, double period);
 BeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, double period);
 
-/// The scenario's estimator (its kind, Scenario::estimator_kind, from EstimatorKinds()) on `model`
-/// from the scenario's start belief, with `options`.
-std::unique_ptr<BeliefEstimator> MakeEstimator(const Scenario& scenario, HybridModel model,
+/// The scenario's estimator (its kind, Scenario::estimator_kind, from EstimatorKinds()) on its
+/// model (Scenario::estimator_model) from the scenario's start belief, with `options`.
+std::unique_ptr<BeliefEstimator> MakeEstimator(const Scenario& scenario,
                                                const BeliefEstimatorOptions& options);
 
 /// Adds the TrackingLoop's blocks to *builder (named "blqr", "plant", "sensor", "estimator") and

@@ -40,26 +40,12 @@ Blocks AddBeliefBlocks(const Scenario& scenario, std::shared_ptr<const BeliefPla
   auto* controller = builder->AddSystem(
       std::make_unique<BlqrController>(scenario.model, MakeControllerOptions(scenario, T)));
   controller->set_name("blqr");
-  auto* estimator = builder->AddSystem(MakeEstimator(scenario, InsertionEstimatorModel(scenario),
-                                                     MakeEstimatorOptions(scenario, T)));
+  auto* estimator = builder->AddSystem(MakeEstimator(scenario, MakeEstimatorOptions(scenario, T)));
   estimator->set_name("estimator");
   return {planner_block, controller, estimator};
 }
 
 }  // namespace
-
-HybridModel InsertionEstimatorModel(const Scenario& scenario) {
-  const HybridModel& model = scenario.model;
-  std::vector<ModeSpec> modes;
-  for (int q = 0; q < model.num_modes(); ++q) {
-    ModeSpec mode = model.mode(q);
-    if (auto* affine = std::get_if<AffineDynamics>(&mode.dynamics)) {
-      affine->B = Eigen::MatrixXd::Identity(model.num_states(), model.num_inputs());
-    }
-    modes.push_back(std::move(mode));
-  }
-  return HybridModel(model.num_states(), model.num_inputs(), model.num_outputs(), std::move(modes));
-}
 
 InsertionLoop BuildInsertionLoop(const Scenario& scenario, const InsertionTask& task,
                                  std::shared_ptr<const BeliefPlanner> planner) {

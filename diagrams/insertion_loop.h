@@ -21,7 +21,7 @@ namespace hpomdp {
 ///   t = (k + 0.2) T  B-LQR: the planar control u_k
 ///   t = (k + 0.4) T  scene: Bullet moves the hand's target by (u_k, 0) from the gear's pose
 ///   t = (k + 0.6) T  sensor: z_{k+1} = (x, y) of the tip + w, w ~ N(0, W_q), q = the contact
-///   t = (k + 0.8) T  estimator: b_{k+1} from b_k, u_k, z_{k+1} (InsertionEstimatorModel)
+///   t = (k + 0.8) T  estimator: b_{k+1} from b_k, u_k, z_{k+1} (Scenario::estimator_model)
 /// The wiring: u -> "to_motion" (u, 0) -> scene; scene pose -> "planar" (x, y) -> sensor; scene
 /// contact -> "contact_mode" (InsertionContactMode) -> sensor's mode.
 struct InsertionLoop {
@@ -34,12 +34,6 @@ struct InsertionLoop {
   /// The step T (s of simulated time).
   double period = 0.5;
 };
-
-/// The estimator's model: the scenario's, with every affine mode moving freely (B = I). The
-/// paper's edge modes remove the motion across the edge, which is wrong when the command pulls
-/// away from it; the estimator instead lets the motion happen and learns the edge from the
-/// contact indicators and the domain's limits (docs/insertion.md, "Estimator").
-HybridModel InsertionEstimatorModel(const Scenario& scenario);
 
 /// Assembles the loop for `scenario` (plant_kind kInsertion) and `task` with `planner`. Throws
 /// std::invalid_argument if the scenario is not 2-D or its true start is not the scene's

@@ -3,12 +3,19 @@
 hpomdp_add_library(scenario
   SOURCES
     built_in_scenarios.cc
+    field_readers.cc
     insertion_scenario.cc
+    mode_fields.cc
+    planner_fields.cc
+    plant_fields.cc
+    region_mass_fields.cc
+    scenario_fields.cc
     scenario_file.cc
     scenario_regions.cc
     scenario_start.cc
     scenario_summary.cc
     scenario_writer.cc
+    start_fields.cc
     yaml_field.cc
   PUBLIC_DEPS hpomdp::planners hpomdp::insertion hpomdp::systems hpomdp::estimators
     hpomdp::framework yaml-cpp)

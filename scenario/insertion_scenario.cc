@@ -2,6 +2,8 @@
 
 #include <limits>
 #include <optional>
+#include <variant>
+#include <vector>
 
 namespace hpomdp {
 
@@ -49,6 +51,21 @@ HybridModel FourModeModel(double process_noise) {
   return HybridModel(2, 2, 4, std::move(modes));
 }
 
+// The estimator's model: every mode moving freely (B = I). The paper's edge modes remove the
+// motion across the edge, which is wrong when the command pulls away from it; the estimator instead
+// lets the motion happen and learns the edge from the contact indicators and the domain's limits
+// (docs/insertion.md, "Estimator").
+HybridModel FreeMotion(const HybridModel& model) {
+  std::vector<ModeSpec> modes;
+  for (int q = 0; q < model.num_modes(); ++q) {
+    ModeSpec mode = model.mode(q);
+    std::get<AffineDynamics>(mode.dynamics).B =
+        Eigen::MatrixXd::Identity(model.num_states(), model.num_inputs());
+    modes.push_back(std::move(mode));
+  }
+  return HybridModel(model.num_states(), model.num_inputs(), model.num_outputs(), std::move(modes));
+}
+
 }  // namespace
 
 InsertionTask MakeInsertionTask() {
@@ -70,6 +87,7 @@ Scenario MakeInsertionScenario(double process_noise) {
                  std::string(paper_noise ? "; the paper's process noise N(0, I)" : ""),
              .model = FourModeModel(process_noise),
              .plant_model = FourModeModel(process_noise),
+             .estimator_model = FreeMotion(FourModeModel(process_noise)),
              .plant_kind = PlantKind::kInsertion};
   // The gear's axis cannot pass the edge faces: x <= 4.25, y >= -13.75 (docs/insertion.md).
   s.domain_lower = Eigen::Vector2d(-10.0, geometry.edge_y() + geometry.options().gear_half_width);
@@ -79,14 +97,13 @@ Scenario MakeInsertionScenario(double process_noise) {
   s.true_start = Eigen::Vector2d(1.0, -5.0);
   // Localize at the corner: the axis touching both edge faces.
   s.goal = Eigen::Vector2d(s.domain_upper(0), s.domain_lower(1));
-  s.Q = 0.5 * I;
-  s.R = 0.1 * I;
-  s.Q_T = 5000;
-  s.Lambda = 1e7;
-  s.horizon = 12;
-  s.num_segments = 4;
-  s.u_lower = Eigen::Vector2d::Constant(-2.0);
-  s.u_upper = Eigen::Vector2d::Constant(2.0);
+  s.planner.Q = 0.5 * I;
+  s.planner.R = 0.1 * I;
+  s.planner.Q_T = Eigen::MatrixXd::Constant(1, 1, 5000);
+  s.planner.horizon = 12;
+  s.planner.num_segments = 4;
+  s.planner.u_lower = Eigen::Vector2d::Constant(-2.0);
+  s.planner.u_upper = Eigen::Vector2d::Constant(2.0);
   s.replan_threshold = 1.0;
   s.goal_radius = 0.2;
   // The insertion's tolerance as a standard deviation: sigma <= 0.1 cm, half the clearance.

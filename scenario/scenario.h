@@ -1,11 +1,13 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <any>
 #include <string>
 #include <vector>
 
 #include "hpomdp/estimators/estimator_kinds.h"
 #include "hpomdp/estimators/gaussian_region_mass.h"
+#include "hpomdp/planners/direct_planner_options.h"
 #include "hpomdp/planners/hierarchical_planner_options.h"
 #include "hpomdp/systems/hybrid/hybrid_model.h"
 
@@ -24,18 +26,20 @@ struct StartComponent {
 /// to the domain), or the Bullet insertion scene (diagrams/insertion_loop.h).
 enum class PlantKind { kHybrid, kInsertion };
 
-/// Everything that defines a planning experiment: the model the estimator
-/// and planner use, the true plant, the start, the goal, the costs and the
-/// termination test. Read from a scenario file (scenario/scenario_file.h, docs/scenario-format.md);
-/// the built-in scenarios are the shipped files (scenario/built_in_scenarios.h).
+/// Everything that defines a planning experiment: the model the estimator and planners use, the
+/// true plant, the start, the goal, the costs and the termination test. Read from a scenario file
+/// (scenario_file.h, docs/scenario-format.md) field by field as the table of its fields says
+/// (scenario_fields.h); the built-in scenarios are the shipped files (built_in_scenarios.h).
 struct Scenario {
   std::string name;
   std::string description;
-  /// The model of the estimator and the planners.
+  /// The model of the planners (and of the estimator, unless estimator_model differs).
   HybridModel model;
-  /// The model of the true plant (often the same as `model`). For kInsertion, the model of
-  /// the sensor only (its observation noise in each contact state).
+  /// The model of the true plant (often the same as `model`): its dynamics for a hybrid plant,
+  /// and its observations (the sensor's C, d, W) for every plant kind.
   HybridModel plant_model;
+  /// The model the belief estimator filters with (often the same as `model`).
+  HybridModel estimator_model;
   PlantKind plant_kind = PlantKind::kHybrid;
   /// The domain: the bounds of the planners' knot means and of Algorithm 1's search, and the
   /// default of the plant's walls and of the estimator's limits (below).
@@ -43,9 +47,9 @@ struct Scenario {
   /// Walls of the true plant: its state is clamped into this box after every step (infinite
   /// sides allowed). Empty: the domain (PlantWalls).
   Eigen::VectorXd plant_lower{}, plant_upper{};
-  /// The hard limits of the state the estimator knows (HybridBeliefEstimatorOptions::
-  /// domain_lower: its mode masses are taken inside them, a component whose mean leaves them is
-  /// truncated back; infinite sides allowed). Empty: the domain (EstimatorLimits).
+  /// The hard limits of the state the estimator knows (BeliefEstimatorOptions::domain_lower: its
+  /// mode masses are taken inside them, a component whose mean leaves them is truncated back;
+  /// infinite sides allowed). Empty: the domain (EstimatorLimits).
   Eigen::VectorXd estimator_lower{}, estimator_upper{};
   /// The belief estimator's kind (estimators/estimator_kinds.h), e.g. "gpb1".
   std::string estimator_kind = DefaultEstimatorKind();
@@ -60,19 +64,17 @@ struct Scenario {
   /// sum when the belief is made). Empty: derived, the start belief's masses in the regions.
   Eigen::VectorXd start_mode_probabilities{};
   /// The true start of every run; with draw_true_start, only the plant's state before each run
-  /// draws its own (RunTrueStart, episode.h): a draw from the start belief conditioned on the
-  /// plant's walls, from the run's seed.
+  /// draws its own (RunTrueStart, experiments/episode.h): a draw from the start belief
+  /// conditioned on the plant's walls, from the run's seed.
   Eigen::VectorXd true_start{};
   bool draw_true_start = false;
   Eigen::VectorXd goal{};
 
-  // ---- planning costs (paper appendix B) ----
-  Eigen::MatrixXd Q{}, R{};
-  double Q_T = 1e4;
-  double Lambda = 1e7;
-  int horizon = 20;
-  int num_segments = 5;
-  Eigen::VectorXd u_lower{}, u_upper{};
+  /// The planners' problem (paper appendix A): horizon, segments, the costs Q, R, Q_T, Lambda
+  /// and the control bounds (the file's `controls`), for the direct planner, every hierarchical
+  /// leg and (Q, R, the bounds) the B-LQR controller. Its knot-mean bounds x_lower, x_upper are
+  /// left empty: the planners bound the knot means by the domain (MakeDirectPlannerOptions).
+  DirectProblemOptions planner{};
   /// Probability of transitions without an edge (eq. 4).
   double epsilon = 1e-6;
   /// The region-mass estimators (eq. 4's mode masses) of the planners' belief dynamics (exact or
@@ -81,7 +83,7 @@ struct Scenario {
   RegionMassOptions planner_region_mass{};
   RegionMassOptions estimator_region_mass{};
   /// The hierarchical planner's own settings (goal mode, legs, Algorithm 1, ranking); the
-  /// costs and bounds above are its legs' too.
+  /// problem above is its legs' too.
   HierarchicalPlannerOptions hierarchical{};
 
   // ---- execution ----

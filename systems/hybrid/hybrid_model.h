@@ -121,6 +121,10 @@ struct HybridModelOptions {
 /// to every mode.
 class HybridModel {
  public:
+  /// An empty model: no modes, sizes 0. A value to assign a model to (a scenario being read); no
+  /// query but the sizes and num_modes() is meaningful.
+  HybridModel() = default;
+
   /// Validates everything. Throws std::invalid_argument naming the mode and the field on: no modes,
   /// empty or duplicate names, n/m/k < 1, wrong matrix sizes ("mode 'wall_left': B is 2x3, expected
   /// 2x2"), non-finite entries, V not symmetric PSD, W not symmetric PD, region of the wrong

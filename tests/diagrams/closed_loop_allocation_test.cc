@@ -49,7 +49,7 @@ PlanlessLoop BuildPlanlessLoop(const Scenario& scenario) {
 // goal, each step's mode weight on the mode active at its mean.
 BeliefPlan StraightLinePlan(const Scenario& scenario) {
   BeliefPlan plan;
-  const int T = scenario.horizon;
+  const int T = scenario.planner.horizon;
   const Eigen::VectorXd step = (scenario.goal - scenario.belief_mean) / T;
   for (int t = 0; t <= T; ++t) {
     plan.times.push_back(t);

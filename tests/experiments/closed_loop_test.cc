@@ -178,7 +178,7 @@ TEST(ClosedLoopTest, ExportsThePlanAndThePlannerStatus) {
   const Context& planner = loop.diagram->GetSubsystemContext(*loop.planner, root);
   const auto& plan = loop.diagram->GetOutputPort("plan").Eval<BeliefPlan>(root);
   const auto& status = loop.diagram->GetOutputPort("planner_status").Eval<PlannerStatus>(root);
-  ASSERT_EQ(plan.horizon(), scenario.horizon);
+  ASSERT_EQ(plan.horizon(), scenario.planner.horizon);
   EXPECT_EQ(plan.cost, loop.planner->GetPlan(planner).cost);
   EXPECT_TRUE(status.has_plan);
   EXPECT_EQ(status.step, 0);

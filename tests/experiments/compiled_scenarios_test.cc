@@ -10,8 +10,8 @@
 #include "hpomdp/experiments/experiment.h"
 #include "hpomdp/experiments/experiment_summary.h"
 #include "hpomdp/scenario/built_in_scenarios.h"
+#include "hpomdp/scenario/scenario_fields.h"
 #include "hpomdp/scenario/scenario_writer.h"
-#include "tests/scenario/same_scenario.h"
 #include "tests/scenario/walled_scenario.h"
 
 namespace hpomdp {
@@ -41,7 +41,7 @@ TEST(CompiledScenariosTest, ShippedWalledFilesAreTheCompiledScenarios) {
     const Scenario compiled = test::MakeWalledScenario(constrained);
     SCOPED_TRACE(compiled.name);
     const Scenario file = MakeScenario(compiled.name);
-    test::ExpectSameScenario(compiled, file);
+    EXPECT_EQ(FirstDifference(compiled, file), "");
     EXPECT_EQ(WriteScenario(compiled), WriteScenario(file));
 
     ExperimentOptions options;

@@ -50,16 +50,26 @@ target_link_libraries(hpomdp_fuzz_belief_math PUBLIC Eigen3::Eigen PRIVATE hpomd
 hpomdp_add_fuzzer(belief_update_fuzz SOURCES belief_update_fuzz.cc LIBS hpomdp_fuzz_belief_math
   CORPUS corpus/belief_update)
 
-# The scenario loader alone (scenario/scenario_file.h): its sources on the belief math above (the
-# hybrid model, guard sets and region masses are all it calls), without the planners, the blocks
-# and the tool. Its seed corpus is a copy of the shipped scenarios/*.yaml.
+# The scenario loader alone (scenario/scenario_file.h): its sources, without the planners, the
+# blocks' closed loop and the tool. It links hpomdp::estimators (and so the framework and systems):
+# a file's estimator.kind is checked against the registry of estimator kinds
+# (estimators/estimator_kinds.h), which makes the estimator blocks. Its seed corpus is a copy of the
+# shipped scenarios/*.yaml.
 add_library(hpomdp_fuzz_scenario_loader STATIC
   ${PROJECT_SOURCE_DIR}/scenario/yaml_field.cc
+  ${PROJECT_SOURCE_DIR}/scenario/field_readers.cc
+  ${PROJECT_SOURCE_DIR}/scenario/mode_fields.cc
+  ${PROJECT_SOURCE_DIR}/scenario/planner_fields.cc
+  ${PROJECT_SOURCE_DIR}/scenario/plant_fields.cc
+  ${PROJECT_SOURCE_DIR}/scenario/region_mass_fields.cc
+  ${PROJECT_SOURCE_DIR}/scenario/scenario_fields.cc
   ${PROJECT_SOURCE_DIR}/scenario/scenario_file.cc
   ${PROJECT_SOURCE_DIR}/scenario/scenario_regions.cc
   ${PROJECT_SOURCE_DIR}/scenario/scenario_start.cc
-  ${PROJECT_SOURCE_DIR}/scenario/scenario_writer.cc)
-target_link_libraries(hpomdp_fuzz_scenario_loader PUBLIC hpomdp_fuzz_belief_math yaml-cpp
+  ${PROJECT_SOURCE_DIR}/scenario/scenario_writer.cc
+  ${PROJECT_SOURCE_DIR}/scenario/start_fields.cc)
+target_include_directories(hpomdp_fuzz_scenario_loader PUBLIC ${HPOMDP_INCLUDE_ROOT})
+target_link_libraries(hpomdp_fuzz_scenario_loader PUBLIC hpomdp::estimators yaml-cpp
   PRIVATE hpomdp_options)
 
 hpomdp_add_fuzzer(scenario_loader_fuzz SOURCES scenario_loader_fuzz.cc

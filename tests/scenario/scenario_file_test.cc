@@ -12,10 +12,10 @@
 #include <string>
 
 #include "hpomdp/scenario/built_in_scenarios.h"
+#include "hpomdp/scenario/scenario_fields.h"
 #include "hpomdp/scenario/scenario_start.h"
 #include "hpomdp/scenario/scenario_summary.h"
 #include "hpomdp/scenario/scenario_writer.h"
-#include "tests/scenario/same_scenario.h"
 
 namespace hpomdp {
 namespace {
@@ -303,7 +303,7 @@ TEST(ScenarioFileTest, WallsAndLimitsErrors) {
               "{lower: [.inf", "estimator.limits", "upper[0] = .inf is not above lower[0] = .inf");
   ExpectError(Replace(w, "plant: {kind: hybrid}", "plant: {kind: hybrid}\nestimator: {limit: 1}"),
               "limit:", "estimator.limit",
-              "unknown key 'limit' (expected one of: kind, limits, region_mass)");
+              "unknown key 'limit' (expected one of: kind, limits, region_mass, modes)");
   // Without a default mode, walls that let the plant leave the domain are refused.
   const std::string two_modes = R"(dimensions: {states: 1, inputs: 1, outputs: 1}
 domain: {lower: [0], upper: [10]}
@@ -324,10 +324,12 @@ planner: {Q: 1, R: 1}
 TEST(ScenarioFileTest, RoundTrip) {
   for (const std::string& name : BuiltInScenarioNames()) {
     SCOPED_TRACE(name);
+    // The Bullet plant of the compiled scenarios has no file form yet.
+    if (MakeScenario(name).plant_kind != PlantKind::kHybrid) continue;
     const Scenario first = MakeScenario(name);
     const std::string text = WriteScenario(first);
     const Scenario second = ParseScenario(text, name + ".written.yaml");
-    test::ExpectSameScenario(first, second);
+    EXPECT_EQ(FirstDifference(first, second), "");
     EXPECT_EQ(WriteScenario(second), text);
   }
 }
@@ -385,7 +387,7 @@ TEST(ScenarioFileTest, RoundTripOfEveryNewField) {
   EXPECT_TRUE(std::isinf(first.estimator_upper(0)));
   const std::string text = WriteScenario(first);
   const Scenario second = ParseScenario(text, "every.written.yaml");
-  test::ExpectSameScenario(first, second);
+  EXPECT_EQ(FirstDifference(first, second), "");
   EXPECT_EQ(WriteScenario(second), text);
   for (const char* line :
        {"  true_state: drawn\n", "    mode_probabilities: {free: 0.9, wall_left: 0.1}\n",

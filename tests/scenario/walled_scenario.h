@@ -65,19 +65,16 @@ inline Scenario MakeWalledScenario(bool constrained_walls = false) {
           "x = -2 and y = -2 and observation noise of variance 15" +
           std::string(constrained_walls ? "; the planner uses the paper's wall dynamics" : ""),
       .model = make_model(constrained_walls),
-      .plant_model = make_model(false)};
+      .plant_model = make_model(false),
+      .estimator_model = make_model(constrained_walls)};
   s.domain_lower = Eigen::Vector2d(-2.0, -2.0);
   s.domain_upper = Eigen::Vector2d(15.0, 15.0);
   s.belief_mean = Eigen::Vector2d(5.0, 5.0);
   s.belief_covariance = 11.5 * I;
   s.true_start = Eigen::Vector2d(3.5, 2.0);
   s.goal = Eigen::Vector2d(0.0, 0.0);
-  s.Q = 0.5 * I;
-  s.R = 10.0 * I;
-  s.Q_T = 1e4;
-  s.Lambda = 1e7;
-  s.horizon = 20;
-  s.num_segments = 5;
+  s.planner.Q = 0.5 * I;
+  s.planner.R = 10.0 * I;
   s.goal_radius = 0.2;
   s.max_covariance = 1.0;
   s.goal_tolerance = 0.2;

@@ -1,0 +1,80 @@
+#pragma once
+
+/// @file
+/// Leaves of a FieldTable made from the member they hold: `get` is a generic lambda returning a
+/// reference to the member (`[](auto& s) -> auto& { return s.goal_radius; }`), so that one
+/// declaration serves the reader (on the Reading), the writer and the comparison (on the T). An
+/// absent key keeps the member's value (the struct's default, or what an earlier field derived).
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hpomdp/scenario/field_readers.h"
+#include "hpomdp/scenario/field_table.h"
+
+namespace hpomdp {
+
+/// What a leaf's key, meaning, default and example are (FieldTable::Field).
+struct FieldDoc {
+  std::string key, meaning, default_text, example;
+};
+
+/// A number read by `read` (ReadPositive, ReadNonNegative, or any double(const YamlField&)), in the
+/// table `Table` (a FieldTable).
+template <class Table, class Get, class Read>
+typename Table::Field NumberField(FieldDoc doc, Get get, Read read) {
+  using T = typename Table::Value;
+  using Reading = typename Table::ReadingType;
+  return {.key = std::move(doc.key),
+          .meaning = std::move(doc.meaning),
+          .default_text = std::move(doc.default_text),
+          .example = std::move(doc.example),
+          .read = [get, read](const YamlField* v, const YamlField*,
+                              Reading* r) { if (v) get(*r) = read(*v); },
+          .write = [get](const T& t, YAML::Emitter* out) { WriteNumber(out, get(t)); },
+          .same = [get](const T& a, const T& b) { return SameValue(get(a), get(b)); }};
+}
+
+/// An integer of at least `least`.
+template <class Table, class Get>
+typename Table::Field IntegerField(FieldDoc doc, Get get, int least) {
+  using T = typename Table::Value;
+  using Reading = typename Table::ReadingType;
+  return {.key = std::move(doc.key),
+          .meaning = std::move(doc.meaning),
+          .default_text = std::move(doc.default_text),
+          .example = std::move(doc.example),
+          .read = [get, least](const YamlField* v, const YamlField*,
+                               Reading* r) { if (v) get(*r) = ReadIntAtLeast(*v, least); },
+          .write = [get](const T& t, YAML::Emitter* out) { *out << get(t); },
+          .same = [get](const T& a, const T& b) { return get(a) == get(b); }};
+}
+
+/// A section of `fields`; absent, it is an error when `required`, else its fields' defaults.
+/// `check` runs after its fields are read (with a null map when the section is absent).
+template <class Table>
+typename Table::Field SectionField(
+    std::string key, std::string meaning, std::vector<typename Table::Field> fields, bool required,
+    std::function<void(const YamlField*, typename Table::ReadingType*)> check = {}) {
+  return {.key = std::move(key),
+          .meaning = std::move(meaning),
+          .default_text = required ? "required" : "defaults below",
+          .fields = std::move(fields),
+          .required = required,
+          .check = std::move(check)};
+}
+
+/// A required leaf's value: `value`, or an error at `map` naming the missing key.
+inline const YamlField& RequiredValue(const YamlField* value, const YamlField* map,
+                                      const std::string& key) {
+  if (value == nullptr) {
+    if (map == nullptr) throw std::logic_error("RequiredValue: '" + key + "' has no map");
+    map->Get(key);  // throws "missing required key"
+  }
+  return *value;
+}
+
+}  // namespace hpomdp
