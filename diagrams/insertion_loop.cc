@@ -13,17 +13,6 @@ namespace hpomdp {
 
 namespace {
 
-void CheckScenario(const Scenario& scenario, const InsertionTask& task) {
-  if (scenario.model.num_states() != 2 || scenario.model.num_inputs() != 2) {
-    throw std::invalid_argument("BuildInsertionLoop: scenario '" + scenario.name +
-                                "' is not planar (2 states, 2 inputs)");
-  }
-  if ((task.scene.initial_position.head<2>() - scenario.true_start).norm() > 1e-12) {
-    throw std::invalid_argument("BuildInsertionLoop: scenario '" + scenario.name +
-                                "': true_start differs from the scene's initial (x, y)");
-  }
-}
-
 // The planner, controller and estimator blocks with the scenario's options at step T.
 struct Blocks {
   PlannerBlock* planner;
@@ -49,12 +38,13 @@ Blocks AddBeliefBlocks(const Scenario& scenario, std::shared_ptr<const BeliefPla
 
 InsertionLoop BuildInsertionLoop(const Scenario& scenario, const InsertionTask& task,
                                  std::shared_ptr<const BeliefPlanner> planner) {
-  CheckScenario(scenario, task);
   const double T = task.scene.step_period;
   DiagramBuilder builder;
   const Blocks b = AddBeliefBlocks(scenario, std::move(planner), T, &builder);
 
   InsertionSceneOptions scene_options = task.scene;
+  scene_options.initial_position << scenario.true_start(0), scenario.true_start(1),
+      task.localization_z;
   scene_options.offset = 0.4 * T;
   auto* scene = builder.AddSystem(std::make_unique<InsertionScene>(scene_options));
   scene->set_name("scene");

@@ -7,7 +7,7 @@
 #include "hpomdp/planners/belief_planner.h"
 #include "hpomdp/planners/blqr_controller.h"
 #include "hpomdp/planners/planner_block.h"
-#include "hpomdp/scenario/insertion_scenario.h"
+#include "hpomdp/scenario/insertion_plant_format.h"
 #include "hpomdp/scenario/scenario.h"
 #include "hpomdp/systems/insertion/insertion_scene.h"
 #include "hpomdp/systems/noisy_sensor.h"
@@ -35,9 +35,8 @@ struct InsertionLoop {
   double period = 0.5;
 };
 
-/// Assembles the loop for `scenario` (plant_kind kInsertion) and `task` with `planner`. Throws
-/// std::invalid_argument if the scenario is not 2-D or its true start is not the scene's
-/// initial (x, y).
+/// Assembles the loop for `scenario` (plant kind `insertion`) and `task` with `planner`: the
+/// scene starts at the scenario's true start, at task.localization_z.
 InsertionLoop BuildInsertionLoop(const Scenario& scenario, const InsertionTask& task,
                                  std::shared_ptr<const BeliefPlanner> planner);
 

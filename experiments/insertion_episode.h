@@ -11,7 +11,7 @@
 #include "hpomdp/diagrams/insertion_loop.h"
 #include "hpomdp/experiments/episode.h"
 #include "hpomdp/experiments/experiment.h"
-#include "hpomdp/scenario/insertion_scenario.h"
+#include "hpomdp/scenario/insertion_plant_format.h"
 
 namespace hpomdp {
 

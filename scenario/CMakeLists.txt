@@ -4,10 +4,11 @@ hpomdp_add_library(scenario
   SOURCES
     built_in_scenarios.cc
     field_readers.cc
-    insertion_scenario.cc
+    insertion_plant_format.cc
     mode_fields.cc
     planner_fields.cc
     plant_fields.cc
+    plant_format.cc
     region_mass_fields.cc
     scenario_fields.cc
     scenario_file.cc

@@ -6,14 +6,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "hpomdp/scenario/insertion_scenario.h"
 #include "hpomdp/scenario/scenario_file.h"
 
 namespace hpomdp {
 
 Scenario MakeScenario(const std::string& name) {
-  if (name == "insertion") return MakeInsertionScenario();
-  if (name == "insertion-paper-noise") return MakeInsertionScenario(kPaperProcessNoise);
   return LoadScenarioFile(FindBuiltInScenario(name));
 }
 
@@ -55,7 +52,6 @@ std::vector<std::string> BuiltInScenarioNames() {
       if (entry.path().extension() == ".yaml") names.insert(entry.path().stem().string());
     }
   }
-  for (const std::string& name : CompiledScenarioNames()) names.insert(name);
   return {names.begin(), names.end()};
 }
 
@@ -70,7 +66,5 @@ std::string FindBuiltInScenario(const std::string& name) {
   throw std::invalid_argument("unknown scenario '" + name + "' (built-in: " + known +
                               "; searched " + searched + "; or give a path to a .yaml file)");
 }
-
-std::vector<std::string> CompiledScenarioNames() { return {"insertion", "insertion-paper-noise"}; }
 
 }  // namespace hpomdp

@@ -1,8 +1,8 @@
 #pragma once
 
 /// @file
-/// The built-in scenarios: the shipped scenario files, found on a search path, and the few built
-/// in code; and what a scenario argument of the tool names (a built-in name or a path).
+/// The built-in scenarios: the shipped scenario files, found on a search path; and what a scenario
+/// argument of the tool names (a built-in name or a path).
 
 #include <string>
 #include <vector>
@@ -21,16 +21,11 @@ std::vector<std::string> ScenarioSearchPath();
 /// Throws std::invalid_argument listing the known names and the folders searched.
 std::string FindBuiltInScenario(const std::string& name);
 
-/// The built-in scenarios built in code rather than read from a file: those whose true plant the
-/// file format cannot name yet (the Bullet insertion scene: `insertion`, `insertion-paper-noise`).
-std::vector<std::string> CompiledScenarioNames();
-
-/// The names of the built-in scenarios: the `<name>.yaml` files of ScenarioSearchPath() and the
-/// CompiledScenarioNames(), sorted.
+/// The names of the built-in scenarios: the `<name>.yaml` files of ScenarioSearchPath(), sorted.
 std::vector<std::string> BuiltInScenarioNames();
 
-/// A built-in scenario by name: a compiled one, or else read from its shipped file `<name>.yaml`
-/// by the same loader as a user's file; throws std::invalid_argument listing the known names.
+/// A built-in scenario by name: its shipped file `<name>.yaml`, read by the same loader as a
+/// user's file; throws std::invalid_argument listing the known names.
 Scenario MakeScenario(const std::string& name);
 
 /// True when `s` names a scenario file rather than a built-in name: it names an existing file,

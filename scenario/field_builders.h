@@ -32,8 +32,10 @@ typename Table::Field NumberField(FieldDoc doc, Get get, Read read) {
           .meaning = std::move(doc.meaning),
           .default_text = std::move(doc.default_text),
           .example = std::move(doc.example),
-          .read = [get, read](const YamlField* v, const YamlField*,
-                              Reading* r) { if (v) get(*r) = read(*v); },
+          .read =
+              [get, read](const YamlField* v, const YamlField*, Reading* r) {
+                if (v) get(*r) = read(*v);
+              },
           .write = [get](const T& t, YAML::Emitter* out) { WriteNumber(out, get(t)); },
           .same = [get](const T& a, const T& b) { return SameValue(get(a), get(b)); }};
 }
@@ -47,8 +49,10 @@ typename Table::Field IntegerField(FieldDoc doc, Get get, int least) {
           .meaning = std::move(doc.meaning),
           .default_text = std::move(doc.default_text),
           .example = std::move(doc.example),
-          .read = [get, least](const YamlField* v, const YamlField*,
-                               Reading* r) { if (v) get(*r) = ReadIntAtLeast(*v, least); },
+          .read =
+              [get, least](const YamlField* v, const YamlField*, Reading* r) {
+                if (v) get(*r) = ReadIntAtLeast(*v, least);
+              },
           .write = [get](const T& t, YAML::Emitter* out) { *out << get(t); },
           .same = [get](const T& a, const T& b) { return get(a) == get(b); }};
 }

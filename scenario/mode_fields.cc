@@ -48,10 +48,11 @@ Field ModeMember(FieldDoc doc, Get get, Read read, Otherwise otherwise) {
               },
           .write = [get](const ModeView& m, YAML::Emitter* out) { Write(out, get(*m.mode)); },
           .same = [get](const ModeView& a,
-                         const ModeView& b) { return SameValue(get(*a.mode), get(*b.mode)); },
-          .written = [get](const ModeView& m) {
-            return m.base == nullptr || !SameValue(get(*m.mode), get(*m.base));
-          }};
+                        const ModeView& b) { return SameValue(get(*a.mode), get(*b.mode)); },
+          .written =
+              [get](const ModeView& m) {
+                return m.base == nullptr || !SameValue(get(*m.mode), get(*m.base));
+              }};
 }
 
 // The identity (when square), else a missing required key.
@@ -78,38 +79,45 @@ std::vector<Field> DynamicsAndObservation() {
   };
   constexpr auto n = &ModeReading::states, m = &ModeReading::inputs, k = &ModeReading::outputs;
   return {
-      ModeMember({"A", "n x n: the dynamics x+ = A x + B u + c + v", "I", "1.5"},
-                 [](auto& s) -> auto& { return Dynamics(s).A; }, matrix(n, n),
-                 [](const YamlField&, const ModeReading& r) {
-                   return Eigen::MatrixXd::Identity(r.states, r.states).eval();
-                 }),
-      ModeMember({"B", "n x m", "I when n = m, else required", "0.5"},
-                 [](auto& s) -> auto& { return Dynamics(s).B; }, matrix(n, m),
-                 IdentityIfSquare("B", n, m)),
-      ModeMember({"c", "n", "0", "[0.1, 0]"}, [](auto& s) -> auto& { return Dynamics(s).c; },
-                 vector(n), zeros(n)),
-      ModeMember({"C", "k x n: the observation z = C x + d + w", "I when k = n, else required",
-                  "[[1, 0], [0.5, 1]]"},
-                 [](auto& s) -> auto& { return Observation(s).C; }, matrix(k, n),
-                 IdentityIfSquare("C", k, n)),
-      ModeMember({"d", "k", "0", "[0.5, 0]"}, [](auto& s) -> auto& { return Observation(s).d; },
-                 vector(k), zeros(k)),
-      ModeMember({"V", "n x n, PSD: the process noise v ~ N(0, V)", "0", "0.01"},
-                 [](auto& s) -> auto& { return s.V; },
-                 [](const YamlField& v, const ModeReading& r) {
-                   return ReadCovariance(v, r.states, false);
-                 },
-                 [](const YamlField&, const ModeReading& r) {
-                   return Eigen::MatrixXd::Zero(r.states, r.states).eval();
-                 }),
-      ModeMember({"W", "k x k, PD: the observation noise w ~ N(0, W)", "required", "[0.02, 15]"},
-                 [](auto& s) -> auto& { return s.W; },
-                 [](const YamlField& v, const ModeReading& r) {
-                   return ReadCovariance(v, r.outputs, true);
-                 },
-                 [](const YamlField& map, const ModeReading& r) {
-                   return ReadCovariance(map.Get("W"), r.outputs, true);
-                 }),
+      ModeMember(
+          {"A", "n x n: the dynamics x+ = A x + B u + c + v", "I", "1.5"},
+          [](auto& s) -> auto& { return Dynamics(s).A; }, matrix(n, n),
+          [](const YamlField&, const ModeReading& r) {
+            return Eigen::MatrixXd::Identity(r.states, r.states).eval();
+          }),
+      ModeMember(
+          {"B", "n x m", "I when n = m, else required", "0.5"},
+          [](auto& s) -> auto& { return Dynamics(s).B; }, matrix(n, m),
+          IdentityIfSquare("B", n, m)),
+      ModeMember(
+          {"c", "n", "0", "[0.1, 0]"}, [](auto& s) -> auto& { return Dynamics(s).c; }, vector(n),
+          zeros(n)),
+      ModeMember(
+          {"C", "k x n: the observation z = C x + d + w", "I when k = n, else required",
+           "[[1, 0], [0.5, 1]]"},
+          [](auto& s) -> auto& { return Observation(s).C; }, matrix(k, n),
+          IdentityIfSquare("C", k, n)),
+      ModeMember(
+          {"d", "k", "0", "[0.5, 0]"}, [](auto& s) -> auto& { return Observation(s).d; }, vector(k),
+          zeros(k)),
+      ModeMember(
+          {"V", "n x n, PSD: the process noise v ~ N(0, V)", "0", "0.01"},
+          [](auto& s) -> auto& { return s.V; },
+          [](const YamlField& v, const ModeReading& r) {
+            return ReadCovariance(v, r.states, false);
+          },
+          [](const YamlField&, const ModeReading& r) {
+            return Eigen::MatrixXd::Zero(r.states, r.states).eval();
+          }),
+      ModeMember(
+          {"W", "k x k, PD: the observation noise w ~ N(0, W)", "required", "[0.02, 15]"},
+          [](auto& s) -> auto& { return s.W; },
+          [](const YamlField& v, const ModeReading& r) {
+            return ReadCovariance(v, r.outputs, true);
+          },
+          [](const YamlField& map, const ModeReading& r) {
+            return ReadCovariance(map.Get("W"), r.outputs, true);
+          }),
   };
 }
 
@@ -127,17 +135,18 @@ bool SameRegion(const std::optional<GuardSet>& a, const std::optional<GuardSet>&
 }
 
 Field NameField() {
-  return {.key = "name",
-          .meaning = "text, unique",
-          .default_text = "required",
-          .read =
-              [](const YamlField* v, const YamlField* map, ModeReading* r) {
-                const YamlField& name = RequiredValue(v, map, "name");
-                r->mode.name = name.String();
-                if (r->mode.name.empty()) name.Fail("a mode's name must not be empty");
-              },
-          .write = [](const ModeView& m, YAML::Emitter* out) { *out << m.mode->name; },
-          .same = [](const ModeView& a, const ModeView& b) { return a.mode->name == b.mode->name; }};
+  return {
+      .key = "name",
+      .meaning = "text, unique",
+      .default_text = "required",
+      .read =
+          [](const YamlField* v, const YamlField* map, ModeReading* r) {
+            const YamlField& name = RequiredValue(v, map, "name");
+            r->mode.name = name.String();
+            if (r->mode.name.empty()) name.Fail("a mode's name must not be empty");
+          },
+      .write = [](const ModeView& m, YAML::Emitter* out) { *out << m.mode->name; },
+      .same = [](const ModeView& a, const ModeView& b) { return a.mode->name == b.mode->name; }};
 }
 
 Field RegionField() {
@@ -254,68 +263,69 @@ const ModeTable& ModeDifferenceFields() {
 }
 
 ScenarioTable::Field ModesField() {
-  return {.key = "modes",
-          .meaning = "the planning model's modes, a list (below)",
-          .default_text = "required",
-          .read = ReadModes,
-          .write =
-              [](const Scenario& s, YAML::Emitter* out) {
-                *out << YAML::BeginSeq;
-                for (int q = 0; q < s.model.num_modes(); ++q) {
-                  *out << YAML::BeginMap;
-                  PlanningModeFields().Write({&s.model.mode(q), nullptr}, out);
-                  *out << YAML::EndMap;
-                }
-                *out << YAML::EndSeq;
-              },
-          .same = [](const Scenario& a, const Scenario& b) {
-            return SameModels(a.model, b.model, PlanningModeFields());
-          }};
+  return {
+      .key = "modes",
+      .meaning = "the planning model's modes, a list (below)",
+      .default_text = "required",
+      .read = ReadModes,
+      .write =
+          [](const Scenario& s, YAML::Emitter* out) {
+            *out << YAML::BeginSeq;
+            for (int q = 0; q < s.model.num_modes(); ++q) {
+              *out << YAML::BeginMap;
+              PlanningModeFields().Write({&s.model.mode(q), nullptr}, out);
+              *out << YAML::EndMap;
+            }
+            *out << YAML::EndSeq;
+          },
+      .same = [](const Scenario& a,
+                 const Scenario& b) { return SameModels(a.model, b.model, PlanningModeFields()); }};
 }
 
 ScenarioTable::Field ModeDifferencesField(HybridModel Scenario::*model, std::string meaning) {
-  return {
-      .key = "modes",
-      .meaning = std::move(meaning),
-      .default_text = "none: the planning model's",
-      .example = "{wall_left: {B: 0.5}}",
-      .read =
-          [model](const YamlField* v, const YamlField* map, ScenarioReading* r) {
-            if (v == nullptr) return;
-            v->ExpectKeys(ModeNames(r->model));
-            std::vector<ModeSpec> modes;
-            for (int q = 0; q < r->model.num_modes(); ++q) modes.push_back(r->model.mode(q));
-            for (const std::string& name : v->Keys()) {
-              const int q = r->model.FindMode(name);
-              ModeReading mode{EmptyAffineMode(), r->states, r->inputs, r->outputs, &modes[q]};
-              const YamlField change = v->Get(name);
-              ModeDifferenceFields().Read(&change, &mode);
-              mode.mode.name = modes[q].name;
-              mode.mode.region = modes[q].region;
-              modes[q] = std::move(mode.mode);
-            }
-            r->*model = MakeModel(*map, *r, std::move(modes));
-          },
-      .write =
-          [model](const Scenario& s, YAML::Emitter* out) {
-            *out << YAML::BeginMap;
-            for (int q = 0; q < s.model.num_modes(); ++q) {
-              if (!Differs(s.*model, s.model, q)) continue;
-              *out << YAML::Key << s.model.mode_name(q) << YAML::Value << YAML::BeginMap;
-              ModeDifferenceFields().Write({&(s.*model).mode(q), &s.model.mode(q)}, out);
-              *out << YAML::EndMap;
-            }
-            *out << YAML::EndMap;
-          },
-      .same = [model](const Scenario& a,
-                      const Scenario& b) { return SameModels(a.*model, b.*model, ModeDifferenceFields()); },
-      .written =
-          [model](const Scenario& s) {
-            for (int q = 0; q < s.model.num_modes(); ++q) {
-              if (Differs(s.*model, s.model, q)) return true;
-            }
-            return false;
-          }};
+  return {.key = "modes",
+          .meaning = std::move(meaning),
+          .default_text = "none: the planning model's",
+          .example = "{wall_left: {B: 0.5}}",
+          .read =
+              [model](const YamlField* v, const YamlField* map, ScenarioReading* r) {
+                if (v == nullptr) return;
+                v->ExpectKeys(ModeNames(r->model));
+                std::vector<ModeSpec> modes;
+                for (int q = 0; q < r->model.num_modes(); ++q) modes.push_back(r->model.mode(q));
+                for (const std::string& name : v->Keys()) {
+                  const int q = r->model.FindMode(name);
+                  ModeReading mode{EmptyAffineMode(), r->states, r->inputs, r->outputs, &modes[q]};
+                  const YamlField change = v->Get(name);
+                  ModeDifferenceFields().Read(&change, &mode);
+                  mode.mode.name = modes[q].name;
+                  mode.mode.region = modes[q].region;
+                  modes[q] = std::move(mode.mode);
+                }
+                r->*model = MakeModel(*map, *r, std::move(modes));
+              },
+          .write =
+              [model](const Scenario& s, YAML::Emitter* out) {
+                *out << YAML::BeginMap;
+                for (int q = 0; q < s.model.num_modes(); ++q) {
+                  if (!Differs(s.*model, s.model, q)) continue;
+                  *out << YAML::Key << s.model.mode_name(q) << YAML::Value << YAML::BeginMap;
+                  ModeDifferenceFields().Write({&(s.*model).mode(q), &s.model.mode(q)}, out);
+                  *out << YAML::EndMap;
+                }
+                *out << YAML::EndMap;
+              },
+          .same =
+              [model](const Scenario& a, const Scenario& b) {
+                return SameModels(a.*model, b.*model, ModeDifferenceFields());
+              },
+          .written =
+              [model](const Scenario& s) {
+                for (int q = 0; q < s.model.num_modes(); ++q) {
+                  if (Differs(s.*model, s.model, q)) return true;
+                }
+                return false;
+              }};
 }
 
 }  // namespace hpomdp

@@ -74,34 +74,34 @@ Field MassOption(FieldDoc doc, RegionMassOptions Scenario::*member, bool (*used)
 }
 
 Field MassMethod(RegionMassOptions Scenario::*member, bool planning) {
-  return {.key = "method",
-          .meaning = "`exact`, `fixed_samples` or (the estimator only) `monte_carlo`",
-          .default_text = "exact",
-          .read =
-              [=](const YamlField* v, const YamlField*, ScenarioReading* r) {
-                if (v == nullptr) return;
-                const std::string method = v->String();
-                MassEstimator& e = (r->*member).estimator;
-                if (method == "exact") {
-                  e = MassEstimator::kExact;
-                } else if (method == "fixed_samples") {
-                  e = MassEstimator::kFixedSamples;
-                } else if (method == "monte_carlo" && !planning) {
-                  e = MassEstimator::kMonteCarlo;
-                } else if (method == "monte_carlo") {
-                  v->Fail(
-                      "the planners need a deterministic estimator: exact or fixed_samples "
-                      "(monte_carlo is for the estimator only)");
-                } else {
-                  v->Fail("unknown method '" + method + "' (exact, fixed_samples" +
-                          (planning ? "" : ", monte_carlo") + ")");
-                }
-              },
-          .write = [=](const Scenario& s,
-                       YAML::Emitter* out) { *out << MethodName((s.*member).estimator); },
-          .same = [=](const Scenario& a, const Scenario& b) {
-            return (a.*member).estimator == (b.*member).estimator;
-          }};
+  return {
+      .key = "method",
+      .meaning = "`exact`, `fixed_samples` or (the estimator only) `monte_carlo`",
+      .default_text = "exact",
+      .read =
+          [=](const YamlField* v, const YamlField*, ScenarioReading* r) {
+            if (v == nullptr) return;
+            const std::string method = v->String();
+            MassEstimator& e = (r->*member).estimator;
+            if (method == "exact") {
+              e = MassEstimator::kExact;
+            } else if (method == "fixed_samples") {
+              e = MassEstimator::kFixedSamples;
+            } else if (method == "monte_carlo" && !planning) {
+              e = MassEstimator::kMonteCarlo;
+            } else if (method == "monte_carlo") {
+              v->Fail(
+                  "the planners need a deterministic estimator: exact or fixed_samples "
+                  "(monte_carlo is for the estimator only)");
+            } else {
+              v->Fail("unknown method '" + method + "' (exact, fixed_samples" +
+                      (planning ? "" : ", monte_carlo") + ")");
+            }
+          },
+      .write = [=](const Scenario& s,
+                   YAML::Emitter* out) { *out << MethodName((s.*member).estimator); },
+      .same = [=](const Scenario& a,
+                  const Scenario& b) { return (a.*member).estimator == (b.*member).estimator; }};
 }
 
 bool Sampled(MassEstimator m) { return m != MassEstimator::kExact; }

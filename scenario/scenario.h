@@ -22,9 +22,15 @@ struct StartComponent {
   Eigen::MatrixXd covariance{};
 };
 
-/// What simulates the true plant of a scenario: the hybrid model itself (HybridPlant, clamped
-/// to the domain), or the Bullet insertion scene (diagrams/insertion_loop.h).
-enum class PlantKind { kHybrid, kInsertion };
+/// The true plant of a scenario: its kind (diagrams/plant_kinds.h runs it) and, for a kind other
+/// than `hybrid`, the config its format read (scenario/plant_format.h; e.g. an InsertionTask).
+struct ScenarioPlant {
+  /// `hybrid`: the hybrid model `plant_model` itself (HybridPlant), in the walls plant_lower and
+  /// plant_upper.
+  std::string kind = "hybrid";
+  /// The kind's config (std::any_cast to the kind's type); empty for `hybrid`.
+  std::any config{};
+};
 
 /// Everything that defines a planning experiment: the model the estimator and planners use, the
 /// true plant, the start, the goal, the costs and the termination test. Read from a scenario file
@@ -40,7 +46,7 @@ struct Scenario {
   HybridModel plant_model;
   /// The model the belief estimator filters with (often the same as `model`).
   HybridModel estimator_model;
-  PlantKind plant_kind = PlantKind::kHybrid;
+  ScenarioPlant plant{};
   /// The domain: the bounds of the planners' knot means and of Algorithm 1's search, and the
   /// default of the plant's walls and of the estimator's limits (below).
   Eigen::VectorXd domain_lower{}, domain_upper{};

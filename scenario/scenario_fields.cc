@@ -48,8 +48,9 @@ Field VersionField() {
 
 Field NameField() {
   return {.key = "name",
-          .meaning = "the scenario's name (output folder `hpomdp-out/<name>`, summary.json's "
-                     "`scenario`)",
+          .meaning =
+              "the scenario's name (output folder `hpomdp-out/<name>`, summary.json's "
+              "`scenario`)",
           .default_text = "the file name without folder and extension",
           .example = "other-name",
           .read =
@@ -62,14 +63,15 @@ Field NameField() {
 }
 
 Field DescriptionField() {
-  return {.key = "description",
-          .meaning = "one line for `hpomdp scenarios`",
-          .default_text = "empty",
-          .example = "another line",
-          .read = [](const YamlField* v, const YamlField*,
-                     ScenarioReading* r) { r->description = v != nullptr ? v->String() : ""; },
-          .write = [](const Scenario& s, YAML::Emitter* out) { *out << s.description; },
-          .same = [](const Scenario& a, const Scenario& b) { return a.description == b.description; }};
+  return {
+      .key = "description",
+      .meaning = "one line for `hpomdp scenarios`",
+      .default_text = "empty",
+      .example = "another line",
+      .read = [](const YamlField* v, const YamlField*,
+                 ScenarioReading* r) { r->description = v != nullptr ? v->String() : ""; },
+      .write = [](const Scenario& s, YAML::Emitter* out) { *out << s.description; },
+      .same = [](const Scenario& a, const Scenario& b) { return a.description == b.description; }};
 }
 
 Field DimensionsField() {
@@ -99,11 +101,12 @@ Field DimensionsField() {
                      << s.model.num_inputs() << YAML::Key << "outputs" << YAML::Value
                      << s.model.num_outputs() << YAML::EndMap;
               },
-          .same = [](const Scenario& a, const Scenario& b) {
-            return a.model.num_states() == b.model.num_states() &&
-                   a.model.num_inputs() == b.model.num_inputs() &&
-                   a.model.num_outputs() == b.model.num_outputs();
-          }};
+          .same =
+              [](const Scenario& a, const Scenario& b) {
+                return a.model.num_states() == b.model.num_states() &&
+                       a.model.num_inputs() == b.model.num_inputs() &&
+                       a.model.num_outputs() == b.model.num_outputs();
+              }};
 }
 
 Field DomainField() {
@@ -119,39 +122,44 @@ Field DomainField() {
               },
           .write = [](const Scenario& s,
                       YAML::Emitter* out) { WriteBounds(out, s.domain_lower, s.domain_upper); },
-          .same = [](const Scenario& a, const Scenario& b) {
-            return SameValue(a.domain_lower, b.domain_lower) && SameValue(a.domain_upper, b.domain_upper);
-          }};
+          .same =
+              [](const Scenario& a, const Scenario& b) {
+                return SameValue(a.domain_lower, b.domain_lower) &&
+                       SameValue(a.domain_upper, b.domain_upper);
+              }};
 }
 
 Field ControlsField() {
-  return {.key = "controls",
-          .meaning = "`{lower: [m], upper: [m]}` bounds of each control, infinities allowed, a "
-                     "missing side unbounded",
-          .default_text = "unbounded",
-          .example = "{lower: [-1, -1], upper: [1, 1]}",
-          .read =
-              [](const YamlField* v, const YamlField*, ScenarioReading* r) {
-                if (v == nullptr) return;
-                std::tie(r->planner.u_lower, r->planner.u_upper) =
-                    ReadBounds(*v, r->inputs, /*allow_infinite=*/true, /*strict=*/false);
-              },
-          .write = [](const Scenario& s,
-                      YAML::Emitter* out) { WriteBounds(out, s.planner.u_lower, s.planner.u_upper); },
-          .same =
-              [](const Scenario& a, const Scenario& b) {
-                return SameValue(a.planner.u_lower, b.planner.u_lower) &&
-                       SameValue(a.planner.u_upper, b.planner.u_upper);
-              },
-          .written = [](const Scenario& s) { return s.planner.u_lower.size() > 0; }};
+  return {
+      .key = "controls",
+      .meaning =
+          "`{lower: [m], upper: [m]}` bounds of each control, infinities allowed, a "
+          "missing side unbounded",
+      .default_text = "unbounded",
+      .example = "{lower: [-1, -1], upper: [1, 1]}",
+      .read =
+          [](const YamlField* v, const YamlField*, ScenarioReading* r) {
+            if (v == nullptr) return;
+            std::tie(r->planner.u_lower, r->planner.u_upper) =
+                ReadBounds(*v, r->inputs, /*allow_infinite=*/true, /*strict=*/false);
+          },
+      .write = [](const Scenario& s,
+                  YAML::Emitter* out) { WriteBounds(out, s.planner.u_lower, s.planner.u_upper); },
+      .same =
+          [](const Scenario& a, const Scenario& b) {
+            return SameValue(a.planner.u_lower, b.planner.u_lower) &&
+                   SameValue(a.planner.u_upper, b.planner.u_upper);
+          },
+      .written = [](const Scenario& s) { return s.planner.u_lower.size() > 0; }};
 }
 
 // ---- estimator ----
 
 Field EstimatorKindField() {
   return {.key = "kind",
-          .meaning = "the estimator's kind, one of those `hpomdp check` lists "
-                     "(estimators/estimator_kinds.h; docs/estimators.md, \"Estimator kinds\")",
+          .meaning =
+              "the estimator's kind, one of those `hpomdp check` lists "
+              "(estimators/estimator_kinds.h; docs/estimators.md, \"Estimator kinds\")",
           .default_text = DefaultEstimatorKind(),
           .read =
               [](const YamlField* v, const YamlField*, ScenarioReading* r) {
@@ -169,25 +177,27 @@ Field EstimatorKindField() {
 }
 
 Field EstimatorLimitsField() {
-  return {.key = "limits",
-          .meaning = "`{lower: [n], upper: [n]}`, lower < upper, infinities allowed, a missing side "
-                     "unbounded: the mode masses are taken of each prior component conditioned on "
-                     "this box, and a component whose mean leaves it is truncated back",
-          .default_text = "the domain",
-          .example = "{lower: [-3, -3], upper: [15, 15]}",
-          .read =
-              [](const YamlField* v, const YamlField*, ScenarioReading* r) {
-                if (v == nullptr) return;
-                std::tie(r->estimator_lower, r->estimator_upper) =
-                    ReadBounds(*v, r->states, /*allow_infinite=*/true, /*strict=*/true);
-              },
-          .write =
-              [](const Scenario& s, YAML::Emitter* out) {
-                const auto [lower, upper] = EstimatorLimits(s);
-                WriteBounds(out, lower, upper);
-              },
-          .same = [](const Scenario& a,
-                     const Scenario& b) { return SameValue(EstimatorLimits(a), EstimatorLimits(b)); }};
+  return {
+      .key = "limits",
+      .meaning =
+          "`{lower: [n], upper: [n]}`, lower < upper, infinities allowed, a missing side "
+          "unbounded: the mode masses are taken of each prior component conditioned on "
+          "this box, and a component whose mean leaves it is truncated back",
+      .default_text = "the domain",
+      .example = "{lower: [-3, -3], upper: [15, 15]}",
+      .read =
+          [](const YamlField* v, const YamlField*, ScenarioReading* r) {
+            if (v == nullptr) return;
+            std::tie(r->estimator_lower, r->estimator_upper) =
+                ReadBounds(*v, r->states, /*allow_infinite=*/true, /*strict=*/true);
+          },
+      .write =
+          [](const Scenario& s, YAML::Emitter* out) {
+            const auto [lower, upper] = EstimatorLimits(s);
+            WriteBounds(out, lower, upper);
+          },
+      .same = [](const Scenario& a,
+                 const Scenario& b) { return SameValue(EstimatorLimits(a), EstimatorLimits(b)); }};
 }
 
 Field EstimatorSection() {
@@ -223,24 +233,26 @@ Field GoalPointField() {
 }
 
 Field GoalModeField() {
-  return {.key = "mode",
-          .meaning = "the mode that is the goal's neighbourhood (every hierarchical candidate "
-                     "ends in it)",
-          .default_text = "required",
-          .read =
-              [](const YamlField* v, const YamlField* map, ScenarioReading* r) {
-                const YamlField& mode = RequiredValue(v, map, "mode");
-                r->hierarchical.goal_mode = mode.String();
-                std::string names;
-                for (int q = 0; q < r->model.num_modes(); ++q) {
-                  if (r->model.mode_name(q) == r->hierarchical.goal_mode) return;
-                  names += (q ? ", " : "") + r->model.mode_name(q);
-                }
-                mode.Fail("no mode named '" + r->hierarchical.goal_mode + "' (modes: " + names +
-                          ")");
-              },
-          .write = [](const Scenario& s, YAML::Emitter* out) { *out << s.hierarchical.goal_mode; },
-          .same = [](const Scenario& a, const Scenario& b) {
+  return {
+      .key = "mode",
+      .meaning =
+          "the mode that is the goal's neighbourhood (every hierarchical candidate "
+          "ends in it)",
+      .default_text = "required",
+      .read =
+          [](const YamlField* v, const YamlField* map, ScenarioReading* r) {
+            const YamlField& mode = RequiredValue(v, map, "mode");
+            r->hierarchical.goal_mode = mode.String();
+            std::string names;
+            for (int q = 0; q < r->model.num_modes(); ++q) {
+              if (r->model.mode_name(q) == r->hierarchical.goal_mode) return;
+              names += (q ? ", " : "") + r->model.mode_name(q);
+            }
+            mode.Fail("no mode named '" + r->hierarchical.goal_mode + "' (modes: " + names + ")");
+          },
+      .write = [](const Scenario& s, YAML::Emitter* out) { *out << s.hierarchical.goal_mode; },
+      .same =
+          [](const Scenario& a, const Scenario& b) {
             return a.hierarchical.goal_mode == b.hierarchical.goal_mode;
           }};
 }
@@ -249,19 +261,23 @@ Field GoalSection() {
   return SectionField<ScenarioTable>(
       "goal", "the goal and the termination test (below)",
       {GoalPointField(), GoalModeField(),
-       NumberField<ScenarioTable>({"radius", "the termination test: belief mean within `radius` of `point` ...", "0.2",
-               "0.3"},
-              [](auto& s) -> auto& { return s.goal_radius; }, ReadPositive),
-       NumberField<ScenarioTable>({"tolerance",
-               "a run succeeds when the test holds and the true state is within `tolerance` of "
-               "`point`",
-               "0.2", "0.25"},
-              [](auto& s) -> auto& { return s.goal_tolerance; }, ReadPositive),
-       NumberField<ScenarioTable>({"max_covariance",
-               "... and the belief covariance's largest eigenvalue below this", "1", "0.5"},
-              [](auto& s) -> auto& { return s.max_covariance; }, ReadPositive),
-       IntegerField<ScenarioTable>({"max_steps", "the step limit of a run", "200", "150"},
-               [](auto& s) -> auto& { return s.max_steps; }, 1)},
+       NumberField<ScenarioTable>(
+           {"radius", "the termination test: belief mean within `radius` of `point` ...", "0.2",
+            "0.3"},
+           [](auto& s) -> auto& { return s.goal_radius; }, ReadPositive),
+       NumberField<ScenarioTable>(
+           {"tolerance",
+            "a run succeeds when the test holds and the true state is within `tolerance` of "
+            "`point`",
+            "0.2", "0.25"},
+           [](auto& s) -> auto& { return s.goal_tolerance; }, ReadPositive),
+       NumberField<ScenarioTable>(
+           {"max_covariance", "... and the belief covariance's largest eigenvalue below this", "1",
+            "0.5"},
+           [](auto& s) -> auto& { return s.max_covariance; }, ReadPositive),
+       IntegerField<ScenarioTable>(
+           {"max_steps", "the step limit of a run", "200", "150"},
+           [](auto& s) -> auto& { return s.max_steps; }, 1)},
       true);
 }
 
@@ -269,7 +285,7 @@ Field GoalSection() {
 
 Field StartSection() {
   return SectionField<ScenarioTable>("start", "the start belief and the true start (below)",
-                 {StartBeliefField(), TrueStartField()}, true);
+                                     {StartBeliefField(), TrueStartField()}, true);
 }
 
 }  // namespace

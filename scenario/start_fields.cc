@@ -238,9 +238,11 @@ ScenarioTable::Field TrueStartField() {
                   WriteVector(out, s.true_start);
                 }
               },
-          .same = [](const Scenario& a, const Scenario& b) {
-            return a.draw_true_start == b.draw_true_start && SameValue(a.true_start, b.true_start);
-          }};
+          .same =
+              [](const Scenario& a, const Scenario& b) {
+                return a.draw_true_start == b.draw_true_start &&
+                       SameValue(a.true_start, b.true_start);
+              }};
 }
 
 }  // namespace hpomdp

@@ -12,7 +12,8 @@
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "hpomdp/planners/mode_goals.h"
-#include "hpomdp/scenario/insertion_scenario.h"
+#include "hpomdp/scenario/built_in_scenarios.h"
+#include "hpomdp/scenario/insertion_plant_format.h"
 #include "hpomdp/scenario/scenario.h"
 #include "tests/scenario/walled_scenario.h"
 
@@ -89,7 +90,7 @@ BENCHMARK(BM_DirectPlanWalledScenario)->Unit(benchmark::kMillisecond);
 // time is the elapsed (real) time of the whole plan; legs_ms is the legs' own solve time summed
 // (the work, the figure the plan reports), so elapsed < legs_ms when legs overlap.
 void BM_HierarchicalPlanInsertion(benchmark::State& state) {
-  Scenario s = MakeInsertionScenario();
+  Scenario s = MakeScenario("insertion");
   s.hierarchical.threads = static_cast<int>(state.range(0));
   const auto planner = MakeHierarchicalPlanner(s);
   BeliefPlan plan;
@@ -110,7 +111,7 @@ BENCHMARK(BM_HierarchicalPlanInsertion)
     ->Unit(benchmark::kMillisecond);
 
 void BM_DirectPlanInsertion(benchmark::State& state) {
-  TimeDirectPlan(state, MakeInsertionScenario());
+  TimeDirectPlan(state, MakeScenario("insertion"));
 }
 BENCHMARK(BM_DirectPlanInsertion)->Unit(benchmark::kMillisecond);
 
@@ -119,7 +120,7 @@ BENCHMARK(BM_DirectPlanInsertion)->Unit(benchmark::kMillisecond);
 // weighted Hessian (the exact SecondOrderAutoDiff pass the plans above spend most of their time
 // in, Arg 2).
 void BM_InsertionStep(benchmark::State& state) {
-  const Scenario s = MakeInsertionScenario();
+  const Scenario s = MakeScenario("insertion");
   MloOptions mlo;
   mlo.transition.epsilon = s.epsilon;
   mlo.transition.mass = s.planner_region_mass;

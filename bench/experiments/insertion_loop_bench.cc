@@ -15,7 +15,8 @@
 #include "hpomdp/experiments/insertion_episode.h"
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/framework/thread_cpu_time.h"
-#include "hpomdp/scenario/insertion_scenario.h"
+#include "hpomdp/scenario/built_in_scenarios.h"
+#include "hpomdp/scenario/insertion_plant_format.h"
 
 namespace hpomdp {
 namespace {
@@ -27,11 +28,10 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 }
 
 // The scene alone, driven by the run's recorded motions.
-void Replay(const InsertionLoop& loop, const InsertionTask& task,
-            const std::vector<InsertionStepInfo>& steps) {
+void Replay(const InsertionLoop& loop, const std::vector<InsertionStepInfo>& steps) {
   Simulator simulator(*loop.scene);
   Context& context = simulator.get_mutable_context();
-  loop.scene->SetGearPosition(&context, task.scene.initial_position);
+  loop.scene->SetGearPosition(&context, loop.scene->options().initial_position);
   for (std::size_t k = 1; k < steps.size(); ++k) {
     loop.scene->motion_input().FixValue(&context, Eigen::VectorXd(steps[k].motion));
     simulator.AdvanceTo(context.get_time() + loop.period);
@@ -40,8 +40,8 @@ void Replay(const InsertionLoop& loop, const InsertionTask& task,
 }
 
 void RunInsertion(benchmark::State& state, bool hierarchical) {
-  const Scenario s = MakeInsertionScenario();
-  const InsertionTask task = MakeInsertionTask();
+  const Scenario s = MakeScenario("insertion");
+  const InsertionTask& task = InsertionTaskOf(s);
   std::shared_ptr<const BeliefPlanner> planner;
   if (hierarchical) {
     planner = MakeHierarchicalPlanner(s);
@@ -58,7 +58,7 @@ void RunInsertion(benchmark::State& state, bool hierarchical) {
     const InsertionRun run = RunInsertionEpisode(s, task, loop, seed++);
     const double c1 = ThreadCpuSeconds();
     const Clock::time_point t1 = Clock::now();
-    Replay(loop, task, run.steps);
+    Replay(loop, run.steps);
     const double c2 = ThreadCpuSeconds();
     state.SetIterationTime(Seconds(t0, t1));
     run_time += Seconds(t0, t1);

@@ -12,6 +12,7 @@
 #include "hpomdp/scenario/built_in_scenarios.h"
 #include "hpomdp/scenario/scenario_fields.h"
 #include "hpomdp/scenario/scenario_writer.h"
+#include "tests/scenario/insertion_scenario.h"
 #include "tests/scenario/walled_scenario.h"
 
 namespace hpomdp {
@@ -55,6 +56,18 @@ TEST(CompiledScenariosTest, ShippedWalledFilesAreTheCompiledScenarios) {
       EXPECT_EQ(TrajectoryCsv(compiled, a.runs[i]), TrajectoryCsv(file, b.runs[i])) << "run " << i;
     }
     EXPECT_EQ(SummaryWithoutTimes(compiled, {a}), SummaryWithoutTimes(file, {b}));
+  }
+}
+
+// The shipped insertion files are the insertion scenarios built in code, field by field (the
+// golden outputs run them: tests/tools/hpomdp/golden/insertion_seed1).
+TEST(CompiledScenariosTest, ShippedInsertionFilesAreTheCompiledScenarios) {
+  for (const double noise : {0.01, 1.0}) {
+    const Scenario compiled = test::MakeInsertionScenario(noise);
+    SCOPED_TRACE(compiled.name);
+    const Scenario file = MakeScenario(compiled.name);
+    EXPECT_EQ(FirstDifference(compiled, file), "");
+    EXPECT_EQ(WriteScenario(compiled), WriteScenario(file));
   }
 }
 

@@ -2,7 +2,8 @@
 
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/experiments/insertion_episode.h"
-#include "hpomdp/scenario/insertion_scenario.h"
+#include "hpomdp/scenario/built_in_scenarios.h"
+#include "hpomdp/scenario/insertion_plant_format.h"
 
 namespace hpomdp {
 namespace {
@@ -10,13 +11,13 @@ namespace {
 // The small statistical check: the hierarchical planner's closed loop seats the gear
 // (Bullet's seated flag) in at least 8 of 10 seeded runs.
 TEST(InsertionExperimentTest, HierarchicalSeatsTheGearInAtLeastEightOfTenRuns) {
-  const Scenario s = MakeInsertionScenario();
+  const Scenario s = MakeScenario("insertion");
   ExperimentOptions options;
   options.runs = 10;
   options.seed = 1;
   options.threads = 2;
   const InsertionPlannerRuns r =
-      RunInsertionPlanner(s, MakeInsertionTask(), MakeHierarchicalPlanner(s), options);
+      RunInsertionPlanner(s, InsertionTaskOf(s), MakeHierarchicalPlanner(s), options);
   int successes = 0;
   for (const EpisodeResult& run : r.runs.runs) successes += run.success ? 1 : 0;
   EXPECT_GE(successes, 8);

@@ -8,7 +8,8 @@
 
 #include "hpomdp/diagrams/closed_loop.h"
 #include "hpomdp/experiments/insertion_episode.h"
-#include "hpomdp/scenario/insertion_scenario.h"
+#include "hpomdp/scenario/built_in_scenarios.h"
+#include "hpomdp/scenario/insertion_plant_format.h"
 
 namespace hpomdp {
 namespace {
@@ -18,7 +19,7 @@ bool IsEdge(const std::string& mode) { return mode == "edge_x" || mode == "edge_
 // The paper's point (section 5.2): the robot "feels around", touching an edge of the wing before
 // it localizes at the corner.
 TEST(InsertionLoopTest, TheHierarchicalPlanTouchesAnEdgeBeforeTheCorner) {
-  const Scenario s = MakeInsertionScenario();
+  const Scenario s = MakeScenario("insertion");
   const auto planner = MakeHierarchicalPlanner(s);
   const BeliefPlan plan = planner->Plan(InitialBelief(s), s.goal, nullptr, 0);
   const std::vector<std::string>& chosen = plan.hierarchical.mode_sequence;
@@ -39,8 +40,8 @@ TEST(InsertionLoopTest, TheHierarchicalPlanTouchesAnEdgeBeforeTheCorner) {
 // reading), and it ends seated, checked against its pose: within the hole's clearance of the
 // hole's axis, on the hole's floor.
 TEST(InsertionLoopTest, OneRunOfEachPlannerSeatsTheGear) {
-  const Scenario s = MakeInsertionScenario();
-  const InsertionTask task = MakeInsertionTask();
+  const Scenario s = MakeScenario("insertion");
+  const InsertionTask& task = InsertionTaskOf(s);
   const std::vector<std::shared_ptr<const BeliefPlanner>> planners = {MakeDirectPlanner(s),
                                                                       MakeHierarchicalPlanner(s)};
   for (const auto& planner : planners) {
@@ -69,8 +70,8 @@ TEST(InsertionLoopTest, OneRunOfEachPlannerSeatsTheGear) {
 
 // Same seed, same result: three direct-planner runs on one thread and on two.
 TEST(InsertionLoopTest, SameSeedSameResultOnOneAndTwoThreads) {
-  const Scenario s = MakeInsertionScenario();
-  const InsertionTask task = MakeInsertionTask();
+  const Scenario s = MakeScenario("insertion");
+  const InsertionTask& task = InsertionTaskOf(s);
   ExperimentOptions options;
   options.runs = 3;
   options.seed = 7;

@@ -58,9 +58,11 @@ hpomdp_add_fuzzer(belief_update_fuzz SOURCES belief_update_fuzz.cc LIBS hpomdp_f
 add_library(hpomdp_fuzz_scenario_loader STATIC
   ${PROJECT_SOURCE_DIR}/scenario/yaml_field.cc
   ${PROJECT_SOURCE_DIR}/scenario/field_readers.cc
+  ${PROJECT_SOURCE_DIR}/scenario/insertion_plant_format.cc
   ${PROJECT_SOURCE_DIR}/scenario/mode_fields.cc
   ${PROJECT_SOURCE_DIR}/scenario/planner_fields.cc
   ${PROJECT_SOURCE_DIR}/scenario/plant_fields.cc
+  ${PROJECT_SOURCE_DIR}/scenario/plant_format.cc
   ${PROJECT_SOURCE_DIR}/scenario/region_mass_fields.cc
   ${PROJECT_SOURCE_DIR}/scenario/scenario_fields.cc
   ${PROJECT_SOURCE_DIR}/scenario/scenario_file.cc

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hpomdp/scenario/built_in_scenarios.h"
+#include "hpomdp/scenario/insertion_plant_format.h"
 #include "hpomdp/scenario/mode_fields.h"
 #include "hpomdp/scenario/plant_fields.h"
 #include "hpomdp/scenario/scenario_file.h"
@@ -76,7 +77,12 @@ TEST(ScenarioFieldsTest, EveryFieldWithAnExampleIsReadWrittenAndCompared) {
     ExpectReadWrittenAndCompared(walled, "plant." + row.path, row.field->example, "plant");
     ++tested;
   }
-  EXPECT_GE(tested, 40);
+  const Scenario insertion = MakeScenario("insertion");
+  for (const auto& row : InsertionPlantFormat()->fields().Rows()) {
+    ExpectReadWrittenAndCompared(insertion, "plant." + row.path, row.field->example, "plant");
+    ++tested;
+  }
+  EXPECT_GE(tested, 60);
 }
 
 // The fields of a mode (modes[i], and the differences of the plant's and the estimator's modes),
@@ -90,8 +96,9 @@ TEST(ScenarioFieldsTest, EveryFieldOfAModeIsReadWrittenAndCompared) {
                                  row.field->example, "modes");
     const Scenario changed =
         WithValue(walled, "modes." + std::to_string(q) + "." + row.path, row.field->example);
-    EXPECT_EQ(PlanningModeFields().FirstDifference({&walled.model.mode(q)}, {&changed.model.mode(q)}),
-              row.path);
+    EXPECT_EQ(
+        PlanningModeFields().FirstDifference({&walled.model.mode(q)}, {&changed.model.mode(q)}),
+        row.path);
   }
   for (const char* section : {"plant", "estimator"}) {
     for (const auto& row : ModeDifferenceFields().Rows()) {
@@ -127,18 +134,18 @@ TEST(ScenarioFieldsTest, EveryFieldHasItsFunctionsAndTheExamplesAreAllButAKnownF
   check(HybridPlantFields().Rows(), "plant.");
   check(PlanningModeFields().Rows(), "modes[i].");
   check(ModeDifferenceFields().Rows(), "<mode>.");
+  check(InsertionPlantFormat()->fields().Rows(), "plant(insertion).");
   // Fixed (version), a name other fields refer to (goal.mode, a mode's name), one kind registered
   // (the estimator's, the plant's), sizes every matrix depends on (dimensions), the modes as a
   // whole (their fields are changed one by one above), and the options that a method or a partner
   // key must come with (set through their section's example).
-  EXPECT_EQ(without_example,
-            (std::set<std::string>{"version", "dimensions", "modes", "plant",
-                                   "estimator.kind", "estimator.region_mass.method",
-                                   "estimator.region_mass.samples", "estimator.region_mass.seed",
-                                   "goal.mode", "planner.region_mass.method",
-                                   "planner.region_mass.samples", "planner.region_mass.seed",
-                                   "hierarchical.mode_goals.lower", "hierarchical.mode_goals.upper",
-                                   "plant.kind", "modes[i].name"}));
+  EXPECT_EQ(without_example, (std::set<std::string>{
+                                 "version", "dimensions", "modes", "plant", "estimator.kind",
+                                 "estimator.region_mass.method", "estimator.region_mass.samples",
+                                 "estimator.region_mass.seed", "goal.mode",
+                                 "planner.region_mass.method", "planner.region_mass.samples",
+                                 "planner.region_mass.seed", "hierarchical.mode_goals.lower",
+                                 "hierarchical.mode_goals.upper", "plant.kind", "modes[i].name"}));
 }
 
 // `text` without backticks and surrounding blanks (a default's code font).
@@ -203,6 +210,7 @@ TEST(ScenarioFieldsTest, TheDocsListEveryFieldWithItsDefault) {
       {"`planner`", KeysAndDefaults(SectionFields(top, "planner"))},
       {"`hierarchical`", KeysAndDefaults(hierarchical)},
       {"`hierarchical.mode_goals`", KeysAndDefaults(SectionFields(hierarchical, "mode_goals"))},
+      {"`plant` of kind `insertion`", KeysAndDefaults(InsertionPlantFormat()->fields().fields())},
   };
   for (const auto& [heading, rows] : expected) {
     SCOPED_TRACE(heading);

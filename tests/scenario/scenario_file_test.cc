@@ -324,8 +324,6 @@ planner: {Q: 1, R: 1}
 TEST(ScenarioFileTest, RoundTrip) {
   for (const std::string& name : BuiltInScenarioNames()) {
     SCOPED_TRACE(name);
-    // The Bullet plant of the compiled scenarios has no file form yet.
-    if (MakeScenario(name).plant_kind != PlantKind::kHybrid) continue;
     const Scenario first = MakeScenario(name);
     const std::string text = WriteScenario(first);
     const Scenario second = ParseScenario(text, name + ".written.yaml");

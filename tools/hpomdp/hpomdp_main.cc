@@ -97,7 +97,7 @@ std::string CommandLine(int argc, char** argv) {
 PlannerRuns RunInsertion(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
                          ExperimentOptions options, int figure_run,
                          const std::filesystem::path& out_dir, RunProgress* progress) {
-  const InsertionTask task = MakeInsertionTask();
+  const InsertionTask& task = InsertionTaskOf(scenario);
   options.on_run = nullptr;
   auto writer = [&](const std::string& name, int i, const EpisodeResult& r,
                     const std::vector<InsertionStepInfo>& steps) {
@@ -141,8 +141,8 @@ RankRuns MakeRankRuns(const Scenario& scenario, std::shared_ptr<const BeliefPlan
                       int figure_run) {
   return [&scenario, planner, figure_run](ExperimentOptions options, const EmitRun& emit) {
     options.keep_records_only = true;  // each run is seen whole in on_run, then sent
-    if (scenario.plant_kind == PlantKind::kInsertion) {
-      const InsertionTask task = MakeInsertionTask();
+    if (scenario.plant.kind == "insertion") {
+      const InsertionTask& task = InsertionTaskOf(scenario);
       auto on_run = [&](const std::string& name, int i, const EpisodeResult& r,
                         const std::vector<InsertionStepInfo>& steps) {
         emit({0, RecordFields(r), InsertionTrajectoryCsv(scenario, r, steps),
@@ -286,7 +286,7 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
       continue;
     }
     progress.Start(planner->name(), runs);
-    if (scenario.plant_kind == PlantKind::kInsertion) {
+    if (scenario.plant.kind == "insertion") {
       results.push_back(RunInsertion(scenario, planner, options, figure_run, out_dir, &progress));
       progress.Finish();
       continue;
@@ -537,8 +537,8 @@ int Main(int argc, char** argv) {
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {
       const Scenario s = ResolveScenario(scenario);
-      if (s.plant_kind == PlantKind::kInsertion) {
-        std::cout << BuildInsertionLoop(s, MakeInsertionTask(), MakeDirectPlanner(s))
+      if (s.plant.kind == "insertion") {
+        std::cout << BuildInsertionLoop(s, InsertionTaskOf(s), MakeDirectPlanner(s))
                          .diagram->GetGraphvizString();
         return 0;
       }

@@ -5,7 +5,7 @@
 
 #include "hpomdp/experiments/episode.h"
 #include "hpomdp/experiments/insertion_episode.h"
-#include "hpomdp/scenario/insertion_scenario.h"
+#include "hpomdp/scenario/insertion_plant_format.h"
 #include "hpomdp/scenario/scenario.h"
 
 namespace hpomdp {

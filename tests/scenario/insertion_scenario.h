@@ -1,28 +1,37 @@
-#include "hpomdp/scenario/insertion_scenario.h"
+#pragma once
+
+// Domain II of the paper (section 5.2, appendix B.2) built in code: the reference that
+// scenarios/insertion.yaml and scenarios/insertion-paper-noise.yaml are tested against
+// (tests/experiments/compiled_scenarios_test.cc); the tool and MakeScenario read the files.
+// docs/insertion.md has the choices.
 
 #include <limits>
 #include <optional>
+#include <string>
 #include <variant>
 #include <vector>
 
-namespace hpomdp {
+#include "hpomdp/scenario/insertion_plant_format.h"
+#include "hpomdp/scenario/scenario.h"
 
-namespace {
+namespace hpomdp::test {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+namespace insertion_reference {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 // The paper's observation noise (1 unit = 1 cm), N(0, 2 I).
-constexpr double kObservationNoise = 2.0;
+inline constexpr double kObservationNoise = 2.0;
 // The variance of a coordinate read across a touched edge: the wrist sensor says which edge
 // pushes, and the edge's place on the wing is known (docs/insertion.md, "Observations").
-constexpr double kContactNoise = 0.0025;
+inline constexpr double kContactNoise = 0.0025;
 // The variance of a contact indicator (0 or 1): sigma 0.1, a misread needs 5 sigma.
-constexpr double kIndicatorNoise = 0.01;
+inline constexpr double kIndicatorNoise = 0.01;
 
 // The observation of a mode: z = (x, y, contact_x, contact_y) = C x + d, the position and the
 // wrist sensor's two contact indicators (1 when the edge face x = 4.5, resp. y = -14, pushes);
 // W: the paper's 2 I on the position, kContactNoise across a touched edge, kIndicatorNoise on
 // the indicators.
-ModeSpec Mode(const char* name, const Eigen::Matrix2d& B, bool touches_x, bool touches_y,
+inline ModeSpec Mode(const char* name, const Eigen::Matrix2d& B, bool touches_x, bool touches_y,
               double process_noise, std::optional<GuardSet> region) {
   const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(4, 2);
@@ -36,7 +45,7 @@ ModeSpec Mode(const char* name, const Eigen::Matrix2d& B, bool touches_x, bool t
 }
 
 // The paper's four modes (section 5.2): B removes the motion into a touched edge.
-HybridModel FourModeModel(double process_noise) {
+inline HybridModel FourModeModel(double process_noise) {
   const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
   const Eigen::Matrix2d B_edge_x = Eigen::Vector2d(0, 1).asDiagonal();
   const Eigen::Matrix2d B_edge_y = Eigen::Vector2d(1, 0).asDiagonal();
@@ -55,7 +64,7 @@ HybridModel FourModeModel(double process_noise) {
 // motion across the edge, which is wrong when the command pulls away from it; the estimator instead
 // lets the motion happen and learns the edge from the contact indicators and the domain's limits
 // (docs/insertion.md, "Estimator").
-HybridModel FreeMotion(const HybridModel& model) {
+inline HybridModel FreeMotion(const HybridModel& model) {
   std::vector<ModeSpec> modes;
   for (int q = 0; q < model.num_modes(); ++q) {
     ModeSpec mode = model.mode(q);
@@ -66,20 +75,15 @@ HybridModel FreeMotion(const HybridModel& model) {
   return HybridModel(model.num_states(), model.num_inputs(), model.num_outputs(), std::move(modes));
 }
 
-}  // namespace
+}  // namespace insertion_reference
 
-InsertionTask MakeInsertionTask() {
-  InsertionTask task;
-  const Scenario s = MakeInsertionScenario();
-  task.scene.initial_position = Eigen::Vector3d(s.true_start(0), s.true_start(1), -0.5);
-  task.localization_z = -0.5;
-  return task;
-}
-
-Scenario MakeInsertionScenario(double process_noise) {
+/// Domain II of the paper built in code, as it was before scenarios/insertion.yaml: process noise
+/// N(0, process_noise I) (the paper's 1 is `insertion-paper-noise`).
+inline Scenario MakeInsertionScenario(double process_noise = 0.01) {
+  using namespace insertion_reference;
   const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
   const InsertionScene geometry;  // the default scene: where its edges and hole are
-  const bool paper_noise = process_noise == kPaperProcessNoise;
+  const bool paper_noise = process_noise == 1.0;
   Scenario s{.name = paper_noise ? "insertion-paper-noise" : "insertion",
              .description =
                  "Domain II of Jain & Niekum (2018): a landing gear localized against the "
@@ -88,7 +92,7 @@ Scenario MakeInsertionScenario(double process_noise) {
              .model = FourModeModel(process_noise),
              .plant_model = FourModeModel(process_noise),
              .estimator_model = FreeMotion(FourModeModel(process_noise)),
-             .plant_kind = PlantKind::kInsertion};
+             .plant = {"insertion", InsertionTask{}}};
   // The gear's axis cannot pass the edge faces: x <= 4.25, y >= -13.75 (docs/insertion.md).
   s.domain_lower = Eigen::Vector2d(-10.0, geometry.edge_y() + geometry.options().gear_half_width);
   s.domain_upper = Eigen::Vector2d(geometry.edge_x() - geometry.options().gear_half_width, 6.0);
@@ -118,4 +122,4 @@ Scenario MakeInsertionScenario(double process_noise) {
   return s;
 }
 
-}  // namespace hpomdp
+}  // namespace hpomdp::test
