@@ -4,7 +4,6 @@ hpomdp_add_library(experiments
     episode.cc
     experiment.cc
     experiment_summary.cc
-    insertion_episode.cc
     version.cc
   PUBLIC_DEPS hpomdp::diagrams hpomdp::scenario hpomdp::planners hpomdp::estimators
     hpomdp::systems hpomdp::framework

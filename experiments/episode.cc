@@ -31,13 +31,14 @@ std::vector<std::string> PlanModeSequence(const BeliefPlan& plan) {
 
 namespace {
 
-EpisodeStep Record(const ClosedLoop& loop, const Context& root, int step) {
+// Step `step` of the loop from its context `root`: the belief, the control and the planner's
+// counts, the plan being followed and the observation (when the recorder logs them), and the
+// plant's part (the recorder's).
+EpisodeStep Record(const ClosedLoop& loop, const PlantRecorder& recorder, const Context& root,
+                   int step) {
   const Diagram& d = *loop.diagram;
   EpisodeStep s;
   s.step = step;
-  const Context& plant = d.GetSubsystemContext(*loop.plant, root);
-  s.true_state = loop.plant->state_output().Eval(plant);
-  s.true_mode = static_cast<int>(loop.plant->mode_output().Eval(plant)(0));
   const HybridBelief& belief =
       loop.estimator->GetBelief(d.GetSubsystemContext(*loop.estimator, root));
   s.belief_mean = belief.MixtureMean();
@@ -47,7 +48,7 @@ EpisodeStep Record(const ClosedLoop& loop, const Context& root, int step) {
   const Context& planner = d.GetSubsystemContext(*loop.planner, root);
   const PlannerStatus& status = loop.planner->GetStatus(planner);
   s.replans = status.replans;
-  if (step > 0 && status.has_plan) {
+  if (recorder.logs_plan() && step > 0 && status.has_plan) {
     // The planner's update at t = step - 1 is the last one run (the one at t = step runs in the
     // next AdvanceTo): its plan step `status.step` was due then, so step + 1 is due now.
     s.plan_index = status.replans;
@@ -60,7 +61,57 @@ EpisodeStep Record(const ClosedLoop& loop, const Context& root, int step) {
     s.observation =
         loop.sensor->measurement_output().Eval(d.GetSubsystemContext(*loop.sensor, root));
   }
+  recorder.Record(loop, root, step, &s);
   return s;
+}
+
+// Appends the plan made in the step just run, if one was: its time (the growth of the planner's
+// total) and its CPU time (the thread's over the step, and the solver workers' for the plan).
+void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, const BeliefPlan& plan,
+                int step, double cpu_s, EpisodeResult* result) {
+  const bool planned = after.has_plan && (!before.has_plan || after.replans > before.replans);
+  if (!planned) return;
+  result->plan_times_s.push_back(after.total_plan_time_s - before.total_plan_time_s);
+  result->plan_cpu_times_s.push_back(cpu_s + plan.stats.child_cpu_time_s);
+  result->plans.push_back(plan);
+  result->plan_steps.push_back(step);
+}
+
+// Seeds the run's plant, sensor and estimator from `seed`, and starts the plant at its drawn
+// true start when the scenario draws one.
+void StartRun(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed, Context* root) {
+  const Diagram& d = *loop.diagram;
+  if (scenario.draw_true_start) {
+    const Eigen::VectorXd start = RunTrueStart(scenario, seed);
+    loop.plant_kind->StartRun(loop.plant, d, root, MixSeed(seed, 1), &start);
+  } else {
+    loop.plant_kind->StartRun(loop.plant, d, root, MixSeed(seed, 1), nullptr);
+  }
+  loop.sensor->SetSeed(&d.GetMutableSubsystemContext(*loop.sensor, root), MixSeed(seed, 2));
+  // The estimator's generator (used by the Monte-Carlo region masses only) from the run's own
+  // stream, so that runs draw independently of each other and of the threads.
+  loop.estimator->SetSeed(&d.GetMutableSubsystemContext(*loop.estimator, root), MixSeed(seed, 4));
+}
+
+// The run's counts, final values and outcome once its steps are made.
+void EndRun(const Scenario& scenario, const ClosedLoop& loop, const PlantRecorder& recorder,
+            const Context& root, EpisodeResult* result) {
+  const auto& planner =
+      loop.planner->GetStatus(loop.diagram->GetSubsystemContext(*loop.planner, root));
+  result->replans = planner.replans;
+  result->failed_replans = planner.failed_replans;
+  result->total_plan_time_s = planner.total_plan_time_s;
+  const PlantRunEnd end =
+      recorder.Finish(scenario, loop, root, result->terminated, &result->trajectory);
+  const EpisodeStep& last = result->trajectory.back();
+  result->steps = static_cast<int>(result->trajectory.size()) - 1;
+  result->final_error = end.final_error;
+  result->final_max_cov_eig =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(last.belief_covariance, Eigen::EigenvaluesOnly)
+          .eigenvalues()
+          .maxCoeff();
+  result->success = end.success;
+  result->mode_sequence = PlanModeSequence(result->first_plan);
 }
 
 }  // namespace
@@ -113,39 +164,23 @@ EpisodeResult RecordFields(const EpisodeResult& run) {
   return r;
 }
 
-// Appends the plan made in the step just run, if one was: its time (the growth of the planner's
-// total) and its CPU time (the thread's over the step, and the solver workers' for the plan).
-void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, const BeliefPlan& plan,
-                int step, double cpu_s, EpisodeResult* result) {
-  const bool planned = after.has_plan && (!before.has_plan || after.replans > before.replans);
-  if (!planned) return;
-  result->plan_times_s.push_back(after.total_plan_time_s - before.total_plan_time_s);
-  result->plan_cpu_times_s.push_back(cpu_s + plan.stats.child_cpu_time_s);
-  result->plans.push_back(plan);
-  result->plan_steps.push_back(step);
-}
-
 EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed,
                          const std::atomic<bool>* stop) {
-  const Diagram& d = *loop.diagram;
-  Simulator simulator(d);
-  Context& root = simulator.get_mutable_context();
-  loop.plant->SetSeed(&d.GetMutableSubsystemContext(*loop.plant, &root), MixSeed(seed, 1));
-  loop.sensor->SetSeed(&d.GetMutableSubsystemContext(*loop.sensor, &root), MixSeed(seed, 2));
-  if (scenario.draw_true_start) {
-    loop.plant->SetState(&d.GetMutableSubsystemContext(*loop.plant, &root),
-                         RunTrueStart(scenario, seed));
-  }
-  // The estimator's generator (used by the Monte-Carlo region masses only) from the run's own
-  // stream, so that runs draw independently of each other and of the threads.
-  loop.estimator->SetSeed(&d.GetMutableSubsystemContext(*loop.estimator, &root), MixSeed(seed, 4));
+  return RunEpisode(scenario, loop, loop.plant_kind->recorder(), seed, stop);
+}
 
+EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop,
+                         const PlantRecorder& recorder, uint64_t seed,
+                         const std::atomic<bool>* stop) {
+  Simulator simulator(*loop.diagram);
+  Context& root = simulator.get_mutable_context();
+  StartRun(scenario, loop, seed, &root);
   EpisodeResult result;
   result.seed = seed;
   const auto start = std::chrono::steady_clock::now();
-  const Context& planner_context = d.GetSubsystemContext(*loop.planner, root);
+  const Context& planner_context = loop.diagram->GetSubsystemContext(*loop.planner, root);
   simulator.Initialize();
-  result.trajectory.push_back(Record(loop, root, 0));
+  result.trajectory.push_back(Record(loop, recorder, root, 0));
   for (int k = 0; k < scenario.max_steps; ++k) {
     if (stop != nullptr && stop->load()) {
       result.stopped = true;
@@ -155,7 +190,7 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
     const double cpu_start = ThreadCpuSeconds();
     SimulatorStatus status;
     try {
-      status = simulator.AdvanceTo(static_cast<double>(k + 1));
+      status = simulator.AdvanceTo((k + 1) * loop.period);
     } catch (const std::exception& e) {
       result.error = e.what();
       break;
@@ -170,23 +205,11 @@ EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint6
       result.terminated = true;
       break;
     }
-    result.steps = k + 1;
-    result.trajectory.push_back(Record(loop, root, k + 1));
+    result.trajectory.push_back(Record(loop, recorder, root, k + 1));
   }
+  EndRun(scenario, loop, recorder, root, &result);
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto& planner = loop.planner->GetStatus(d.GetSubsystemContext(*loop.planner, root));
-  result.replans = planner.replans;
-  result.failed_replans = planner.failed_replans;
-  result.total_plan_time_s = planner.total_plan_time_s;
-  const EpisodeStep& last = result.trajectory.back();
-  result.final_error = last.true_state - scenario.goal;
-  result.final_max_cov_eig =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(last.belief_covariance, Eigen::EigenvaluesOnly)
-          .eigenvalues()
-          .maxCoeff();
-  result.success = result.terminated && result.final_error.norm() <= scenario.goal_tolerance;
-  result.mode_sequence = PlanModeSequence(result.first_plan);
   return result;
 }
 

@@ -7,33 +7,12 @@
 #include <vector>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/episode_step.h"
+#include "hpomdp/diagrams/plant_recorder.h"
 #include "hpomdp/planners/belief_plan.h"
 #include "hpomdp/scenario/scenario.h"
 
 namespace hpomdp {
-
-/// The closed loop's values at time t = step: the start for step 0, otherwise the end of the step
-/// from t = step - 1 to t = step (docs/outputs.md, "The CSV log").
-struct EpisodeStep {
-  int step = 0;
-  Eigen::VectorXd true_state;
-  int true_mode = 0;
-  Eigen::VectorXd belief_mean;
-  Eigen::MatrixXd belief_covariance;
-  Eigen::VectorXd mode_probabilities;
-  /// Control applied from t = step - 1 to t = step (zero at step 0).
-  Eigen::VectorXd control;
-  int replans = 0;
-  /// Index of the plan the controller followed from t = step - 1 (0 = the first plan, i = the
-  /// i-th replan); -1 at step 0.
-  int plan_index = -1;
-  /// The belief that plan expected at t = step (its nominal mean and covariance); empty at step 0
-  /// (and after a failed replan of a used-up plan, which expects nothing further).
-  Eigen::VectorXd planned_mean;
-  Eigen::MatrixXd planned_covariance;
-  /// The observation z measured from this step's true state (empty at step 0).
-  Eigen::VectorXd observation;
-};
 
 /// The outcome of one closed-loop run.
 struct EpisodeResult {
@@ -89,14 +68,6 @@ struct EpisodeResult {
 /// hierarchical.mode_sequence), bit for bit; the trajectory, the plans and the rest left empty.
 EpisodeResult RecordFields(const EpisodeResult& run);
 
-/// Appends the plan made in the step just run (step `step`), if one was (after has a plan that
-/// before had not, or one more replan): to result->plans and plan_steps, its time (the growth of
-/// the planner's total) to plan_times_s, and `cpu_s` (the thread's CPU time over the step) plus
-/// the plan's solver workers' CPU time (BeliefPlanStats::child_cpu_time_s) to plan_cpu_times_s.
-/// Shared by the episode drivers (RunEpisode, RunInsertionEpisode).
-void RecordPlan(const PlannerStatus& before, const PlannerStatus& after, const BeliefPlan& plan,
-                int step, double cpu_s, EpisodeResult* result);
-
 /// Mixes a run seed into independent stream seeds (SplitMix64).
 uint64_t MixSeed(uint64_t seed, uint64_t stream);
 
@@ -109,14 +80,20 @@ uint64_t MixSeed(uint64_t seed, uint64_t stream);
 /// belief with less than 1% of its mass inside them).
 Eigen::VectorXd RunTrueStart(const Scenario& scenario, uint64_t seed);
 
-/// Runs `loop` from the scenario's start until the termination test holds or
-/// max_steps pass. All noise comes from `seed`; the same seed gives the same
-/// run: the plant's noise from MixSeed(seed, 1), the sensor's from MixSeed(seed, 2), a drawn true
-/// start from MixSeed(seed, 3) (RunTrueStart), the estimator's Monte-Carlo region masses from
-/// MixSeed(seed, 4). A block that fails during a step (a std::exception from the simulator, e.g. a
-/// first plan that did not solve) ends the run with EpisodeResult::error set, not the experiment.
-/// When `stop` is given and becomes true, the run ends before its next step with
-/// EpisodeResult::stopped set (a plan under way finishes first).
+/// Runs `loop` from the scenario's start until the termination test holds or max_steps steps
+/// pass, recording each step with `recorder` (the loop's plant kind's, usually: the overload
+/// below), which then ends the run (PlantRecorder::Finish: a task's scripted phase, the final
+/// error, success). All noise comes from `seed`; the same seed gives the same run: the plant's
+/// noise from MixSeed(seed, 1), the sensor's from MixSeed(seed, 2), a drawn true start from
+/// MixSeed(seed, 3) (RunTrueStart), the estimator's Monte-Carlo region masses from MixSeed(seed,
+/// 4). A block that fails during a step (a std::exception from the simulator, e.g. a first plan
+/// that did not solve) ends the run with EpisodeResult::error set, not the experiment. When `stop`
+/// is given and becomes true, the run ends before its next step with EpisodeResult::stopped set (a
+/// plan under way finishes first).
+EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop,
+                         const PlantRecorder& recorder, uint64_t seed,
+                         const std::atomic<bool>* stop = nullptr);
+/// RunEpisode with the recorder of the loop's plant kind.
 EpisodeResult RunEpisode(const Scenario& scenario, const ClosedLoop& loop, uint64_t seed,
                          const std::atomic<bool>* stop = nullptr);
 

@@ -5,9 +5,12 @@
 #include <exception>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/plant_kinds.h"
 
 namespace hpomdp {
 
@@ -111,6 +114,24 @@ void LowerTriangleHeader(std::ostream& out, const char* prefix, int n) {
   }
 }
 
+// The plant kind's own columns of a step (PlantRecorder::columns).
+void PlantCells(std::ostream& out, const std::vector<PlantColumn>& columns, const EpisodeStep& s) {
+  if (s.plant_values.size() != static_cast<Eigen::Index>(columns.size())) {
+    throw std::logic_error("TrajectoryCsv: step " + std::to_string(s.step) + " has " +
+                           std::to_string(s.plant_values.size()) + " plant values for " +
+                           std::to_string(columns.size()) + " plant columns");
+  }
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const double v = s.plant_values(static_cast<Eigen::Index>(c));
+    out << ",";
+    if (columns[c].format != nullptr) {
+      out << columns[c].format(v);
+    } else {
+      out << v;
+    }
+  }
+}
+
 }  // namespace
 
 std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run) {
@@ -131,6 +152,8 @@ std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run) {
   for (int i = 0; i < n; ++i) out << ",planned_mean_x" << i;
   LowerTriangleHeader(out, "planned_cov_", n);
   for (int i = 0; i < p; ++i) out << ",z" << i;
+  const std::vector<PlantColumn> columns = FindPlantKind(scenario.plant.kind).recorder().columns();
+  for (const PlantColumn& c : columns) out << "," << c.name;
   out << "\n";
   for (const EpisodeStep& s : run.trajectory) {
     out << s.step;
@@ -145,6 +168,7 @@ std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run) {
     Cells(out, s.planned_mean, n);
     LowerTriangle(out, s.planned_covariance, n);
     Cells(out, s.observation, p);
+    PlantCells(out, columns, s);
     out << "\n";
   }
   return out.str();

@@ -72,8 +72,9 @@ PlannerRuns RunEpisodes(
 PlannerRuns RunPlanner(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
                        const ExperimentOptions& options);
 
-/// The per-step CSV log of one run. (The summary of the runs, with
-/// summary.json and the results table, is in experiment_summary.h.)
+/// The per-step CSV log of one run (docs/outputs.md): the columns every run has, then those of the
+/// scenario's plant kind (PlantRecorder::columns). (The summary of the runs, with summary.json and
+/// the results table, is in experiment_summary.h.)
 std::string TrajectoryCsv(const Scenario& scenario, const EpisodeResult& run);
 
 }  // namespace hpomdp

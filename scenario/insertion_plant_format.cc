@@ -32,14 +32,17 @@ Field HoleCenter() {
               },
           .write = [](const InsertionTask& t,
                       YAML::Emitter* out) { WriteVector(out, t.scene.hole_center); },
-          .same = [](const InsertionTask& a, const InsertionTask& b) {
-            return SameValue(Eigen::VectorXd(a.scene.hole_center),
-                             Eigen::VectorXd(b.scene.hole_center));
-          }};
+          .same =
+              [](const InsertionTask& a, const InsertionTask& b) {
+                return SameValue(Eigen::VectorXd(a.scene.hole_center),
+                                 Eigen::VectorXd(b.scene.hole_center));
+              }};
 }
 
 std::vector<Field> Fields() {
-  auto scene = [](auto get) { return [get](auto& t) -> auto& { return get(t.scene); }; };
+  auto scene = [](auto get) {
+    return [get](auto& t) -> auto& { return get(t.scene); };
+  };
   return {
       Scene("step_period", "the closed loop's step (s): the scene's update period", "0.4",
             scene([](auto& o) -> auto& { return o.step_period; }), ReadPositive),
@@ -68,18 +71,22 @@ std::vector<Field> Fields() {
             scene([](auto& o) -> auto& { return o.contact_force_threshold; }), ReadNonNegative),
       Scene("seat_tolerance", "the tip within this of the hole's floor is seated", "0.15",
             scene([](auto& o) -> auto& { return o.seat_tolerance; }), ReadPositive),
-      Scene("localization_z", "the tip's height while localizing in the plane", "-0.6",
-            [](auto& t) -> auto& { return t.localization_z; },
-            [](const YamlField& v) { return v.Double(); }),
-      Scene("lift", "phase 2: the lift that clears the wing's top face", "1.5",
-            [](auto& t) -> auto& { return t.lift; }, ReadPositive),
-      Scene("max_transit_step", "phase 2: the largest move per axis and step above the wing",
-            "0.8", [](auto& t) -> auto& { return t.max_transit_step; }, ReadPositive),
-      IntegerField<Table>({"descent_steps", "phase 2: the steps of the descent into the hole", "4",
-                           "5"},
-                          [](auto& t) -> auto& { return t.descent_steps; }, 1),
-      Scene("press", "phase 2: how far below the hole's floor the hand's target goes", "0.6",
-            [](auto& t) -> auto& { return t.press; }, ReadNonNegative),
+      Scene(
+          "localization_z", "the tip's height while localizing in the plane", "-0.6",
+          [](auto& t) -> auto& { return t.localization_z; },
+          [](const YamlField& v) { return v.Double(); }),
+      Scene(
+          "lift", "phase 2: the lift that clears the wing's top face", "1.5",
+          [](auto& t) -> auto& { return t.lift; }, ReadPositive),
+      Scene(
+          "max_transit_step", "phase 2: the largest move per axis and step above the wing", "0.8",
+          [](auto& t) -> auto& { return t.max_transit_step; }, ReadPositive),
+      IntegerField<Table>(
+          {"descent_steps", "phase 2: the steps of the descent into the hole", "4", "5"},
+          [](auto& t) -> auto& { return t.descent_steps; }, 1),
+      Scene(
+          "press", "phase 2: how far below the hole's floor the hand's target goes", "0.6",
+          [](auto& t) -> auto& { return t.press; }, ReadNonNegative),
   };
 }
 

@@ -74,7 +74,8 @@ class TablePlantFormat final : public PlantFormat {
     fields_.Write(std::any_cast<const Config&>(config), out);
   }
   std::string FirstDifference(const std::any& a, const std::any& b) const override {
-    return fields_.FirstDifference(std::any_cast<const Config&>(a), std::any_cast<const Config&>(b));
+    return fields_.FirstDifference(std::any_cast<const Config&>(a),
+                                   std::any_cast<const Config&>(b));
   }
   std::vector<std::pair<std::string, std::string>> Documented() const override {
     std::vector<std::pair<std::string, std::string>> rows;

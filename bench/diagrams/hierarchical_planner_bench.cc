@@ -9,6 +9,7 @@
 
 #include "bench/planners/belief_step_loop.h"
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "hpomdp/planners/mode_goals.h"

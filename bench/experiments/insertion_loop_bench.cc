@@ -11,8 +11,9 @@
 #include <chrono>
 
 #include "hpomdp/diagrams/closed_loop.h"
-#include "hpomdp/diagrams/insertion_loop.h"
-#include "hpomdp/experiments/insertion_episode.h"
+#include "hpomdp/diagrams/insertion_plant_kind.h"
+#include "hpomdp/diagrams/scenario_planners.h"
+#include "hpomdp/experiments/episode.h"
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/framework/thread_cpu_time.h"
 #include "hpomdp/scenario/built_in_scenarios.h"
@@ -28,45 +29,46 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 }
 
 // The scene alone, driven by the run's recorded motions.
-void Replay(const InsertionLoop& loop, const std::vector<InsertionStepInfo>& steps) {
-  Simulator simulator(*loop.scene);
+void Replay(const ClosedLoop& loop, const EpisodeResult& run) {
+  const InsertionScene& scene = InsertionPlantKind::Scene(loop.plant);
+  Simulator simulator(scene);
   Context& context = simulator.get_mutable_context();
-  loop.scene->SetGearPosition(&context, loop.scene->options().initial_position);
-  for (std::size_t k = 1; k < steps.size(); ++k) {
-    loop.scene->motion_input().FixValue(&context, Eigen::VectorXd(steps[k].motion));
+  scene.SetGearPosition(&context, scene.options().initial_position);
+  for (std::size_t k = 1; k < run.trajectory.size(); ++k) {
+    const Eigen::Vector3d motion = InsertionStepValues::Of(run.trajectory[k]).motion;
+    scene.motion_input().FixValue(&context, Eigen::VectorXd(motion));
     simulator.AdvanceTo(context.get_time() + loop.period);
   }
-  benchmark::DoNotOptimize(loop.scene->pose_output().Eval(context).data());
+  benchmark::DoNotOptimize(scene.pose_output().Eval(context).data());
 }
 
 void RunInsertion(benchmark::State& state, bool hierarchical) {
   const Scenario s = MakeScenario("insertion");
-  const InsertionTask& task = InsertionTaskOf(s);
   std::shared_ptr<const BeliefPlanner> planner;
   if (hierarchical) {
     planner = MakeHierarchicalPlanner(s);
   } else {
     planner = MakeDirectPlanner(s);
   }
-  const InsertionLoop loop = BuildInsertionLoop(s, task, planner);
+  const ClosedLoop loop = BuildClosedLoop(s, planner);
   double run_time = 0.0, run_cpu = 0.0, bullet_cpu = 0.0, simulated = 0.0;
   int seated = 0, steps = 0;
   uint64_t seed = 1;
   for (auto _ : state) {
     const Clock::time_point t0 = Clock::now();
     const double c0 = ThreadCpuSeconds();
-    const InsertionRun run = RunInsertionEpisode(s, task, loop, seed++);
+    const EpisodeResult run = RunEpisode(s, loop, seed++);
     const double c1 = ThreadCpuSeconds();
     const Clock::time_point t1 = Clock::now();
-    Replay(loop, run.steps);
+    Replay(loop, run);
     const double c2 = ThreadCpuSeconds();
     state.SetIterationTime(Seconds(t0, t1));
     run_time += Seconds(t0, t1);
     run_cpu += c1 - c0;
     bullet_cpu += c2 - c1;
-    simulated += run.result.steps * loop.period;
-    seated += run.result.success ? 1 : 0;
-    steps += run.result.steps;
+    simulated += run.steps * loop.period;
+    seated += run.success ? 1 : 0;
+    steps += run.steps;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["bullet_share"] = bullet_cpu / run_cpu;

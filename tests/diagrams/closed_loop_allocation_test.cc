@@ -24,7 +24,7 @@ namespace {
 
 struct PlanlessLoop {
   std::unique_ptr<Diagram> diagram;
-  const HybridPlant* plant = nullptr;
+  const System* plant = nullptr;  // the hybrid plant (plant kind `hybrid`)
   const BeliefEstimator* estimator = nullptr;
   const BlqrController* controller = nullptr;
 };
@@ -39,7 +39,7 @@ PlanlessLoop BuildPlanlessLoop(const Scenario& scenario) {
   builder.ExportInput(tracking.controller->plan_step_input(), "plan_step");
   PlanlessLoop loop;
   loop.diagram = builder.Build("planless_loop");
-  loop.plant = tracking.plant;
+  loop.plant = tracking.plant.block;
   loop.estimator = tracking.estimator;
   loop.controller = tracking.controller;
   return loop;

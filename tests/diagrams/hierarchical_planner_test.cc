@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/scenario/scenario.h"

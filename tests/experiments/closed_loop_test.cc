@@ -9,6 +9,7 @@
 
 #include <algorithm>
 
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/experiments/episode.h"
 #include "hpomdp/experiments/experiment.h"
 #include "hpomdp/framework/simulator.h"

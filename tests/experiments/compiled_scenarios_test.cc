@@ -7,10 +7,12 @@
 #include <vector>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/experiments/experiment.h"
 #include "hpomdp/experiments/experiment_summary.h"
 #include "hpomdp/scenario/built_in_scenarios.h"
 #include "hpomdp/scenario/scenario_fields.h"
+#include "hpomdp/scenario/scenario_start.h"
 #include "hpomdp/scenario/scenario_writer.h"
 #include "tests/scenario/insertion_scenario.h"
 #include "tests/scenario/walled_scenario.h"
@@ -77,9 +79,9 @@ TEST(CompiledScenariosTest, HierarchicalPlanFromTheFileIsTheCompiledOne) {
   const Scenario compiled = test::MakeWalledScenario();
   const Scenario file = MakeScenario("walled");
   const BeliefPlan a =
-      MakeHierarchicalPlanner(compiled)->Plan(InitialBelief(compiled), compiled.goal, nullptr, 0);
+      MakeHierarchicalPlanner(compiled)->Plan(StartBelief(compiled), compiled.goal, nullptr, 0);
   const BeliefPlan b =
-      MakeHierarchicalPlanner(file)->Plan(InitialBelief(file), file.goal, nullptr, 0);
+      MakeHierarchicalPlanner(file)->Plan(StartBelief(file), file.goal, nullptr, 0);
   EXPECT_EQ(a.hierarchical.mode_sequence, b.hierarchical.mode_sequence);
   ASSERT_EQ(a.means.size(), b.means.size());
   for (std::size_t t = 0; t < a.means.size(); ++t) EXPECT_EQ(a.means[t], b.means[t]) << t;

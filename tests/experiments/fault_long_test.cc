@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/scenario/scenario.h"
 #include "tests/experiments/fault_runs.h"
 #include "tests/scenario/walled_scenario.h"

@@ -15,11 +15,13 @@
 #include <Eigen/Dense>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/experiments/episode.h"
 #include "hpomdp/experiments/experiment.h"
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/planners/direct_planner.h"
 #include "hpomdp/scenario/scenario.h"
+#include "hpomdp/systems/hybrid_plant.h"
 
 namespace hpomdp::testing {
 
@@ -52,8 +54,10 @@ inline KidnapResult RunKidnapped(const Scenario& scenario, const ClosedLoop& loo
   const Diagram& d = *loop.diagram;
   Simulator simulator(d);
   Context& root = simulator.get_mutable_context();
-  Context& plant = d.GetMutableSubsystemContext(*loop.plant, &root);
-  loop.plant->SetSeed(&plant, MixSeed(seed, 1));
+  // The walled scenarios' plant: the hybrid kind's HybridPlant.
+  const auto& hybrid = dynamic_cast<const HybridPlant&>(*loop.plant.block);
+  Context& plant = d.GetMutableSubsystemContext(hybrid, &root);
+  hybrid.SetSeed(&plant, MixSeed(seed, 1));
   loop.sensor->SetSeed(&d.GetMutableSubsystemContext(*loop.sensor, &root), MixSeed(seed, 2));
   simulator.Initialize();
   KidnapResult r;
@@ -62,10 +66,10 @@ inline KidnapResult RunKidnapped(const Scenario& scenario, const ClosedLoop& loo
   };
   for (int k = 0; k < scenario.max_steps; ++k) {
     if (k == at_step) {
-      const Eigen::VectorXd x = (loop.plant->state_output().Eval(plant) + jump)
+      const Eigen::VectorXd x = (hybrid.state_output().Eval(plant) + jump)
                                     .cwiseMax(scenario.domain_lower)
                                     .cwiseMin(scenario.domain_upper);
-      loop.plant->SetState(&plant, x);
+      hybrid.SetState(&plant, x);
       r.replans_before = replans();
     }
     if (simulator.AdvanceTo(static_cast<double>(k + 1)).reached_termination()) {
@@ -77,7 +81,7 @@ inline KidnapResult RunKidnapped(const Scenario& scenario, const ClosedLoop& loo
     r.finite = r.finite && b.MixtureMean().allFinite() && b.MixtureCovariance().allFinite();
   }
   r.replans_after = replans();
-  r.final_error = (loop.plant->state_output().Eval(plant) - scenario.goal).norm();
+  r.final_error = (hybrid.state_output().Eval(plant) - scenario.goal).norm();
   r.success = r.terminated && r.final_error <= scenario.goal_tolerance;
   return r;
 }

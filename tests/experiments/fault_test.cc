@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/experiments/episode.h"
 #include "hpomdp/experiments/experiment.h"
 #include "hpomdp/planners/direct_planner.h"

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "hpomdp/diagrams/closed_loop.h"
-#include "hpomdp/experiments/insertion_episode.h"
+#include "hpomdp/diagrams/scenario_planners.h"
+#include "hpomdp/experiments/experiment.h"
 #include "hpomdp/scenario/built_in_scenarios.h"
-#include "hpomdp/scenario/insertion_plant_format.h"
 
 namespace hpomdp {
 namespace {
@@ -16,10 +16,9 @@ TEST(InsertionExperimentTest, HierarchicalSeatsTheGearInAtLeastEightOfTenRuns) {
   options.runs = 10;
   options.seed = 1;
   options.threads = 2;
-  const InsertionPlannerRuns r =
-      RunInsertionPlanner(s, InsertionTaskOf(s), MakeHierarchicalPlanner(s), options);
+  const PlannerRuns r = RunPlanner(s, MakeHierarchicalPlanner(s), options);
   int successes = 0;
-  for (const EpisodeResult& run : r.runs.runs) successes += run.success ? 1 : 0;
+  for (const EpisodeResult& run : r.runs) successes += run.success ? 1 : 0;
   EXPECT_GE(successes, 8);
 }
 

@@ -1,5 +1,5 @@
-#include "hpomdp/diagrams/insertion_loop.h"
-
+// The insertion scenario's closed loop with the Bullet scene as the plant (plant kind
+// `insertion`, diagrams/insertion_plant_kind.h), run by the one episode loop.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,9 +7,13 @@
 #include <vector>
 
 #include "hpomdp/diagrams/closed_loop.h"
-#include "hpomdp/experiments/insertion_episode.h"
+#include "hpomdp/diagrams/insertion_plant_kind.h"
+#include "hpomdp/diagrams/scenario_planners.h"
+#include "hpomdp/experiments/episode.h"
+#include "hpomdp/experiments/experiment.h"
 #include "hpomdp/scenario/built_in_scenarios.h"
 #include "hpomdp/scenario/insertion_plant_format.h"
+#include "hpomdp/scenario/scenario_start.h"
 
 namespace hpomdp {
 namespace {
@@ -21,7 +25,7 @@ bool IsEdge(const std::string& mode) { return mode == "edge_x" || mode == "edge_
 TEST(InsertionLoopTest, TheHierarchicalPlanTouchesAnEdgeBeforeTheCorner) {
   const Scenario s = MakeScenario("insertion");
   const auto planner = MakeHierarchicalPlanner(s);
-  const BeliefPlan plan = planner->Plan(InitialBelief(s), s.goal, nullptr, 0);
+  const BeliefPlan plan = planner->Plan(StartBelief(s), s.goal, nullptr, 0);
   const std::vector<std::string>& chosen = plan.hierarchical.mode_sequence;
   ASSERT_FALSE(chosen.empty());
   EXPECT_EQ(chosen.back(), "corner");
@@ -46,24 +50,26 @@ TEST(InsertionLoopTest, OneRunOfEachPlannerSeatsTheGear) {
                                                                       MakeHierarchicalPlanner(s)};
   for (const auto& planner : planners) {
     SCOPED_TRACE(planner->name());
-    const InsertionLoop loop = BuildInsertionLoop(s, task, planner);
-    const InsertionRun run = RunInsertionEpisode(s, task, loop, 1);
-    const EpisodeResult& r = run.result;
+    const ClosedLoop loop = BuildClosedLoop(s, planner);
+    EXPECT_EQ(loop.plant_kind->name(), "insertion");
+    EXPECT_EQ(loop.period, task.scene.step_period);
+    const EpisodeResult r = RunEpisode(s, loop, 1);
     EXPECT_TRUE(r.terminated);
     EXPECT_TRUE(r.success);
-    ASSERT_EQ(run.steps.size(), r.trajectory.size());
+    std::vector<InsertionStepValues> steps;
+    for (const EpisodeStep& step : r.trajectory) steps.push_back(InsertionStepValues::Of(step));
+    const auto localization_end =
+        std::find_if(steps.begin(), steps.end(), [](const auto& v) { return v.phase == 2; }) - 1;
     bool touched = false;
-    for (int k = 0; k <= run.localization_steps; ++k) {
-      const int c = run.steps[k].contact;
-      touched = touched || (c >= static_cast<int>(InsertionContact::kEdgeX) &&
-                            c <= static_cast<int>(InsertionContact::kCorner));
+    for (auto it = steps.begin(); it <= localization_end; ++it) {
+      touched = touched || (it->contact >= static_cast<int>(InsertionContact::kEdgeX) &&
+                            it->contact <= static_cast<int>(InsertionContact::kCorner));
     }
     EXPECT_TRUE(touched);
-    EXPECT_EQ(run.steps[run.localization_steps].contact,
-              static_cast<int>(InsertionContact::kCorner));
+    EXPECT_EQ(localization_end->contact, static_cast<int>(InsertionContact::kCorner));
     EXPECT_LE(r.final_error.cwiseAbs().maxCoeff(), task.scene.hole_clearance);
-    EXPECT_NEAR(run.steps.back().z, -task.scene.wing_thickness, task.scene.seat_tolerance);
-    EXPECT_TRUE(run.steps.back().seated);
+    EXPECT_NEAR(steps.back().z, -task.scene.wing_thickness, task.scene.seat_tolerance);
+    EXPECT_TRUE(steps.back().seated);
     EXPECT_LT(r.final_max_cov_eig, s.max_covariance);
   }
 }
@@ -71,24 +77,23 @@ TEST(InsertionLoopTest, OneRunOfEachPlannerSeatsTheGear) {
 // Same seed, same result: three direct-planner runs on one thread and on two.
 TEST(InsertionLoopTest, SameSeedSameResultOnOneAndTwoThreads) {
   const Scenario s = MakeScenario("insertion");
-  const InsertionTask& task = InsertionTaskOf(s);
   ExperimentOptions options;
   options.runs = 3;
   options.seed = 7;
   options.threads = 1;
-  const InsertionPlannerRuns one = RunInsertionPlanner(s, task, MakeDirectPlanner(s), options);
+  const PlannerRuns one = RunPlanner(s, MakeDirectPlanner(s), options);
   options.threads = 2;
-  const InsertionPlannerRuns two = RunInsertionPlanner(s, task, MakeDirectPlanner(s), options);
+  const PlannerRuns two = RunPlanner(s, MakeDirectPlanner(s), options);
   for (int i = 0; i < options.runs; ++i) {
-    const EpisodeResult& a = one.runs.runs[i];
-    const EpisodeResult& b = two.runs.runs[i];
+    const EpisodeResult& a = one.runs[i];
+    const EpisodeResult& b = two.runs[i];
     EXPECT_EQ(a.seed, b.seed);
     EXPECT_EQ(a.success, b.success);
     ASSERT_EQ(a.trajectory.size(), b.trajectory.size()) << "run " << i;
     for (std::size_t k = 0; k < a.trajectory.size(); ++k) {
       EXPECT_EQ(a.trajectory[k].true_state, b.trajectory[k].true_state) << "run " << i;
       EXPECT_EQ(a.trajectory[k].belief_mean, b.trajectory[k].belief_mean) << "run " << i;
-      EXPECT_EQ(one.steps[i][k].z, two.steps[i][k].z) << "run " << i;
+      EXPECT_EQ(a.trajectory[k].plant_values, b.trajectory[k].plant_values) << "run " << i;
     }
   }
 }

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/experiments/experiment.h"
 #include "hpomdp/scenario/scenario.h"
 #include "tests/scenario/walled_scenario.h"

@@ -11,10 +11,12 @@
 #include <string>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/experiments/episode.h"
 #include "hpomdp/experiments/experiment.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "hpomdp/scenario/scenario_file.h"
+#include "hpomdp/systems/hybrid_plant.h"
 
 namespace hpomdp {
 namespace {
@@ -73,7 +75,7 @@ TEST(ScenarioStartTest, MixtureBeliefAndDerivedModeProbabilities) {
   EXPECT_NEAR(b.mode_probabilities()(0), 1 - left - goal, 1e-12);
   EXPECT_EQ(b.MostLikelyMode(), 1);
   // The estimator starts from it.
-  EXPECT_EQ(InitialBelief(s).mode_probabilities(), b.mode_probabilities());
+  EXPECT_EQ(StartBelief(s).mode_probabilities(), b.mode_probabilities());
 }
 
 TEST(ScenarioStartTest, GivenModeProbabilitiesAreUsedAsGiven) {
@@ -187,8 +189,9 @@ TEST(ScenarioStartTest, PlantWallsApartFromTheEstimatorLimits) {
                             "estimator: {limits: {lower: [-3, -3]}}\n"),
                     "walls.yaml");
   const ClosedLoop loop = BuildClosedLoop(s, MakeDirectPlanner(s));
-  EXPECT_EQ(loop.plant->options().domain_lower, Eigen::Vector2d(-1, -1));
-  EXPECT_EQ(loop.plant->options().domain_upper, Eigen::Vector2d(14, 14));
+  const auto& plant = dynamic_cast<const HybridPlant&>(*loop.plant.block);
+  EXPECT_EQ(plant.options().domain_lower, Eigen::Vector2d(-1, -1));
+  EXPECT_EQ(plant.options().domain_upper, Eigen::Vector2d(14, 14));
   const BeliefEstimatorOptions& u = loop.estimator->options();
   EXPECT_EQ(u.domain_lower, Eigen::Vector2d(-3, -3));
   EXPECT_TRUE(std::isinf(u.domain_upper(0)) && u.domain_upper(0) > 0);
@@ -197,7 +200,8 @@ TEST(ScenarioStartTest, PlantWallsApartFromTheEstimatorLimits) {
   // Without the fields: the domain for both (today's closed loop).
   const Scenario d = ParseScenario(Problem(kFixed), "default.yaml");
   const ClosedLoop dl = BuildClosedLoop(d, MakeDirectPlanner(d));
-  EXPECT_EQ(dl.plant->options().domain_lower, d.domain_lower);
+  EXPECT_EQ(dynamic_cast<const HybridPlant&>(*dl.plant.block).options().domain_lower,
+            d.domain_lower);
   EXPECT_EQ(dl.estimator->options().domain_upper, d.domain_upper);
 }
 

@@ -32,7 +32,7 @@ inline constexpr double kIndicatorNoise = 0.01;
 // W: the paper's 2 I on the position, kContactNoise across a touched edge, kIndicatorNoise on
 // the indicators.
 inline ModeSpec Mode(const char* name, const Eigen::Matrix2d& B, bool touches_x, bool touches_y,
-              double process_noise, std::optional<GuardSet> region) {
+                     double process_noise, std::optional<GuardSet> region) {
   const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(4, 2);
   C.topRows<2>().setIdentity();

@@ -8,6 +8,7 @@ add_library(hpomdp_tool STATIC
   output_folder.cc
   run_distribution.cc
   run_message.cc
+  run_figure.cc
   run_progress.cc
   svg_figure.cc)
 target_include_directories(hpomdp_tool PUBLIC ${PROJECT_SOURCE_DIR})

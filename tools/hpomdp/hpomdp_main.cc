@@ -12,25 +12,25 @@
 #include <string>
 
 #include "hpomdp/diagrams/closed_loop.h"
-#include "hpomdp/diagrams/insertion_loop.h"
+#include "hpomdp/diagrams/planner_kinds.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/experiments/experiment.h"
 #include "hpomdp/experiments/experiment_summary.h"
-#include "hpomdp/experiments/insertion_episode.h"
 #include "hpomdp/experiments/version.h"
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/scenario/built_in_scenarios.h"
 #include "hpomdp/scenario/scenario.h"
 #include "hpomdp/scenario/scenario_file.h"
+#include "hpomdp/scenario/scenario_start.h"
 #include "hpomdp/scenario/scenario_summary.h"
 #include "hpomdp/systems/bouncing_ball.h"
 #include "tools/hpomdp/distributed_runs.h"
-#include "tools/hpomdp/insertion_figure.h"
 #include "tools/hpomdp/interrupt.h"
 #include "tools/hpomdp/output_folder.h"
 #include "tools/hpomdp/run_distribution.h"
+#include "tools/hpomdp/run_figure.h"
 #include "tools/hpomdp/run_message.h"
 #include "tools/hpomdp/run_progress.h"
-#include "tools/hpomdp/svg_figure.h"
 
 namespace hpomdp {
 namespace {
@@ -42,9 +42,17 @@ struct UsageError : std::invalid_argument {
 
 std::shared_ptr<const BeliefPlanner> MakePlanner(const Scenario& scenario,
                                                  const std::string& kind) {
-  if (kind == "direct") return MakeDirectPlanner(scenario);
-  if (kind == "hierarchical") return MakeHierarchicalPlanner(scenario);
-  throw UsageError("--planner: unknown planner '" + kind + "' (direct, hierarchical, both)");
+  try {
+    return FindPlannerKind(kind).make(scenario);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--planner: ") + e.what());
+  }
+}
+
+// The planners `--planner` names: one, or `both`, every registered one in order.
+std::vector<std::string> PlannersOf(const std::string& choice) {
+  if (choice == "both") return PlannerKindNames();
+  return {choice};
 }
 
 // A seed given on the command line: a decimal integer from 0 to 2^64 - 1 (no sign, no wrap).
@@ -69,8 +77,9 @@ std::function<void(const std::string&, int, const EpisodeResult&)> RunWriter(
                                                     const EpisodeResult& r) {
     WriteFileAtomically(out_dir / (planner + "_run" + std::to_string(i) + ".csv"),
                         TrajectoryCsv(scenario, r));
-    if (i == figure_run && scenario.model.num_states() == 2) {
-      WriteFileAtomically(out_dir / (planner + ".svg"), TrajectoryFigureSvg(scenario, planner, r));
+    if (i == figure_run) {
+      const std::string figure = RunFigureSvg(scenario, planner, r);
+      if (!figure.empty()) WriteFileAtomically(out_dir / (planner + ".svg"), figure);
     }
     progress->Finished(i, r);
   };
@@ -89,27 +98,6 @@ std::string CommandLine(int argc, char** argv) {
     line += (i ? " " : "") + arg;
   }
   return line;
-}
-
-// The runs of a scenario whose plant is the Bullet insertion scene: each run's CSV log (with the
-// scene's columns) written as it finishes, and the figure in the wing's plane when run
-// `figure_run` does, atomically.
-PlannerRuns RunInsertion(const Scenario& scenario, std::shared_ptr<const BeliefPlanner> planner,
-                         ExperimentOptions options, int figure_run,
-                         const std::filesystem::path& out_dir, RunProgress* progress) {
-  const InsertionTask& task = InsertionTaskOf(scenario);
-  options.on_run = nullptr;
-  auto writer = [&](const std::string& name, int i, const EpisodeResult& r,
-                    const std::vector<InsertionStepInfo>& steps) {
-    WriteFileAtomically(out_dir / (name + "_run" + std::to_string(i) + ".csv"),
-                        InsertionTrajectoryCsv(scenario, r, steps));
-    if (i == figure_run) {
-      WriteFileAtomically(out_dir / (name + ".svg"),
-                          InsertionFigureSvg(scenario, task, name, r, steps));
-    }
-    progress->Finished(i, r);
-  };
-  return RunInsertionPlanner(scenario, task, std::move(planner), options, writer).runs;
 }
 
 // Runs that a failing block ended are results too (summary.json has them), but not a clean
@@ -141,20 +129,9 @@ RankRuns MakeRankRuns(const Scenario& scenario, std::shared_ptr<const BeliefPlan
                       int figure_run) {
   return [&scenario, planner, figure_run](ExperimentOptions options, const EmitRun& emit) {
     options.keep_records_only = true;  // each run is seen whole in on_run, then sent
-    if (scenario.plant.kind == "insertion") {
-      const InsertionTask& task = InsertionTaskOf(scenario);
-      auto on_run = [&](const std::string& name, int i, const EpisodeResult& r,
-                        const std::vector<InsertionStepInfo>& steps) {
-        emit({0, RecordFields(r), InsertionTrajectoryCsv(scenario, r, steps),
-              i == figure_run ? InsertionFigureSvg(scenario, task, name, r, steps) : ""});
-      };
-      options.on_run = nullptr;
-      return RunInsertionPlanner(scenario, task, planner, options, on_run).runs;
-    }
     options.on_run = [&](const std::string& name, int i, const EpisodeResult& r) {
-      const bool figure = i == figure_run && scenario.model.num_states() == 2;
       emit({0, RecordFields(r), TrajectoryCsv(scenario, r),
-            figure ? TrajectoryFigureSvg(scenario, name, r) : ""});
+            i == figure_run ? RunFigureSvg(scenario, name, r) : ""});
     };
     return RunPlanner(scenario, planner, options);
   };
@@ -239,12 +216,7 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
     throw UsageError("--figure-run " + std::to_string(figure_run) + ": runs are numbered 0 to " +
                      std::to_string(runs - 1));
   }
-  std::vector<std::string> kinds;
-  if (planner_kind == "both") {
-    kinds = {"hierarchical", "direct"};
-  } else {
-    kinds = {planner_kind};
-  }
+  const std::vector<std::string> kinds = PlannersOf(planner_kind);
   if (out_dir.empty()) out_dir = "hpomdp-out/" + scenario.name;
   if (distribution.rank() == 0) {
     try {
@@ -286,11 +258,6 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
       continue;
     }
     progress.Start(planner->name(), runs);
-    if (scenario.plant.kind == "insertion") {
-      results.push_back(RunInsertion(scenario, planner, options, figure_run, out_dir, &progress));
-      progress.Finish();
-      continue;
-    }
     results.push_back(RunPlanner(scenario, planner, options));
     progress.Finish();
   }
@@ -386,7 +353,7 @@ int Plan(const std::string& name, const std::string& planner_kind, int threads, 
   Scenario scenario = ResolveScenario(name);
   scenario.hierarchical.threads = threads;
   auto planner = MakePlanner(scenario, planner_kind);
-  const BeliefPlan plan = planner->Plan(InitialBelief(scenario), scenario.goal, nullptr, 0);
+  const BeliefPlan plan = planner->Plan(StartBelief(scenario), scenario.goal, nullptr, 0);
   const auto modes = PlanModeSequence(plan);
   const auto* hierarchical = dynamic_cast<const HierarchicalPlanner*>(planner.get());
   if (json) {
@@ -476,8 +443,13 @@ int Main(int argc, char** argv) {
 
   auto* run = app.add_subcommand("run", "run closed-loop experiments and write results");
   run->add_option("scenario", scenario, "built-in scenario name or scenario file")->required();
-  run->add_option("--planner", run_planner, "hierarchical, direct or both")
-      ->check(CLI::IsMember({"hierarchical", "direct", "both"}));
+  std::vector<std::string> planners = PlannerKindNames();
+  run->add_option("--planner", run_planner, Join(planners, ", ") + " or both")
+      ->check(CLI::IsMember([&] {
+        std::vector<std::string> choices = planners;
+        choices.push_back("both");
+        return choices;
+      }()));
   run->add_option("--runs", runs, "number of runs per planner");
   run->add_option("--seed", seed_text, "seed of all randomness, 0 to 2^64 - 1")
       ->type_name("UINT64");
@@ -494,8 +466,8 @@ int Main(int argc, char** argv) {
 
   auto* plan = app.add_subcommand("plan", "make the first plan from the initial belief");
   plan->add_option("scenario", scenario, "built-in scenario name or scenario file")->required();
-  plan->add_option("--planner", plan_planner, "hierarchical or direct")
-      ->check(CLI::IsMember({"hierarchical", "direct"}));
+  plan->add_option("--planner", plan_planner, Join(planners, " or "))
+      ->check(CLI::IsMember(planners));
   plan->add_option("--threads", threads,
                    "hierarchical: legs of one depth in parallel (the plan does not depend on it)");
   plan->add_flag("--json", json, "print the plan as JSON");
@@ -537,11 +509,6 @@ int Main(int argc, char** argv) {
     if (*plan) return Plan(scenario, plan_planner, threads, json);
     if (*diagram) {
       const Scenario s = ResolveScenario(scenario);
-      if (s.plant.kind == "insertion") {
-        std::cout << BuildInsertionLoop(s, InsertionTaskOf(s), MakeDirectPlanner(s))
-                         .diagram->GetGraphvizString();
-        return 0;
-      }
       std::cout << BuildClosedLoop(s, MakeDirectPlanner(s)).diagram->GetGraphvizString();
       return 0;
     }

@@ -3,6 +3,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hpomdp/diagrams/insertion_plant_kind.h"
+#include "hpomdp/scenario/insertion_plant_format.h"
 #include "hpomdp/systems/insertion/insertion_scene.h"
 
 namespace hpomdp {
@@ -61,13 +63,9 @@ void DrawWing(std::ostream& out, const Scenario& scenario, const InsertionScene&
 
 }  // namespace
 
-std::string InsertionFigureSvg(const Scenario& scenario, const InsertionTask& task,
-                               const std::string& planner, const EpisodeResult& run,
-                               const std::vector<InsertionStepInfo>& steps) {
-  if (steps.size() != run.trajectory.size()) {
-    throw std::logic_error("InsertionFigureSvg: step extras and trajectory differ in length");
-  }
-  const InsertionScene scene(task.scene);
+std::string InsertionFigureSvg(const Scenario& scenario, const std::string& planner,
+                               const EpisodeResult& run) {
+  const InsertionScene scene(InsertionTaskOf(scenario).scene);
   std::ostringstream out;
   out.precision(5);
   const double width = 2 * kMargin + (kHi.x() - kLo.x()) * kScale;
@@ -77,9 +75,9 @@ std::string InsertionFigureSvg(const Scenario& scenario, const InsertionTask& ta
          "fill='white'/>\n";
   DrawWing(out, scenario, scene);
   std::vector<Eigen::VectorXd> means, localize, insert;
-  for (std::size_t k = 0; k < steps.size(); ++k) {
-    means.push_back(run.trajectory[k].belief_mean);
-    (steps[k].phase == 1 ? localize : insert).push_back(run.trajectory[k].true_state);
+  for (const EpisodeStep& step : run.trajectory) {
+    means.push_back(step.belief_mean);
+    (InsertionStepValues::Of(step).phase == 1 ? localize : insert).push_back(step.true_state);
   }
   if (!localize.empty()) insert.insert(insert.begin(), localize.back());
   Path(out, run.first_plan.means, "stroke='#1f4e99' stroke-width='2' stroke-dasharray='6,4'");

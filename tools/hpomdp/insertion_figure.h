@@ -4,8 +4,6 @@
 #include <vector>
 
 #include "hpomdp/experiments/episode.h"
-#include "hpomdp/experiments/insertion_episode.h"
-#include "hpomdp/scenario/insertion_plant_format.h"
 #include "hpomdp/scenario/scenario.h"
 
 namespace hpomdp {
@@ -13,9 +11,10 @@ namespace hpomdp {
 /// An SVG figure of one insertion run in the wing's plane (the paper's Figure 3, right panel):
 /// the wing as Bullet has it (its boxes seen from above, the two edges bold, the hole), the
 /// paper's mode regions, the first plan's means, the belief means, and the tip's true path
-/// (localization in the plane, then the move above the hole, drawn dashed).
-std::string InsertionFigureSvg(const Scenario& scenario, const InsertionTask& task,
-                               const std::string& planner, const EpisodeResult& run,
-                               const std::vector<InsertionStepInfo>& steps);
+/// (localization in the plane, then the move above the hole, drawn dashed). The scenario's plant is
+/// of kind `insertion` (its task: InsertionTaskOf) and the run's steps have its values
+/// (InsertionStepValues).
+std::string InsertionFigureSvg(const Scenario& scenario, const std::string& planner,
+                               const EpisodeResult& run);
 
 }  // namespace hpomdp

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "hpomdp/diagrams/closed_loop.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/experiments/experiment.h"
 #include "hpomdp/scenario/built_in_scenarios.h"
 #include "hpomdp/scenario/scenario.h"
