@@ -215,15 +215,16 @@ std::string MeanSd(const char* format, const SummaryStats& s) {
   return Format(format, s.mean) + " +- " + Format(format, s.stddev);
 }
 
-// The direct/hierarchical ratio of a figure when both planners ran, otherwise empty.
+// When two planners ran, the ratio of a figure of the second to the first's (`--planner both`:
+// direct/hierarchical, the paper's comparison), otherwise empty.
 std::string Ratio(const ExperimentSummary& summary, double (*f)(const PlannerSummary&)) {
-  const PlannerSummary *direct = nullptr, *hierarchical = nullptr;
-  for (const PlannerSummary& s : summary.planners) {
-    if (s.planner == "direct") direct = &s;
-    if (s.planner == "hierarchical") hierarchical = &s;
-  }
-  if (direct == nullptr || hierarchical == nullptr || f(*hierarchical) == 0.0) return "";
-  return Format("%.2f", f(*direct) / f(*hierarchical));
+  if (summary.planners.size() != 2 || f(summary.planners[0]) == 0.0) return "";
+  return Format("%.2f", f(summary.planners[1]) / f(summary.planners[0]));
+}
+
+// The ratio column's heading: "<second>/<first>".
+std::string RatioHeading(const ExperimentSummary& summary) {
+  return summary.planners[1].planner + "/" + summary.planners[0].planner;
 }
 
 }  // namespace
@@ -238,7 +239,7 @@ std::string ResultsTable(const ExperimentSummary& summary) {
     std::snprintf(line, sizeof line, " %20s", s.planner.c_str());
     out << line;
   }
-  out << (ratios ? "   direct/hierarchical\n" : "\n");
+  out << (ratios ? "   " + RatioHeading(summary) + "\n" : "\n");
   using S = PlannerSummary;
   auto row = [&](const char* label, const std::function<std::string(const S&)>& cell,
                  double (*ratio)(const S&)) {

@@ -121,7 +121,8 @@ ExperimentSummary SummarizeExperiment(const Scenario& scenario, uint64_t seed,
 /// summary.json (its fields: docs/outputs.md).
 std::string SummaryJson(const ExperimentSummary& summary);
 
-/// The results table printed by `hpomdp run`.
+/// The results table printed by `hpomdp run`: a column per planner and, when two ran, the ratio of
+/// the second's figures to the first's (`--planner both`: direct/hierarchical).
 std::string ResultsTable(const ExperimentSummary& summary);
 
 }  // namespace hpomdp
