@@ -13,7 +13,9 @@
 #      committed seed corpora.
 #   4. Install, then build and run examples/consumer against the installed
 #      CMake package (find_package(hpomdp)), and run briefly its microbenchmark
-#      of a user-written block (hpomdp::benchmarking).
+#      of a user-written block (hpomdp::benchmarking); build and run examples/own_plant, a user's
+#      own plant block run by the closed loop from a scenario file (4 runs of each planner, about
+#      a second). The installed package holds the library's headers only, none of the tool's.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=${HPOMDP_JOBS:-2}
@@ -54,14 +56,22 @@ stamp "fuzz (libFuzzer + address, undefined; clang)"
 HPOMDP_BUILD_DIR="$build" bash "$root/scripts/fuzz.sh"
 fuzz_done=$SECONDS
 
-stamp "install and build the out-of-tree consumer"
-rm -rf "$build/install" "$build/consumer"
+stamp "install and build the out-of-tree consumer and own plant"
+rm -rf "$build/install" "$build/consumer" "$build/own_plant"
 cmake --install "$build/release" --prefix "$build/install"
+if [ -e "$build/install/include/hpomdp/tools" ] || [ -e "$build/install/include/tools" ]; then
+  echo "the installed package holds the tool's headers" >&2
+  exit 1
+fi
 cmake -S "$root/examples/consumer" -B "$build/consumer" -DCMAKE_PREFIX_PATH="$build/install" \
   -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build/consumer" -j"$jobs"
 "$build/consumer/consumer"
 "$build/consumer/consumer_bench" --benchmark_min_time=0.01
+cmake -S "$root/examples/own_plant" -B "$build/own_plant" -DCMAKE_PREFIX_PATH="$build/install" \
+  -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build/own_plant" -j"$jobs"
+"$build/own_plant/own_plant"
 
 printf '\nTimes: release build+tests %ds, sanitizer build+tests %ds, fuzz %ds, consumer %ds; total %ds\n' \
   "$release_done" "$((asan_done - release_done))" "$((fuzz_done - asan_done))" \
