@@ -84,8 +84,9 @@ void RunInsertionPhase(const InsertionTask& task, const InsertionScene& scene, d
 class InsertionRecorder final : public PlantRecorder {
  public:
   std::vector<PlantColumn> columns() const override {
-    return {{"true_z"}, {"contact", ContactName}, {"seated"},  {"phase"},
-            {"motion_x"}, {"motion_y"},           {"motion_z"}};
+    return {
+        {"true_z"},  {"contact", ContactName}, {"seated"}, {"phase"}, {"motion_x"}, {"motion_y"},
+        {"motion_z"}};
   }
 
   // The insertion's log has never filled the plan's and the observation's columns; filling them

@@ -14,8 +14,7 @@ const std::vector<PlannerKind>& PlannerKinds() {
        [](const Scenario& s) -> std::shared_ptr<const BeliefPlanner> {
          return MakeHierarchicalPlanner(s);
        }},
-      {"direct",
-       "direct transcription of the belief-space problem, solved by Ipopt (section 4.2)",
+      {"direct", "direct transcription of the belief-space problem, solved by Ipopt (section 4.2)",
        [](const Scenario& s) -> std::shared_ptr<const BeliefPlanner> {
          return MakeDirectPlanner(s);
        }},
@@ -35,8 +34,7 @@ const PlannerKind& FindPlannerKind(std::string_view name) {
     if (kind.name == name) return kind;
     known += (known.empty() ? "" : ", ") + kind.name;
   }
-  throw std::invalid_argument("unknown planner '" + std::string(name) + "' (known: " + known +
-                              ")");
+  throw std::invalid_argument("unknown planner '" + std::string(name) + "' (known: " + known + ")");
 }
 
 }  // namespace hpomdp

@@ -48,8 +48,8 @@ void RegisterPlantKind(std::shared_ptr<const PlantKind> kind) {
     throw std::invalid_argument("RegisterPlantKind: a kind needs its format (PlantFormat)");
   }
   if (kind->format()->kind() != kind->name()) {
-    throw std::invalid_argument("RegisterPlantKind: kind '" + kind->name() + "' has the format of '" +
-                                kind->format()->kind() + "'");
+    throw std::invalid_argument("RegisterPlantKind: kind '" + kind->name() +
+                                "' has the format of '" + kind->format()->kind() + "'");
   }
   Registry& r = TheRegistry();
   const std::lock_guard<std::mutex> lock(r.mutex);

@@ -4,8 +4,7 @@
 
 namespace hpomdp {
 
-void PlantRecorder::Record(const ClosedLoop& loop, const Context& root, int,
-                           EpisodeStep* s) const {
+void PlantRecorder::Record(const ClosedLoop& loop, const Context& root, int, EpisodeStep* s) const {
   const Diagram& d = *loop.diagram;
   const OutputPort& state = *loop.plant.state_output;
   const OutputPort& mode = *loop.plant.mode_output;
