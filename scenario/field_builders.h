@@ -17,7 +17,9 @@
 
 namespace hpomdp {
 
-/// What a leaf's key, meaning, default and example are (FieldTable::Field).
+/// What a leaf's key, meaning, default and example are (FieldTable::Field). An empty default_text
+/// of NumberField or IntegerField is the member's value in a default-constructed T: the default is
+/// written once, in the struct.
 struct FieldDoc {
   std::string key, meaning, default_text, example;
 };
@@ -28,9 +30,10 @@ template <class Table, class Get, class Read>
 typename Table::Field NumberField(FieldDoc doc, Get get, Read read) {
   using T = typename Table::Value;
   using Reading = typename Table::ReadingType;
+  const T defaults{};
   return {.key = std::move(doc.key),
           .meaning = std::move(doc.meaning),
-          .default_text = std::move(doc.default_text),
+          .default_text = doc.default_text.empty() ? FormatNumber(get(defaults)) : doc.default_text,
           .example = std::move(doc.example),
           .read =
               [get, read](const YamlField* v, const YamlField*, Reading* r) {
@@ -45,16 +48,18 @@ template <class Table, class Get>
 typename Table::Field IntegerField(FieldDoc doc, Get get, int least) {
   using T = typename Table::Value;
   using Reading = typename Table::ReadingType;
-  return {.key = std::move(doc.key),
-          .meaning = std::move(doc.meaning),
-          .default_text = std::move(doc.default_text),
-          .example = std::move(doc.example),
-          .read =
-              [get, least](const YamlField* v, const YamlField*, Reading* r) {
-                if (v) get(*r) = ReadIntAtLeast(*v, least);
-              },
-          .write = [get](const T& t, YAML::Emitter* out) { *out << get(t); },
-          .same = [get](const T& a, const T& b) { return get(a) == get(b); }};
+  const T defaults{};
+  return {
+      .key = std::move(doc.key),
+      .meaning = std::move(doc.meaning),
+      .default_text = doc.default_text.empty() ? std::to_string(get(defaults)) : doc.default_text,
+      .example = std::move(doc.example),
+      .read =
+          [get, least](const YamlField* v, const YamlField*, Reading* r) {
+            if (v) get(*r) = ReadIntAtLeast(*v, least);
+          },
+      .write = [get](const T& t, YAML::Emitter* out) { *out << get(t); },
+      .same = [get](const T& a, const T& b) { return get(a) == get(b); }};
 }
 
 /// A section of `fields`; absent, it is an error when `required`, else its fields' defaults.

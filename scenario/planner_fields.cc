@@ -20,7 +20,7 @@ Field ScalarWeight(FieldDoc doc, Eigen::MatrixXd DirectProblemOptions::*member) 
   const std::string key = doc.key;
   return {.key = doc.key,
           .meaning = std::move(doc.meaning),
-          .default_text = std::move(doc.default_text),
+          .default_text = FormatNumber((DirectProblemOptions().*member)(0, 0)),
           .example = std::move(doc.example),
           .read =
               [member](const YamlField* v, const YamlField*, ScenarioReading* r) {
@@ -77,24 +77,24 @@ ScenarioTable::Field PlannerSection() {
                   &ScenarioReading::states),
        CostMatrix({"R", "m x m PD control cost", "required", "[10, 12]"}, &DirectProblemOptions::R,
                   true, &ScenarioReading::inputs),
-       ScalarWeight({"Q_T", "terminal cost weight (a number: `Q_T I`)", "1e4", "5000"},
+       ScalarWeight({"Q_T", "terminal cost weight (a number: `Q_T I`)", "", "5000"},
                     &DirectProblemOptions::Q_T),
-       ScalarWeight({"Lambda", "terminal covariance weight (a number)", "1e7", "1e6"},
+       ScalarWeight({"Lambda", "terminal covariance weight (a number)", "", "1e6"},
                     &DirectProblemOptions::Lambda),
        IntegerField<ScenarioTable>(
-           {"horizon", "steps planned", "20", "25"},
+           {"horizon", "steps planned", "", "25"},
            [](auto& s) -> auto& { return s.planner.horizon; }, 1),
        IntegerField<ScenarioTable>(
-           {"segments", "direct-transcription segments (`horizon` a multiple of it)", "5", "4"},
+           {"segments", "direct-transcription segments (`horizon` a multiple of it)", "", "4"},
            [](auto& s) -> auto& { return s.planner.num_segments; }, 1),
        NumberField<ScenarioTable>(
            {"replan_threshold",
             "replan when the belief deviates from the plan by more than this (the paper's "
             "delta, state units)",
-            "1", "1.5"},
+            "", "1.5"},
            [](auto& s) -> auto& { return s.replan_threshold; }, ReadPositive),
        NumberField<ScenarioTable>(
-           {"epsilon", "the probability of a transition without an edge (eq. 4), in [0, 1)", "1e-6",
+           {"epsilon", "the probability of a transition without an edge (eq. 4), in [0, 1)", "",
             "1e-5"},
            [](auto& s) -> auto& { return s.epsilon; },
            [](const YamlField& v) {
@@ -239,17 +239,17 @@ Field ModeGoalsSection() {
        SearchBoxSide("upper", &ModeGoalOptions::upper),
        TieBreakPointField(),
        NumberField<ScenarioTable>(
-           {"tie_tolerance", "the cost tolerance of that resolution", "1e-3", "1e-2"},
+           {"tie_tolerance", "the cost tolerance of that resolution", "", "1e-2"},
            goals([](auto& g) -> auto& { return g.tie_tolerance; }), ReadNonNegative),
        IntegerField<ScenarioTable>(
-           {"population", "differential evolution's population (at least 5)", "20", "25"},
+           {"population", "differential evolution's population (at least 5)", "", "25"},
            goals([](auto& g) -> auto& { return g.population; }), 5),
        IntegerField<ScenarioTable>(
-           {"generations", "differential evolution's generations (at least 1)", "100", "90"},
+           {"generations", "differential evolution's generations (at least 1)", "", "90"},
            goals([](auto& g) -> auto& { return g.generations; }), 1),
        {.key = "seed",
         .meaning = "DE's (and the samples') seed, an integer in [0, 2^53]",
-        .default_text = "20180101",
+        .default_text = std::to_string(ModeGoalOptions().seed),
         .example = "7",
         .read =
             [](const YamlField* v, const YamlField*, ScenarioReading* r) {
@@ -260,14 +260,14 @@ Field ModeGoalsSection() {
             [](const Scenario& a, const Scenario& b) {
               return a.hierarchical.goals.seed == b.hierarchical.goals.seed;
             }},
-       IntegerField<ScenarioTable>({"samples", "`sampled`: the number of points", "1000", "500"},
+       IntegerField<ScenarioTable>({"samples", "`sampled`: the number of points", "", "500"},
                                    goals([](auto& g) -> auto& { return g.samples; }), 1),
        NumberField<ScenarioTable>(
-           {"rbf_shape", "`sampled`: the RBF's shape (0: from the spacing)", "0", "0.5"},
+           {"rbf_shape", "`sampled`: the RBF's shape (0: from the spacing)", "", "0.5"},
            goals([](auto& g) -> auto& { return g.rbf_shape; }), ReadNonNegative),
-       NumberField<ScenarioTable>(
-           {"rbf_smoothing", "`sampled`: the RBF's smoothing", "1e-3", "1e-2"},
-           goals([](auto& g) -> auto& { return g.rbf_smoothing; }), ReadNonNegative)},
+       NumberField<ScenarioTable>({"rbf_smoothing", "`sampled`: the RBF's smoothing", "", "1e-2"},
+                                  goals([](auto& g) -> auto& { return g.rbf_smoothing; }),
+                                  ReadNonNegative)},
       false, CheckSearchBox);
   section.example = "{lower: [-2, -2], upper: [10, 10]}";
   return section;
@@ -292,26 +292,26 @@ ScenarioTable::Field HierarchicalSection() {
   };
   return SectionField<ScenarioTable>(
       "hierarchical", "the hierarchical planner's settings (below)",
-      {IntegerField<ScenarioTable>({"leg_horizon", "horizon of a leg (0: the planner's)", "0", "9"},
+      {IntegerField<ScenarioTable>({"leg_horizon", "horizon of a leg (0: the planner's)", "", "9"},
                                    h([](auto& o) -> auto& { return o.leg_horizon; }), 0),
        IntegerField<ScenarioTable>(
-           {"leg_segments", "segments of a leg (0: the planner's)", "0", "2"},
+           {"leg_segments", "segments of a leg (0: the planner's)", "", "2"},
            h([](auto& o) -> auto& { return o.leg_segments; }), 0),
        IntegerField<ScenarioTable>(
-           {"max_candidates", "at most this many candidate mode sequences (shortest first)", "128",
+           {"max_candidates", "at most this many candidate mode sequences (shortest first)", "",
             "64"},
            h([](auto& o) -> auto& { return o.sequences.max_candidates; }), 1),
        IntegerField<ScenarioTable>(
            {"max_intermediate_modes",
-            "at most this many intermediate modes per candidate (-1: no limit)", "-1", "2"},
+            "at most this many intermediate modes per candidate (-1: no limit)", "", "2"},
            h([](auto& o) -> auto& { return o.sequences.max_intermediate_modes; }), -1),
        NumberField<ScenarioTable>(
-           {"length_penalty", "footnote 1: added to a candidate's score per intermediate mode", "0",
+           {"length_penalty", "footnote 1: added to a candidate's score per intermediate mode", "",
             "0.1"},
            h([](auto& o) -> auto& { return o.length_penalty; }), ReadNonNegative),
        NumberField<ScenarioTable>(
            {"ranking_tolerance", "scores within this of the best are tied; the lowest cost wins",
-            "1e-3", "1e-2"},
+            "", "1e-2"},
            h([](auto& o) -> auto& { return o.ranking_tolerance; }), ReadNonNegative),
        ModeGoalsSection()},
       false, CheckLegs);

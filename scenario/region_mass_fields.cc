@@ -116,12 +116,14 @@ ScenarioTable::Field RegionMassField(RegionMassOptions Scenario::*member, bool p
       std::string("the ") + (planning ? "planners'" : "estimator's") +
           " region-mass estimator (below)",
       {MassMethod(member, planning),
-       MassOption({"samples", "fixed_samples, monte_carlo: the number of samples", "100", ""},
+       MassOption({"samples", "fixed_samples, monte_carlo: the number of samples",
+                   std::to_string(RegionMassOptions().num_samples), ""},
                   member, Sampled, "fixed_samples or monte_carlo", false),
-       MassOption({"seed", "fixed_samples: the seed of the base samples", "20180101", ""}, member,
-                  FixedSamples, "fixed_samples", true),
+       MassOption({"seed", "fixed_samples: the seed of the base samples",
+                   std::to_string(RegionMassOptions().base_seed), ""},
+                  member, FixedSamples, "fixed_samples", true),
        MassOption({"lattice_points", "exact: Genz's lattice above two correlated coordinates",
-                   "4096", "64"},
+                   std::to_string(RegionMassOptions().lattice_points), "64"},
                   member, Exact, "exact", false)},
       false);
   section.default_text = "{method: exact}";

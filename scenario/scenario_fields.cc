@@ -262,21 +262,21 @@ Field GoalSection() {
       "goal", "the goal and the termination test (below)",
       {GoalPointField(), GoalModeField(),
        NumberField<ScenarioTable>(
-           {"radius", "the termination test: belief mean within `radius` of `point` ...", "0.2",
+           {"radius", "the termination test: belief mean within `radius` of `point` ...", "",
             "0.3"},
            [](auto& s) -> auto& { return s.goal_radius; }, ReadPositive),
        NumberField<ScenarioTable>(
            {"tolerance",
             "a run succeeds when the test holds and the true state is within `tolerance` of "
             "`point`",
-            "0.2", "0.25"},
+            "", "0.25"},
            [](auto& s) -> auto& { return s.goal_tolerance; }, ReadPositive),
        NumberField<ScenarioTable>(
-           {"max_covariance", "... and the belief covariance's largest eigenvalue below this", "1",
+           {"max_covariance", "... and the belief covariance's largest eigenvalue below this", "",
             "0.5"},
            [](auto& s) -> auto& { return s.max_covariance; }, ReadPositive),
        IntegerField<ScenarioTable>(
-           {"max_steps", "the step limit of a run", "200", "150"},
+           {"max_steps", "the step limit of a run", "", "150"},
            [](auto& s) -> auto& { return s.max_steps; }, 1)},
       true);
 }
