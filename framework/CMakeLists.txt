@@ -8,6 +8,7 @@ hpomdp_add_library(framework
     input_port.cc
     leaf_system.cc
     output_port.cc
+    port_base.cc
     runge_kutta4_integrator.cc
     simulator.cc
     state.cc

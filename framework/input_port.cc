@@ -9,16 +9,7 @@ namespace hpomdp {
 
 InputPort::InputPort(const System* system, int index, std::string name, PortDataType type, int size,
                      std::unique_ptr<AbstractValue> model)
-    : system_(system),
-      index_(index),
-      name_(std::move(name)),
-      data_type_(type),
-      size_(size),
-      model_(std::move(model)) {}
-
-std::string InputPort::GetFullDescription() const {
-  return "input port '" + name_ + "' of system " + system_->GetSystemPathname();
-}
+    : PortBase("input", system, index, std::move(name), type, size, std::move(model)) {}
 
 const AbstractValue& InputPort::EvalAbstract(const Context& context) const {
   system_->ValidateContext(context);
@@ -30,10 +21,7 @@ const AbstractValue& InputPort::EvalAbstract(const Context& context) const {
 }
 
 const Eigen::VectorXd& InputPort::Eval(const Context& context) const {
-  if (data_type_ != PortDataType::kVector) {
-    throw std::logic_error(GetFullDescription() + " is abstract (" + model_->type_name() +
-                           "); use Eval<T>()");
-  }
+  ThrowIfAbstract();
   // Connections and fixed values are type-checked when made.
   return static_cast<const Value<Eigen::VectorXd>&>(EvalAbstract(context)).get();
 }

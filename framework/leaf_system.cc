@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <typeinfo>
 
 namespace hpomdp {
 
@@ -104,11 +105,12 @@ const OutputPort& LeafSystem::AddOutput(std::string name, PortDataType type, int
 
 void LeafSystem::AddPeriodic(double period, double offset, Event event) {
   if (!(period > 0) || !std::isfinite(period) || !(offset >= 0) || !std::isfinite(offset)) {
-    throw std::invalid_argument("System " + GetSystemPathname() +
-                                ": a periodic event needs period > 0 and offset >= 0 (got "
-                                "period " +
-                                std::to_string(period) + ", offset " + std::to_string(offset) +
-                                ")");
+    // The block's type too: a block declares its events in its constructor, before it is named.
+    throw std::invalid_argument(
+        "System " + GetSystemPathname() + " (" + NiceTypeName(typeid(*this)) +
+        "): a periodic event needs period > 0 and offset >= 0 (got "
+        "period " +
+        std::to_string(period) + ", offset " + std::to_string(offset) + ")");
   }
   event.trigger = TriggerType::kPeriodic;
   event.period = period;

@@ -203,19 +203,7 @@ SimulatorStatus Simulator::Initialize() {
   needs_reset_ = true;
   previous_witnesses_.clear();
 
-  if (monitor_ && !terminated_) {
-    const EventStatus status = monitor_(*context_);
-    if (status.failed()) {
-      throw std::runtime_error("Simulator: monitor failed at t = " +
-                               std::to_string(context_->get_time()) + ": " + status.message());
-    }
-    if (status.reached_termination()) {
-      terminated_ = true;
-      termination_.reason = SimulatorStatus::kReachedTermination;
-      termination_.system = "monitor";
-      termination_.message = status.message();
-    }
-  }
+  RunMonitor();
   change_count_after_step_ = context_->change_count();
   termination_.time = context_->get_time();
   SimulatorStatus status = termination_;
@@ -266,6 +254,21 @@ void Simulator::ApplyUpdates() {
     any = true;
   }
   if (any) needs_reset_ = true;
+}
+
+void Simulator::RunMonitor() {
+  if (!monitor_ || terminated_) return;
+  const EventStatus status = monitor_(*context_);
+  if (status.failed()) {
+    throw std::runtime_error("Simulator: monitor failed at t = " +
+                             std::to_string(context_->get_time()) + ": " + status.message());
+  }
+  if (status.reached_termination()) {
+    terminated_ = true;
+    termination_.reason = SimulatorStatus::kReachedTermination;
+    termination_.system = "monitor";
+    termination_.message = status.message();
+  }
 }
 
 void Simulator::RunPublishes(const std::vector<Pending>& events) {
@@ -412,19 +415,7 @@ SimulatorStatus Simulator::AdvanceTo(double t_final) {
     change_count_after_step_ = context_->change_count();
 
     // 5. Monitor.
-    if (monitor_ && !terminated_) {
-      const EventStatus status = monitor_(*context_);
-      if (status.failed()) {
-        throw std::runtime_error("Simulator: monitor failed at t = " +
-                                 std::to_string(context_->get_time()) + ": " + status.message());
-      }
-      if (status.reached_termination()) {
-        terminated_ = true;
-        termination_.reason = SimulatorStatus::kReachedTermination;
-        termination_.system = "monitor";
-        termination_.message = status.message();
-      }
-    }
+    RunMonitor();
     if (terminated_) {
       termination_.time = context_->get_time();
       return termination_;

@@ -102,6 +102,9 @@ class Simulator {
   void HandleStatus(const EventStatus& status, const Leaf& leaf, const char* what);
   void ApplyUpdates();
   void RunPublishes(const std::vector<Pending>& events);
+  // The monitor, when there is one and the simulation has not terminated: a failure throws, a
+  // termination ends the simulation here.
+  void RunMonitor();
   void CollectWitnesses();
   void EvalWitnesses(Eigen::VectorXd* values) const;
   void Gather(Eigen::VectorXd* x) const;

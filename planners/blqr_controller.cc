@@ -10,9 +10,6 @@ BlqrController::BlqrController(HybridModel model, BlqrControllerOptions options)
   if (!model_.all_affine()) {
     throw std::invalid_argument("BlqrController: the model must have affine modes");
   }
-  if (!(options.period > 0) || !(options.offset >= 0)) {
-    throw std::invalid_argument("BlqrController: period must be > 0 and offset >= 0");
-  }
   const int n = model_.num_states();
   const int m = model_.num_inputs();
   DeclareAbstractInputPort("belief", HybridBelief(1, n, model_.num_modes()));

@@ -14,11 +14,10 @@ PlannerBlock::PlannerBlock(std::shared_ptr<const BeliefPlanner> planner, int num
                                 std::to_string(options_.goal.size()) + ", expected " +
                                 std::to_string(num_states));
   }
-  if (!(options_.period > 0) || !(options_.offset >= 0) || !(options_.replan_threshold > 0) ||
-      !(options_.goal_radius > 0) || !(options_.max_covariance > 0)) {
+  if (!(options_.replan_threshold > 0) || !(options_.goal_radius > 0) ||
+      !(options_.max_covariance > 0)) {
     throw std::invalid_argument(
-        "PlannerBlock: period, replan_threshold, goal_radius and max_covariance must be > 0, "
-        "offset >= 0");
+        "PlannerBlock: replan_threshold, goal_radius and max_covariance must be > 0");
   }
   DeclareAbstractInputPort("belief", HybridBelief(1, num_states, num_modes));
   DeclareAbstractState(BeliefPlan{});

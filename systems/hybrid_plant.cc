@@ -18,9 +18,6 @@ HybridPlant::HybridPlant(HybridModel model, Eigen::VectorXd initial_state,
                                 std::to_string(initial_state.size()) + ", the model has " +
                                 std::to_string(n) + " states");
   }
-  if (!(options_.period > 0) || !(options_.offset >= 0)) {
-    throw std::invalid_argument("HybridPlant: period must be > 0 and offset >= 0");
-  }
   const bool has_lower = options_.domain_lower.size() > 0;
   const bool has_upper = options_.domain_upper.size() > 0;
   if ((has_lower && options_.domain_lower.size() != n) ||

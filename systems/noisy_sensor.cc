@@ -10,9 +10,6 @@ namespace hpomdp {
 
 NoisySensor::NoisySensor(HybridModel model, NoisySensorOptions options)
     : model_(std::move(model)), options_(options) {
-  if (!(options_.period > 0) || !(options_.offset >= 0)) {
-    throw std::invalid_argument("NoisySensor: period must be > 0 and offset >= 0");
-  }
   for (int q = 0; q < model_.num_modes(); ++q) {
     noise_factors_.emplace_back(model_.mode(q).W);  // W is PD (checked by the model)
   }

@@ -224,6 +224,10 @@ TEST(LeafSystemTest, DeclarationMistakesNameTheSystem) {
     ADD_FAILURE() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("period > 0"));
+    // Named by its type: a block declares its events before it has a name. The blocks with a
+    // period option (HybridPlant, NoisySensor, BlqrController, PlannerBlock) leave this check to
+    // LeafSystem.
+    EXPECT_THAT(e.what(), HasSubstr("BadPeriod"));
   }
 }
 
