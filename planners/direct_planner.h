@@ -11,13 +11,15 @@
 #include "hpomdp/planners/belief_planner.h"
 #include "hpomdp/planners/direct_planner_options.h"
 #include "hpomdp/planners/direct_transcription.h"
-#include "hpomdp/planners/ipopt_solve.h"
 
 namespace hpomdp {
 
+class ChildProcessPool;  // planners/ipopt/child_process_pool.h, internal
+struct IpoptDuals;       // planners/ipopt/ipopt_messages.h, internal
+
 /// Direct transcription of the belief-space planning problem over M segments,
 /// solved with Ipopt (C++ TNLP interface, exact first derivatives, sparse
-/// Jacobian, Hessian as DirectPlannerOptions::hessian says). Decision variables:
+/// Jacobian, Hessian as DirectSolverOptions::hessian says). Decision variables:
 /// the control u_i of each segment and the knot beliefs b_1..b_M; constraints
 /// b_{i+1} = Phi(b_i, u_i), Phi = steps_per_segment steps of the belief
 /// dynamics.
@@ -31,7 +33,7 @@ namespace hpomdp {
 /// The planner's problem is immutable: one object may plan on several threads at once.
 /// (Ipopt 3.11's only linear solver here, MUMPS, is not thread-safe: a solve that starts while
 /// another runs Ipopt in this process runs in one of the planner's solver worker processes, forked
-/// from this one and kept for later solves; DirectPlannerOptions::solver_process,
+/// from this one and kept for later solves; DirectSolverOptions::solver_process,
 /// docs/planners.md.)
 class DirectPlanner final : public BeliefPlanner {
  public:
@@ -43,7 +45,7 @@ class DirectPlanner final : public BeliefPlanner {
   /// The nonlinear program being solved.
   const DirectTranscription& transcription() const { return *problem_; }
   /// Solver worker processes alive (DirectPlannerProcess; shared by copies of this planner).
-  int worker_processes() const { return workers_->size(); }
+  int worker_processes() const;
 
   /// Plans from N(belief's mixture mean, mixture covariance): with no
   /// `previous` plan by Plan(mean, cov, goal), otherwise by WarmStart from
@@ -52,10 +54,6 @@ class DirectPlanner final : public BeliefPlanner {
                   const BeliefPlan* previous, int steps_elapsed) const override;
   /// "direct".
   std::string name() const override { return "direct"; }
-
-  /// Multipliers of a solve: of the constraints, of the lower and of the upper variable bounds
-  /// (sizes as BeliefPlan's multiplier fields).
-  using Duals = IpoptDuals;
 
   /// Plans from belief vector b0 to the goal mean, starting from the straight
   /// line to the goal: knot means on the line, each segment's control one
@@ -80,6 +78,10 @@ class DirectPlanner final : public BeliefPlanner {
                        const BeliefPlan& previous, int steps_elapsed) const;
 
  private:
+  // Multipliers of a solve: of the constraints, of the lower and of the upper variable bounds
+  // (sizes as BeliefPlan's multiplier fields).
+  using Duals = IpoptDuals;
+
   // A segment's initial control: the mean of the per-step guess over its steps, zero past the
   // guess's end (throws std::invalid_argument naming the step of a wrongly sized control).
   std::vector<Eigen::VectorXd> SegmentControls(const std::vector<Eigen::VectorXd>& guess) const;
@@ -89,7 +91,7 @@ class DirectPlanner final : public BeliefPlanner {
   bool ShiftDuals(const BeliefPlan& previous, int segments, Duals* duals) const;
 
   // warm: the controls come from a previous solution (Ipopt's mu_init is
-  // options().warm_start_mu_init); duals: multipliers to start from, or null.
+  // options().solver.warm_start_mu_init); duals: multipliers to start from, or null.
   BeliefPlan Solve(const Eigen::VectorXd& b0, const Eigen::VectorXd& goal,
                    std::vector<Eigen::VectorXd> segment_controls, bool warm,
                    const Duals* duals = nullptr) const;

@@ -9,11 +9,14 @@
 
 #include "bench/planners/belief_step_loop.h"
 #include "hpomdp/diagrams/closed_loop.h"
-#include "hpomdp/diagrams/insertion_scenario.h"
-#include "hpomdp/diagrams/scenario.h"
+#include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/planners/belief_vector.h"
 #include "hpomdp/planners/hybrid_belief_dynamics.h"
 #include "hpomdp/planners/mode_goals.h"
+#include "hpomdp/scenario/built_in_scenarios.h"
+#include "hpomdp/scenario/insertion_plant_format.h"
+#include "hpomdp/scenario/scenario.h"
+#include "tests/scenario/walled_scenario.h"
 
 namespace hpomdp {
 namespace {
@@ -32,7 +35,7 @@ void ReportPlan(const BeliefPlan& plan, benchmark::State* state) {
 
 // Algorithm 1 for both wall modes (what the planner's constructor does once per model).
 void BM_ModeGoalsWalled(benchmark::State& state) {
-  const Scenario s = MakeWalledScenario();
+  const Scenario s = test::MakeWalledScenario();
   const HybridBeliefDynamics dynamics(s.model);
   ModeGoalOptions options = s.hierarchical.goals;
   options.method = static_cast<ModeGoalMethod>(state.range(0));
@@ -50,7 +53,7 @@ BENCHMARK(BM_ModeGoalsWalled)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The first hierarchical plan: 5 candidates, 9 distinct legs. Counters split the time.
 void BM_HierarchicalPlanWalled(benchmark::State& state) {
-  const Scenario s = MakeWalledScenario();
+  const Scenario s = test::MakeWalledScenario();
   const auto planner = MakeHierarchicalPlanner(s);
   BeliefPlan plan;
   double legs_s = 0, ranking_s = 0;
@@ -80,7 +83,7 @@ void TimeDirectPlan(benchmark::State& state, const Scenario& s) {
 }
 
 void BM_DirectPlanWalledScenario(benchmark::State& state) {
-  TimeDirectPlan(state, MakeWalledScenario());
+  TimeDirectPlan(state, test::MakeWalledScenario());
 }
 BENCHMARK(BM_DirectPlanWalledScenario)->Unit(benchmark::kMillisecond);
 
@@ -88,7 +91,7 @@ BENCHMARK(BM_DirectPlanWalledScenario)->Unit(benchmark::kMillisecond);
 // time is the elapsed (real) time of the whole plan; legs_ms is the legs' own solve time summed
 // (the work, the figure the plan reports), so elapsed < legs_ms when legs overlap.
 void BM_HierarchicalPlanInsertion(benchmark::State& state) {
-  Scenario s = MakeInsertionScenario();
+  Scenario s = MakeScenario("insertion");
   s.hierarchical.threads = static_cast<int>(state.range(0));
   const auto planner = MakeHierarchicalPlanner(s);
   BeliefPlan plan;
@@ -109,7 +112,7 @@ BENCHMARK(BM_HierarchicalPlanInsertion)
     ->Unit(benchmark::kMillisecond);
 
 void BM_DirectPlanInsertion(benchmark::State& state) {
-  TimeDirectPlan(state, MakeInsertionScenario());
+  TimeDirectPlan(state, MakeScenario("insertion"));
 }
 BENCHMARK(BM_DirectPlanInsertion)->Unit(benchmark::kMillisecond);
 
@@ -118,7 +121,7 @@ BENCHMARK(BM_DirectPlanInsertion)->Unit(benchmark::kMillisecond);
 // weighted Hessian (the exact SecondOrderAutoDiff pass the plans above spend most of their time
 // in, Arg 2).
 void BM_InsertionStep(benchmark::State& state) {
-  const Scenario s = MakeInsertionScenario();
+  const Scenario s = MakeScenario("insertion");
   MloOptions mlo;
   mlo.transition.epsilon = s.epsilon;
   mlo.transition.mass = s.planner_region_mass;

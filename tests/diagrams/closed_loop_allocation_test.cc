@@ -9,21 +9,22 @@
 #include <memory>
 
 #include "hpomdp/diagrams/closed_loop.h"
-#include "hpomdp/diagrams/scenario.h"
 #include "hpomdp/estimators/belief_estimator.h"
 #include "hpomdp/framework/benchmarking/allocation_counter.h"
 #include "hpomdp/framework/diagram_builder.h"
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/planners/blqr_controller.h"
+#include "hpomdp/scenario/scenario.h"
 #include "hpomdp/systems/hybrid_plant.h"
 #include "hpomdp/systems/noisy_sensor.h"
+#include "tests/scenario/walled_scenario.h"
 
 namespace hpomdp {
 namespace {
 
 struct PlanlessLoop {
   std::unique_ptr<Diagram> diagram;
-  const HybridPlant* plant = nullptr;
+  const System* plant = nullptr;  // the hybrid plant (plant kind `hybrid`)
   const BeliefEstimator* estimator = nullptr;
   const BlqrController* controller = nullptr;
 };
@@ -38,7 +39,7 @@ PlanlessLoop BuildPlanlessLoop(const Scenario& scenario) {
   builder.ExportInput(tracking.controller->plan_step_input(), "plan_step");
   PlanlessLoop loop;
   loop.diagram = builder.Build("planless_loop");
-  loop.plant = tracking.plant;
+  loop.plant = tracking.plant.block;
   loop.estimator = tracking.estimator;
   loop.controller = tracking.controller;
   return loop;
@@ -48,7 +49,7 @@ PlanlessLoop BuildPlanlessLoop(const Scenario& scenario) {
 // goal, each step's mode weight on the mode active at its mean.
 BeliefPlan StraightLinePlan(const Scenario& scenario) {
   BeliefPlan plan;
-  const int T = scenario.horizon;
+  const int T = scenario.planner.horizon;
   const Eigen::VectorXd step = (scenario.goal - scenario.belief_mean) / T;
   for (int t = 0; t <= T; ++t) {
     plan.times.push_back(t);
@@ -74,7 +75,7 @@ struct LoopAllocations {
 };
 
 LoopAllocations CountLoopAllocations() {
-  const Scenario scenario = MakeWalledScenario();
+  const Scenario scenario = test::MakeWalledScenario();
   const PlanlessLoop loop = BuildPlanlessLoop(scenario);
   Simulator simulator(*loop.diagram);
   loop.diagram->get_input_port(0).FixValue(&simulator.get_mutable_context(),
