@@ -10,16 +10,24 @@ namespace hpomdp {
 
 const std::vector<EstimatorKind>& EstimatorKinds() {
   static const std::vector<EstimatorKind> kinds = {
-      {"gpb1", "the paper's filter: every component through every mode, collapsed to one Gaussian",
-       [](HybridModel model, HybridBelief initial, const BeliefEstimatorOptions& options) {
-         return std::make_unique<HybridBeliefEstimator>(std::move(model), std::move(initial),
-                                                        options);
-       }},
       {"imm",
        "one Gaussian per mode hypothesis, the walls in the prediction, mixed through eq. (4) (the "
        "interacting multiple model filter)",
        [](HybridModel model, HybridBelief initial, const BeliefEstimatorOptions& options) {
          return std::make_unique<ImmBeliefEstimator>(std::move(model), initial, options);
+       },
+       [](const BeliefEstimatorOptions& options) {
+         if (options.transition.mass.estimator == MassEstimator::kMonteCarlo) {
+           throw std::invalid_argument(
+               "the imm estimator computes its transitions from its hypotheses' truncated "
+               "moments: the monte_carlo region-mass estimator is not supported (use exact or "
+               "fixed_samples, or estimator kind gpb1)");
+         }
+       }},
+      {"gpb1", "the paper's filter: every component through every mode, collapsed to one Gaussian",
+       [](HybridModel model, HybridBelief initial, const BeliefEstimatorOptions& options) {
+         return std::make_unique<HybridBeliefEstimator>(std::move(model), std::move(initial),
+                                                        options);
        }},
   };
   return kinds;

@@ -26,6 +26,10 @@ struct EstimatorKind {
   /// One line for `hpomdp check` and the docs.
   std::string description;
   EstimatorFactory make;
+  /// Throws std::invalid_argument saying which of `options` the kind cannot run with, before a
+  /// block is made (a scenario reader calls it to point at the field); null: the kind runs with
+  /// every option its block's constructor accepts.
+  std::function<void(const BeliefEstimatorOptions& options)> check{};
 };
 
 /// Every registered kind, the default first. Adding a kind is its own files plus one entry in

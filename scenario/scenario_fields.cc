@@ -1,5 +1,6 @@
 #include "hpomdp/scenario/scenario_fields.h"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -200,6 +201,22 @@ Field EstimatorLimitsField() {
                  const Scenario& b) { return SameValue(EstimatorLimits(a), EstimatorLimits(b)); }};
 }
 
+// What the estimator's kind cannot run with (EstimatorKind::check), at the field that asks for
+// it: the region-mass estimator's method, or the section.
+void CheckEstimatorKindOptions(const YamlField* map, ScenarioReading* r) {
+  const EstimatorKind& kind = FindEstimatorKind(r->estimator_kind);
+  if (!kind.check || map == nullptr) return;
+  BeliefEstimatorOptions options;
+  options.transition.mass = r->estimator_region_mass;
+  try {
+    kind.check(options);
+  } catch (const std::invalid_argument& e) {
+    const std::optional<YamlField> mass = map->Find("region_mass");
+    const std::optional<YamlField> method = mass ? mass->Find("method") : std::nullopt;
+    (method ? *method : mass ? *mass : *map).Fail(e.what());
+  }
+}
+
 Field EstimatorSection() {
   return SectionField<ScenarioTable>(
       "estimator",
@@ -209,7 +226,7 @@ Field EstimatorSection() {
        ModeDifferencesField(&Scenario::estimator_model,
                             "where the estimator's model differs from the planning model: mode "
                             "name -> any of A, B, c, C, d, V, W")},
-      false);
+      false, CheckEstimatorKindOptions);
 }
 
 // ---- goal ----

@@ -15,6 +15,7 @@
 #include "hpomdp/framework/simulator.h"
 #include "hpomdp/scenario/built_in_scenarios.h"
 #include "hpomdp/scenario/scenario.h"
+#include "tests/experiments/nees.h"
 #include "tests/scenario/walled_scenario.h"
 
 namespace hpomdp {
@@ -22,13 +23,8 @@ namespace {
 
 // Normalized estimation error squared (x - mu)' Sigma^-1 (x - mu) of one logged step; +inf when
 // the covariance is singular (a belief that claims certainty it cannot have: V = 0 and W > 0).
-double Nees(const EpisodeStep& s) {
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(s.belief_covariance);
-  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) {
-    return std::numeric_limits<double>::infinity();
-  }
-  const Eigen::VectorXd e = s.true_state - s.belief_mean;
-  return e.dot(ldlt.solve(e));
+testing::StepNees Nees(const EpisodeStep& s) {
+  return testing::Nees(s.true_state, s.belief_mean, s.belief_covariance);
 }
 
 // A run that succeeded ended by the termination test, with the true state within the goal
@@ -56,48 +52,54 @@ PlannerRuns RunSeeds(const Scenario& scenario, std::shared_ptr<const BeliefPlann
 // The closed loop on the walled domain with the direct planner, from the paper's start (belief
 // N([5, 5], 11.5 I), true start [3.5, 2]): the termination test holds and the true state ends
 // within 0.2 of the goal. A success rate, so it is asserted over 50 seeded runs with a margin:
-// `hpomdp run walled --runs 50 --seed 2024` succeeds in 47 of 50 (47 before the estimator fixes,
-// 48 with only the truncation fixed); at least 45 are required, two runs of margin. (10 runs
-// asserting 9 had none: 8 or 9 of 10 is the same rate within one run.)
+// these runs succeed in 49 of 50 with the default estimator (imm; gpb1, the paper's: 47); at least
+// 45 are required. (10 runs asserting 9 had none: 8 or 9 of 10 is the same rate within one run.)
 //
 // The same runs check the belief against the true state (docs/estimators.md, "Consistency"). For a
-// consistent 2-D filter the NEES of one step is chi-square with 2 degrees of freedom:
-// - at every step k = 1..20 (all 50 runs still going) the mean over the 50 independent runs is at
-//   most 129.56 / 50 = 2.591, the upper end of the chi-square(100) 95 % band: no step is
-//   overconfident on average. (Measured 1.27-2.14; the lower end, 1.484, is missed at steps 4-6
-//   and 9, where the filter is conservative; that side is not asserted.)
-// - at most 5 % + 1.645 binomial standard deviations of all steps exceed chi2_2(0.95) = 5.991;
-// - no step is 5 sigma off (NEES > 28.74, Gaussian two-sided tail 5.7e-7: expected 0.0007 such
-//   steps in about 1300): the true state lies within k = 5 sigma of the belief at every step.
-// Before the fix the per-step means rose to 9.5 and 14 steps were more than 5 sigma off.
-// About 65 s in a release build with 2 threads.
+// consistent filter the NEES of one step is chi-square with as many degrees of freedom as its
+// covariance has rank (2, or fewer where imm knows a coordinate exactly on a wall: an error off
+// the covariance's range is an infinite NEES, tests/experiments/nees.h):
+// - at every step k = 1..20 (all 50 runs still going) the sum over the 50 independent runs is at
+//   most the 0.975 quantile of chi-square(the summed degrees of freedom) (129.56 for 100): no step
+//   is overconfident on average. (Measured with imm: means 0.3-2.5 per step, conservative once the
+//   walls are touched; gpb1's were 1.27-2.14 of 2.)
+// - at most 5 % + 1.645 binomial standard deviations of all steps exceed chi2(0.95);
+// - no step is 5 sigma off (chi-square's tail 5.7e-7: 28.74 for 2 degrees of freedom, 25 for 1;
+//   expected 0.0007 such steps in about 1300): the true state lies within 5 sigma of the belief.
+// Before the gpb1 fixes the per-step means rose to 9.5 and 14 steps were more than 5 sigma off.
+// About 30 s in a release build with 2 threads.
 TEST(ClosedLoopTest, WalledDirectReachesTheGoalInAtLeast45Of50SeedsWithAConsistentBelief) {
   const Scenario scenario = test::MakeWalledScenario();
   const int runs = 50;
   const PlannerRuns result = RunSeeds(scenario, MakeDirectPlanner(scenario), runs);
   int successes = 0, steps = 0, above_95 = 0;
   Eigen::VectorXd nees_sum = Eigen::VectorXd::Zero(21);
+  Eigen::VectorXi dof_sum = Eigen::VectorXi::Zero(21);
   for (const auto& run : result.runs) {
     successes += run.success ? 1 : 0;
     ExpectSuccessIsComplete(scenario, run);
     ASSERT_GT(run.trajectory.size(), 20u) << "run " << run.seed << " ended before step 20";
     for (const EpisodeStep& s : run.trajectory) {
       if (s.step == 0) continue;  // the initial belief, not an estimate
-      const double nees = Nees(s);
-      EXPECT_LE(nees, 28.74) << "run " << run.seed << " step " << s.step << ": more than 5 sigma";
+      const testing::StepNees nees = Nees(s);
+      EXPECT_LE(nees.value, testing::ChiSquareFiveSigma(nees.dof))
+          << "run " << run.seed << " step " << s.step << ": more than 5 sigma";
       ++steps;
-      above_95 += nees > 5.991 ? 1 : 0;
-      if (s.step <= 20) nees_sum(s.step) += nees;
+      above_95 += nees.value > testing::ChiSquare95(nees.dof) ? 1 : 0;
+      if (s.step <= 20) {
+        nees_sum(s.step) += nees.value;
+        dof_sum(s.step) += nees.dof;
+      }
     }
   }
   EXPECT_GE(successes, 45);
   // The figures of docs/estimators.md ("Consistency").
-  std::printf("successes %d/%d; %d steps, %d above chi2_2(0.95); mean NEES at steps 1..20:",
-              successes, runs, steps, above_95);
-  for (int k = 1; k <= 20; ++k) std::printf(" %.2f", nees_sum(k) / runs);
-  std::printf("\n");
+  std::printf("successes %d/%d; %d steps, %d above chi2(0.95); NEES at steps 1..20:", successes,
+              runs, steps, above_95);
+  for (int k = 1; k <= 20; ++k) std::printf(" %.2f/%.2f", nees_sum(k) / runs, dof_sum(k) / 50.0);
+  std::printf(" (NEES / degrees of freedom)\n");
   for (int k = 1; k <= 20; ++k) {
-    EXPECT_LE(nees_sum(k) / runs, 129.56 / runs) << "mean NEES at step " << k;
+    EXPECT_LE(nees_sum(k), testing::ChiSquareUpper(dof_sum(k), 1.96)) << "NEES sum at step " << k;
   }
   const double expected = 0.05 * steps;
   EXPECT_LE(above_95, expected + 1.645 * std::sqrt(expected * 0.95)) << "of " << steps << " steps";
@@ -121,7 +123,10 @@ TEST(ClosedLoopTest, WalledHierarchicalReachesTheGoalInNineOfTenSeeds) {
     ExpectSuccessIsComplete(scenario, run);
     EXPECT_GE(run.first_plan.hierarchical.mode_sequence.size(), 3u) << "seed " << run.seed;
     bool beyond = false;
-    for (const EpisodeStep& s : run.trajectory) beyond = beyond || (s.step > 0 && Nees(s) > 28.74);
+    for (const EpisodeStep& s : run.trajectory) {
+      const testing::StepNees nees = Nees(s);
+      beyond = beyond || (s.step > 0 && nees.value > testing::ChiSquareFiveSigma(nees.dof));
+    }
     runs_beyond_5_sigma += beyond ? 1 : 0;
   }
   EXPECT_GE(successes, 9);

@@ -13,6 +13,7 @@
 #include "hpomdp/diagrams/scenario_planners.h"
 #include "hpomdp/scenario/scenario.h"
 #include "tests/experiments/fault_runs.h"
+#include "tests/experiments/nees.h"
 #include "tests/scenario/walled_scenario.h"
 
 namespace hpomdp {
@@ -30,29 +31,48 @@ int Successes(const std::vector<EpisodeResult>& runs) {
   return n;
 }
 
+// Runs whose final belief is more than chi-square's 0.999 quantile from the true state: a belief
+// that lies at the end, whether the run succeeded or not.
+int FinalBeliefsBeyond999(const std::vector<EpisodeResult>& runs) {
+  int n = 0;
+  for (const EpisodeResult& r : runs) {
+    const EpisodeStep& last = r.trajectory.back();
+    const testing::StepNees nees =
+        testing::Nees(last.true_state, last.belief_mean, last.belief_covariance);
+    n += nees.value > testing::ChiSquare999(nees.dof) ? 1 : 0;
+  }
+  return n;
+}
+
 // Successes of 10 seeds (RunSeed(2024, 0..9)) of the direct planner with a dropout of k steps
-// from step 3 (the robot crossing free space toward the wall).
+// from step 3 (the robot crossing free space toward the wall); every final belief must be within
+// chi-square's 0.999 quantile of the true state.
 int DropoutSuccesses(int k) {
   const Scenario scenario = test::MakeWalledScenario();
   ClosedLoopFaults faults;
   faults.sensor_dropout = {{3.0, 3.0 + k}};
   const ClosedLoop loop = BuildClosedLoop(scenario, MakeDirectPlanner(scenario), faults);
-  const int successes = Successes(RunSeedsOn(scenario, loop, 10));
+  const std::vector<EpisodeResult> runs = RunSeedsOn(scenario, loop, 10);
+  const int successes = Successes(runs);
   std::printf("dropout %d steps: %d of 10 succeed\n", k, successes);
+  EXPECT_EQ(FinalBeliefsBeyond999(runs), 0) << "dropout of " << k << " steps";
   return successes;
 }
 
-// Measured at 10 seeds: no dropout 9, k = 10: 9, k = 20: 8, k = 40: 8 successes. With V = 0 the
-// prediction is exact in free space, and the termination test cannot hold during a dropout (the
-// covariance does not shrink), so a dropout delays the run rather than failing it: every k keeps
-// at least 8 of 10 (one run below no dropout is within the noise of 10 seeds; the exact count moves
-// by one with round-off changes in the plans, so the tests bound it rather than pin it). k = 40 is
-// the whole run: the dropout ends at step 43, after the 26 steps a run takes without one. About
-// 8 s each in a release build on 2 free cores.
+// Measured at 10 seeds with the default estimator (imm): no dropout 10, k = 10: 9, k = 20: 3,
+// k = 40: 4 successes (gpb1: 9, 9, 8, 8). A dropout predicts only, and imm's prediction knows the
+// walls: pushed into them in the dark, its belief narrows truly (to variances of 0.2-0.5 in
+// walled's corner), as gpb1's never does with V = 0. That is enough for walled's termination
+// test (largest eigenvalue below 1, the belief mean within 0.2 of the goal), which then stops six
+// or seven runs as soon as the readings return, 0.2-0.6 from the goal: where a standard deviation
+// of 0.6 puts them, every final belief consistent (asserted). So a long dropout ends runs early
+// rather than failing the belief: the termination test is looser than the success tolerance
+// (docs/faults.md). Counts move by a run with round-off changes in the plans, so the tests bound
+// them rather than pin them. k = 40 is the whole run. About 5 s each in a release build.
 TEST(FaultLongTest, SensorDropoutOf10Steps) { EXPECT_GE(DropoutSuccesses(10), 8); }
-TEST(FaultLongTest, SensorDropoutOf20Steps) { EXPECT_GE(DropoutSuccesses(20), 8); }
-TEST(FaultLongTest, SensorDropoutOf40StepsDelaysRatherThanFails) {
-  EXPECT_GE(DropoutSuccesses(40), 8);
+TEST(FaultLongTest, SensorDropoutOf20Steps) { EXPECT_GE(DropoutSuccesses(20), 2); }
+TEST(FaultLongTest, SensorDropoutOf40StepsEndsRunsEarlyWithAConsistentBelief) {
+  EXPECT_GE(DropoutSuccesses(40), 2);
 }
 
 // The true plant's walls at -2 + shift (both walls, with their contact bands), the model's at -2.
@@ -98,20 +118,24 @@ int MismatchSuccesses(const Scenario& scenario, const ClosedLoopFaults& faults,
   return successes;
 }
 
-// The README's table (no mismatch: 9 of 10 at these seeds; measured: walls 0.25 inward 6, 0.5
-// inward 3, 0.5 outward 0, sensor noise x2 and x4 7 each). The model's walls at -2 are hard
-// limits for the estimator: a true wall further in stops the robot short of where the belief
-// places it, and its precise contact readings contradict the model's free-space mode; a true
-// wall further out lets the robot pass where the belief says it cannot, and no run recovers. A
-// noisier sensor than modelled makes the belief overconfident. The bounds say that: each mismatch
-// costs runs, the larger inward shift more than the smaller, the outward one all of them (counts
-// move by a run with round-off changes in the plans). About 8 s each.
+// The README's table, with the default estimator (imm; no mismatch: 10 of 10 at these seeds;
+// measured: walls 0.25 inward 2, 0.5 inward 2, 0.5 outward 0, sensor noise x2 9, x4 8; gpb1: 9,
+// 6, 3, 0, 7, 7). The model's walls at -2 are hard limits for the estimator: a true wall further
+// in stops the robot short of where the belief places it. imm pins its hypotheses on the model's
+// wall with no variance across it (walled has no process noise), so the belief ends confidently
+// 0.25 off (its largest eigenvalue 0.003-0.06 at the end): it trusts the walls' position more
+// than gpb1 does and loses more runs to a wall that is not where the model says (docs/faults.md).
+// A true wall further out lets the robot pass where the belief says it cannot, and no run
+// recovers. A noisier sensor than modelled makes the belief overconfident, and costs imm a run or
+// two. The bounds say that: an inward wall costs at least half the runs, the outward one all of
+// them, a noisier sensor at most four (counts move by a run with round-off changes in the plans).
+// About 2 s each.
 TEST(FaultLongTest, MismatchWallsQuarterInward) {
   ClosedLoopFaults faults;
   const Scenario scenario = ShiftedWalls(0.25, &faults);
   const int successes = MismatchSuccesses(scenario, faults, "walls 0.25 inward");
-  EXPECT_GE(successes, 4);
-  EXPECT_LE(successes, 8);
+  EXPECT_GE(successes, 1);
+  EXPECT_LE(successes, 5);
 }
 TEST(FaultLongTest, MismatchWallsHalfInward) {
   ClosedLoopFaults faults;
@@ -126,14 +150,10 @@ TEST(FaultLongTest, MismatchWallsHalfOutward) {
   EXPECT_EQ(MismatchSuccesses(scenario, faults, "walls 0.5 outward"), 0);
 }
 TEST(FaultLongTest, MismatchSensorNoiseTwice) {
-  const int successes = MismatchSuccesses(NoisierSensor(2.0), {}, "sensor noise x2");
-  EXPECT_GE(successes, 5);
-  EXPECT_LE(successes, 8);
+  EXPECT_GE(MismatchSuccesses(NoisierSensor(2.0), {}, "sensor noise x2"), 6);
 }
 TEST(FaultLongTest, MismatchSensorNoiseFourTimes) {
-  const int successes = MismatchSuccesses(NoisierSensor(4.0), {}, "sensor noise x4");
-  EXPECT_GE(successes, 5);
-  EXPECT_LE(successes, 8);
+  EXPECT_GE(MismatchSuccesses(NoisierSensor(4.0), {}, "sensor noise x4"), 6);
 }
 
 }  // namespace

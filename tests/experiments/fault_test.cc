@@ -30,8 +30,12 @@ using testing::RunKidnapped;
 // the estimator predicts only, so with V = 0 the belief covariance stays exactly where it was (eq.
 // (5) with A = I: Sigma + 0) and the mean moves by the controls alone; after it the run goes on.
 // Measured at seeds RunSeed(2024, 0..1): both succeed.
+// gpb1, whose prediction with V = 0 leaves the covariance as it is in free space: a dropout shows
+// as a constant covariance. (imm's combined covariance also moves with its hypotheses' weights;
+// its predict-only update is tested in imm_belief_estimator_test.)
 TEST(FaultTest, SensorDropoutOfTenStepsPredictsOnlyAndTheRunGoesOn) {
-  const Scenario scenario = test::MakeWalledScenario();
+  Scenario scenario = test::MakeWalledScenario();
+  scenario.estimator_kind = "gpb1";
   ClosedLoopFaults faults;
   faults.sensor_dropout = {{3.0, 13.0}};
   const ClosedLoop loop = BuildClosedLoop(scenario, MakeDirectPlanner(scenario), faults);
@@ -55,8 +59,9 @@ TEST(FaultTest, SensorDropoutOfTenStepsPredictsOnlyAndTheRunGoesOn) {
   }
 }
 
-// Kidnapped robot: at step 8 the true state jumps by (+4, +4) (5.66 units, 1.4 standard deviations
-// of the free-space sensor noise). The belief learns of it only through the noisy readings; the
+// Kidnapped robot (figures measured with gpb1; imm ends every run off the goal too): at step 8 the
+// true state jumps by (+4, +4) (5.66 units, 1.4 standard deviations of the free-space sensor
+// noise). The belief learns of it only through the noisy readings; the
 // deviation test replans (replans before -> after the jump, measured: 4 -> 8, 2 -> 3, 3 -> 4), but
 // the belief converges to the termination test before it has caught up with the true state: all
 // three runs end by the termination test 1.3, 4.1 and 4.6 from the goal, recorded as failures

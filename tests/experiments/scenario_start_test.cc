@@ -154,7 +154,7 @@ const char* kFixed = R"(  belief: {mean: [5, 5], covariance: 11.5}
 
 TEST(ScenarioStartTest, RegionMassEstimatorsReachThePlannerAndTheEstimator) {
   const Scenario s = ParseScenario(
-      Problem(kFixed, "estimator: {region_mass: {method: monte_carlo, samples: 300}}\n",
+      Problem(kFixed, "estimator: {kind: gpb1, region_mass: {method: monte_carlo, samples: 300}}\n",
               ", region_mass: {method: fixed_samples, samples: 64, seed: 3}"),
       "masses.yaml");
   EXPECT_EQ(s.planner_region_mass.estimator, MassEstimator::kFixedSamples);

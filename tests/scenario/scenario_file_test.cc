@@ -267,7 +267,14 @@ TEST(ScenarioFileTest, RegionMassErrors) {
                    "plant: {kind: hybrid}\nestimator: {region_mass: " + mass + "}");
   };
   EXPECT_NO_THROW(ParseScenario(planner("{method: fixed_samples, samples: 50}"), "test.yaml"));
-  EXPECT_NO_THROW(ParseScenario(estimator("{method: monte_carlo, samples: 50}"), "test.yaml"));
+  // Monte-Carlo masses are gpb1's; the default kind (imm) computes its own transitions.
+  EXPECT_NO_THROW(ParseScenario(Replace(w, "plant: {kind: hybrid}",
+                                        "plant: {kind: hybrid}\nestimator: {kind: gpb1, "
+                                        "region_mass: {method: monte_carlo, samples: 50}}"),
+                                "test.yaml"));
+  ExpectError(estimator("{method: monte_carlo, samples: 50}"), "monte_carlo, samples: 50}",
+              "estimator.region_mass.method",
+              "the monte_carlo region-mass estimator is not supported");
   ExpectError(planner("{method: monte_carlo}"), "monte_carlo", "planner.region_mass.method",
               "the planners need a deterministic estimator");
   ExpectError(estimator("{method: exakt}"), "exakt", "estimator.region_mass.method",
@@ -349,6 +356,7 @@ plant:
   kind: hybrid
   walls: {lower: [-1, -.inf], upper: [14, 14]}
 estimator:
+  kind: gpb1
   limits: {lower: [-3, -3]}
   region_mass: {method: monte_carlo, samples: 250}
 start:
