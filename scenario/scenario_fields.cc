@@ -1,5 +1,6 @@
 #include "hpomdp/scenario/scenario_fields.h"
 
+#include <cctype>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -30,6 +31,37 @@ std::string ScenarioNameOf(const std::string& file) {
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
+constexpr std::size_t kMaxScenarioNameLength = 64;
+constexpr const char* kScenarioNameRule =
+    "a name is 1 to 64 letters, digits, '.', '_' or '-', starting with a letter or digit, without "
+    "'..' (it names the output folder)";
+
+// The reason `name` cannot be a scenario's name, or "" when it can: it names the output folder
+// (hpomdp-out/<name>), so it must be one plain folder name, never a path.
+std::string NameProblem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name.size() > kMaxScenarioNameLength) {
+    return "is " + std::to_string(name.size()) + " characters long; at most " +
+           std::to_string(kMaxScenarioNameLength) + " allowed";
+  }
+  for (const char c : name) {
+    const bool allowed =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+    if (!allowed) {
+      const std::string shown = c == '/' || c == '\\' ? std::string("a path separator '") + c + "'"
+                                : std::isprint(static_cast<unsigned char>(c))
+                                    ? std::string("'") + c + "'"
+                                    : "a control character";
+      return "holds " + shown + "; " + kScenarioNameRule;
+    }
+  }
+  if (!std::isalnum(static_cast<unsigned char>(name[0]))) {
+    return "starts with '" + name.substr(0, 1) + "'; " + kScenarioNameRule;
+  }
+  if (name.find("..") != std::string::npos) return "holds '..'; " + std::string(kScenarioNameRule);
+  return "";
+}
+
 // ---- top level ----
 
 Field VersionField() {
@@ -50,13 +82,18 @@ Field NameField() {
   return {.key = "name",
           .meaning =
               "the scenario's name (output folder `hpomdp-out/<name>`, summary.json's "
-              "`scenario`)",
+              "`scenario`): 1 to 64 letters, digits, '.', '_' or '-', starting with a letter or "
+              "digit, no '..'",
           .default_text = "the file name without folder and extension",
           .example = "other-name",
           .read =
-              [](const YamlField* v, const YamlField*, ScenarioReading* r) {
+              [](const YamlField* v, const YamlField* map, ScenarioReading* r) {
                 r->name = v != nullptr ? v->String() : ScenarioNameOf(r->file);
-                if (r->name.empty() && v != nullptr) v->Fail("must not be empty");
+                const std::string problem = NameProblem(r->name);
+                if (problem.empty()) return;
+                if (v != nullptr) v->Fail("'" + r->name + "' " + problem);
+                map->Fail("name: the file name gives the scenario name '" + r->name + "', which " +
+                          problem + "; give the scenario a `name`");
               },
           .write = [](const Scenario& s, YAML::Emitter* out) { *out << s.name; },
           .same = [](const Scenario& a, const Scenario& b) { return a.name == b.name; }};

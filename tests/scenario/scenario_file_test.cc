@@ -201,6 +201,41 @@ TEST(ScenarioFileTest, OptionsOutOfRange) {
               "upper[1] = -2 is not above lower[1] = -2");
 }
 
+// A name is the output folder's (hpomdp-out/<name>): never a path, whatever the file says.
+TEST(ScenarioFileTest, ANameCannotChooseAPath) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "name: walled", "name: \"../../etc/x y\""), "\"../../etc", "name",
+              "'../../etc/x y' holds a path separator '/'");
+  ExpectError(Replace(w, "name: walled", "name: a\\b"), "a\\b", "name",
+              "holds a path separator '\\'");
+  ExpectError(Replace(w, "name: walled", "name: x y"), "x y", "name", "holds ' '");
+  ExpectError(Replace(w, "name: walled", "name: \"..\""), "\"..\"", "name", "starts with '.'");
+  ExpectError(Replace(w, "name: walled", "name: a..b"), "a..b", "name", "holds '..'");
+  ExpectError(Replace(w, "name: walled", "name: -rf"), "-rf", "name", "starts with '-'");
+  ExpectError(Replace(w, "name: walled", "name: \"a\\tb\""), "\"a", "name",
+              "holds a control character");
+  ExpectError(Replace(w, "name: walled", "name: \"\""), "\"\"", "name", "must not be empty");
+  ExpectError(Replace(w, "name: walled", "name: " + std::string(65, 'a')), "aaa", "name",
+              "is 65 characters long; at most 64 allowed");
+  EXPECT_EQ(
+      ParseScenario(Replace(w, "name: walled", "name: " + std::string(64, 'a')), "t.yaml").name,
+      std::string(64, 'a'));
+  EXPECT_EQ(ParseScenario(Replace(w, "name: walled", "name: Walled_2.v-3"), "t.yaml").name,
+            "Walled_2.v-3");
+  // Without a `name`, the file's name must be one too.
+  const std::string unnamed = Replace(w, "name: walled\n", "");
+  EXPECT_EQ(ParseScenario(unnamed, "some/dir/my-walled.yaml").name, "my-walled");
+  try {
+    ParseScenario(unnamed, "some dir/x y.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const YamlFileError& e) {
+    EXPECT_EQ(e.file(), "some dir/x y.yaml");
+    EXPECT_NE(e.reason().find("the file name gives the scenario name 'x y', which holds ' '"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ScenarioFileTest, MixtureStartErrors) {
   const std::string w = WalledText();
   const std::string single = "belief: {mean: [5, 5], covariance: 11.5}";
