@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -71,15 +72,13 @@ uint64_t ParseSeed(const std::string& text) {
 // scenario does, atomically (output_folder.h), and reports it. The runs are kept as records only
 // (ExperimentOptions::keep_records_only), so this is where each run is seen whole.
 std::function<void(const std::string&, int, const EpisodeResult&)> RunWriter(
-    const Scenario& scenario, const std::filesystem::path& out_dir, int figure_run,
-    RunProgress* progress) {
-  return [&scenario, out_dir, figure_run, progress](const std::string& planner, int i,
-                                                    const EpisodeResult& r) {
-    WriteFileAtomically(out_dir / (planner + "_run" + std::to_string(i) + ".csv"),
-                        TrajectoryCsv(scenario, r));
+    const Scenario& scenario, OutputFolder* folder, int figure_run, RunProgress* progress) {
+  return [&scenario, folder, figure_run, progress](const std::string& planner, int i,
+                                                   const EpisodeResult& r) {
+    folder->Write(planner + "_run" + std::to_string(i) + ".csv", TrajectoryCsv(scenario, r));
     if (i == figure_run) {
       const std::string figure = RunFigureSvg(scenario, planner, r);
-      if (!figure.empty()) WriteFileAtomically(out_dir / (planner + ".svg"), figure);
+      if (!figure.empty()) folder->Write(planner + ".svg", figure);
     }
     progress->Finished(i, r);
   };
@@ -142,7 +141,7 @@ RankRuns MakeRankRuns(const Scenario& scenario, std::shared_ptr<const BeliefPlan
 // and summary.json's `ranks` and `failed_ranks`.
 int RunDistributed(RunDistribution& distribution, const Scenario& scenario,
                    const std::vector<std::shared_ptr<const BeliefPlanner>>& planners,
-                   ExperimentOptions options, int figure_run, const std::filesystem::path& out_dir,
+                   ExperimentOptions options, int figure_run, OutputFolder* folder,
                    ProgressStyle progress_style, const std::string& command_line) {
   const bool writer = distribution.rank() == 0;
   const InterruptCatcher interrupt;
@@ -160,10 +159,10 @@ int RunDistributed(RunDistribution& distribution, const Scenario& scenario,
       continue;
     }
     rank_runs.push_back(MakeRankRuns(scenario, planners[k], figure_run));
-    writers.push_back([name, &out_dir, &progress](const RunMessage& m) {
+    writers.push_back([name, folder, &progress](const RunMessage& m) {
       const int i = m.record.run;
-      WriteFileAtomically(out_dir / (name + "_run" + std::to_string(i) + ".csv"), m.csv);
-      if (!m.figure_svg.empty()) WriteFileAtomically(out_dir / (name + ".svg"), m.figure_svg);
+      folder->Write(name + "_run" + std::to_string(i) + ".csv", m.csv);
+      if (!m.figure_svg.empty()) folder->Write(name + ".svg", m.figure_svg);
       progress.Finished(i, m.record);
     });
     progress.Start(name, options.runs);
@@ -179,9 +178,10 @@ int RunDistributed(RunDistribution& distribution, const Scenario& scenario,
   summary.command_line = command_line;
   summary.ranks = distribution.size();
   summary.failed_ranks = runs.failures();
-  WriteFileAtomically(out_dir / "summary.json", SummaryJson(summary));
+  folder->Write("summary.json", SummaryJson(summary));
   std::cout << ResultsTable(summary);
-  std::cout << "wrote " << out_dir.string() << "/summary.json, per-run CSV logs and figures\n";
+  std::cout << "wrote " << folder->path().string()
+            << "/summary.json, per-run CSV logs and figures\n";
   const GatherStats& g = runs.gather();
   std::fprintf(stderr, "hpomdp: %d ranks; rank 0 gathered %d runs (%.3f MB) in %.4f s\n",
                summary.ranks, g.messages, g.bytes / 1e6, g.seconds);
@@ -218,9 +218,10 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   }
   const std::vector<std::string> kinds = PlannersOf(planner_kind);
   if (out_dir.empty()) out_dir = "hpomdp-out/" + scenario.name;
+  std::optional<OutputFolder> folder;
   if (distribution.rank() == 0) {
     try {
-      PrepareOutputFolder(out_dir, overwrite);
+      folder.emplace(OutputFolder::Prepare(out_dir, overwrite));
     } catch (...) {
       distribution.Agree(false);
       throw;
@@ -235,8 +236,8 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
     options.runs = runs;
     options.seed = seed;
     options.threads = threads;
-    return RunDistributed(distribution, scenario, planners, options, figure_run, out_dir,
-                          progress_style, command_line);
+    return RunDistributed(distribution, scenario, planners, options, figure_run,
+                          folder ? &*folder : nullptr, progress_style, command_line);
   }
 
   const InterruptCatcher interrupt;
@@ -246,7 +247,7 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   options.threads = threads;
   options.stop = &interrupt.requested();
   RunProgress progress(stderr, progress_style);
-  options.on_run = RunWriter(scenario, out_dir, figure_run, &progress);
+  options.on_run = RunWriter(scenario, &*folder, figure_run, &progress);
   options.keep_records_only = true;
   std::vector<PlannerRuns> results;
   for (const auto& planner : planners) {
@@ -266,7 +267,7 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   summary.signal = interrupt.signal_name();
   summary.threads = threads;
   summary.command_line = command_line;
-  WriteFileAtomically(std::filesystem::path(out_dir) / "summary.json", SummaryJson(summary));
+  folder->Write("summary.json", SummaryJson(summary));
   std::cout << ResultsTable(summary);
   std::cout << "wrote " << out_dir << "/summary.json, per-run CSV logs and figures\n";
   if (summary.interrupted) {

@@ -10,18 +10,26 @@
 
 namespace hpomdp {
 
+namespace fs = std::filesystem;
+
 namespace {
 
-std::filesystem::path TemporaryPath(const std::filesystem::path& path) {
+fs::path TemporaryPath(const fs::path& path) {
   return path.parent_path() / ("." + path.filename().string() + ".tmp");
 }
 
-std::string Quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+std::string Quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+
+// What the marker says to a person who finds it.
+constexpr const char* kMarkerText =
+    "hpomdp run wrote its outputs into this folder (docs/outputs.md). hpomdp run --overwrite\n"
+    "removes earlier outputs (summary.json, <planner>_run<i>.csv, <planner>.svg) only in a folder\n"
+    "that holds this file.\n";
 
 }  // namespace
 
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = TemporaryPath(path);
+void WriteFileAtomically(const fs::path& path, const std::string& text) {
+  const fs::path temporary = TemporaryPath(path);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << text;
@@ -32,7 +40,7 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& t
     }
   }
   std::error_code error;
-  std::filesystem::rename(temporary, path, error);
+  fs::rename(temporary, path, error);
   if (error) {
     throw std::runtime_error("could not rename " + Quoted(temporary) + " to " + Quoted(path) +
                              ": " + error.message());
@@ -48,13 +56,11 @@ bool IsRunOutputName(const std::string& name) {
   return std::regex_match(name, output);
 }
 
-std::vector<std::filesystem::path> RunOutputFiles(const std::filesystem::path& dir) {
-  std::vector<std::filesystem::path> files;
+std::vector<fs::path> OutputFolder::EarlierOutputs(const fs::path& dir) {
+  std::vector<fs::path> files;
   std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
-    if (entry.is_regular_file() && IsRunOutputName(entry.path().filename().string())) {
-      files.push_back(entry.path());
-    }
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    if (IsRunOutputName(entry.path().filename().string())) files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -62,47 +68,96 @@ std::vector<std::filesystem::path> RunOutputFiles(const std::filesystem::path& d
 
 namespace {
 
-// The refusal of a folder that holds earlier outputs, naming the folder and a few of the files.
-std::invalid_argument EarlierOutputs(const std::filesystem::path& dir,
-                                     const std::vector<std::filesystem::path>& files) {
+// A few of `files`' names, for a message.
+std::string SomeNames(const std::vector<fs::path>& files) {
   std::string names;
   for (std::size_t i = 0; i < files.size() && i < 3; ++i) {
     names += (i ? ", " : "") + files[i].filename().string();
   }
-  if (files.size() > 3) names += ", ...";
+  return files.size() > 3 ? names + ", ..." : names;
+}
+
+// The refusal of a folder that holds earlier outputs without --overwrite.
+std::invalid_argument EarlierRun(const fs::path& dir, const std::vector<fs::path>& files) {
   return std::invalid_argument("--out: " + Quoted(dir) + " holds " + std::to_string(files.size()) +
-                               " files of an earlier run (" + names +
+                               " files of an earlier run (" + SomeNames(files) +
                                "); pass --overwrite to replace them, or choose another --out");
 }
 
-}  // namespace
-
-void PrepareOutputFolder(const std::filesystem::path& dir, bool overwrite) {
+// --overwrite removes files only where the tool wrote before, and only regular files.
+void RemoveEarlierOutputs(const fs::path& dir, const std::vector<fs::path>& files) {
   std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir)) {
-    throw std::invalid_argument("--out: cannot use " + Quoted(dir) + " as the output folder: " +
-                                (error ? error.message() : std::string("not a directory")));
+  if (!fs::is_regular_file(fs::symlink_status(dir / OutputFolder::kMarkerName, error))) {
+    throw std::invalid_argument(
+        "--out: " + Quoted(dir) + " holds " + std::to_string(files.size()) +
+        " files named like the outputs of a run (" + SomeNames(files) + ") but no " +
+        OutputFolder::kMarkerName +
+        " file: hpomdp run did not make it, and --overwrite deletes only in folders it made; "
+        "remove the files yourself or choose another --out");
   }
-  const std::vector<std::filesystem::path> earlier = RunOutputFiles(dir);
-  if (!earlier.empty() && !overwrite) throw EarlierOutputs(dir, earlier);
-  for (const auto& file : earlier) {
-    std::filesystem::remove(file, error);
+  for (const fs::path& file : files) {
+    if (!fs::is_regular_file(fs::symlink_status(file, error))) {
+      throw std::invalid_argument("--out: " + Quoted(file) +
+                                  " is not a regular file; --overwrite removes only the files "
+                                  "hpomdp run wrote (remove it yourself)");
+    }
+  }
+  for (const fs::path& file : files) {
+    fs::remove(file, error);
     if (error) {
       throw std::invalid_argument("--out: cannot remove the earlier output " + Quoted(file) + ": " +
                                   error.message());
     }
   }
-  // A probe, so that a read-only folder is bad input now rather than a failure after the runs.
-  const std::filesystem::path probe = dir / ".hpomdp-write-test.tmp";
-  {
-    std::ofstream out(probe);
-    if (!out) {
-      throw std::invalid_argument("--out: cannot write in " + Quoted(dir) + ": " +
-                                  std::strerror(errno));
-    }
+}
+
+}  // namespace
+
+OutputFolder OutputFolder::Prepare(const fs::path& dir, bool overwrite) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
+    throw std::invalid_argument("--out: cannot use " + Quoted(dir) + " as the output folder: " +
+                                (error ? error.message() : std::string("not a directory")));
   }
-  std::filesystem::remove(probe, error);
+  const std::vector<fs::path> earlier = EarlierOutputs(dir);
+  if (!earlier.empty() && !overwrite) throw EarlierRun(dir, earlier);
+  if (!earlier.empty()) RemoveEarlierOutputs(dir, earlier);
+  // Written before any planning, so that a read-only folder is bad input now rather than a
+  // failure after the runs.
+  const fs::path marker = dir / kMarkerName;
+  if (fs::is_symlink(marker, error)) {
+    throw std::invalid_argument("--out: " + Quoted(marker) + " is a symbolic link, not hpomdp's");
+  }
+  std::ofstream out(marker, std::ios::binary | std::ios::trunc);
+  out << kMarkerText;
+  out.flush();
+  if (!out) {
+    throw std::invalid_argument("--out: cannot write in " + Quoted(dir) + ": " +
+                                std::strerror(errno));
+  }
+  return OutputFolder(dir);
+}
+
+OutputFolder::OutputFolder(OutputFolder&& other) noexcept
+    : dir_(std::move(other.dir_)), written_(std::move(other.written_)) {}
+
+void OutputFolder::Write(const std::string& name, const std::string& text) {
+  // Never a path: a name that could leave the folder is the tool's own bug, not bad input.
+  if (name.empty() || name[0] == '.' || !IsRunOutputName(name) ||
+      fs::path(name).filename() != fs::path(name)) {
+    throw std::logic_error("OutputFolder: '" + name + "' is not the name of an output of a run");
+  }
+  WriteFileAtomically(dir_ / name, text);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (std::find(written_.begin(), written_.end(), name) == written_.end()) {
+    written_.push_back(name);
+  }
+}
+
+std::vector<std::string> OutputFolder::written() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return written_;
 }
 
 }  // namespace hpomdp

@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "hpomdp/diagrams/closed_loop.h"
@@ -40,7 +41,8 @@ RunMessage OneRealRun() {
 void BM_Gather(benchmark::State& state) {
   const int runs = static_cast<int>(state.range(0));
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "hpomdp_gather_bench";
-  if (g_distribution->rank() == 0) PrepareOutputFolder(out, true);
+  std::optional<OutputFolder> folder;
+  if (g_distribution->rank() == 0) folder.emplace(OutputFolder::Prepare(out, true));
   const RankRuns emit_all = [](const ExperimentOptions& options, const EmitRun& emit) {
     PlannerRuns own;
     for (int i : RunsOfRank(options.runs, options.rank, options.ranks)) {
@@ -50,8 +52,8 @@ void BM_Gather(benchmark::State& state) {
     }
     return own;
   };
-  const WriteRun write = [&out](const RunMessage& m) {
-    WriteFileAtomically(out / ("direct_run" + std::to_string(m.record.run) + ".csv"), m.csv);
+  const WriteRun write = [&folder](const RunMessage& m) {
+    folder->Write("direct_run" + std::to_string(m.record.run) + ".csv", m.csv);
   };
   // One experiment of as many "planners" as iterations: a rank may start the next before rank 0
   // is done with this one, and a planner's index tells their runs apart.

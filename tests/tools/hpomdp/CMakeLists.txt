@@ -20,7 +20,8 @@ endforeach()
 # a few runs of the direct planner, about 10 s in the release build).
 hpomdp_add_test(run_outputs_test SOURCES run_outputs_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(run_outputs_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
-  HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1")
+  HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1"
+  HPOMDP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 add_dependencies(run_outputs_test hpomdp)
 # The command line's errors, help, version and progress lines (child processes of hpomdp; about
 # 5 s in the release build).
@@ -29,6 +30,8 @@ target_compile_definitions(hpomdp_cli_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hp
   HPOMDP_VERSION="${PROJECT_VERSION}")
 add_dependencies(hpomdp_cli_test hpomdp)
 hpomdp_add_test(run_progress_test SOURCES run_progress_test.cc LIBS hpomdp_tool)
+# What the output folder lets the tool write and delete (files in a temporary folder).
+hpomdp_add_test(output_folder_test SOURCES output_folder_test.cc LIBS hpomdp_tool)
 # The SVG figure's layout, and that rsvg-convert (librsvg2-bin) renders it to a non-blank PNG.
 hpomdp_add_test(svg_figure_test SOURCES svg_figure_test.cc LIBS hpomdp_tool)
 # Runs over MPI ranks (docs/scaling.md). The message a rank sends and the one-process transport of

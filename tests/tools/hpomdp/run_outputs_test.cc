@@ -58,7 +58,7 @@ void InterruptAndCheck(int signal, const char* signal_name, int threads, const c
   EXPECT_GE(finished, 1);
   EXPECT_LT(finished, 20) << "the signal came after the last run";
 
-  std::set<std::string> expected{"summary.json"};
+  std::set<std::string> expected{"summary.json", ".hpomdp-output"};
   for (int i = 0; i < 20; ++i) {
     if (std::find(missing.begin(), missing.end(), i) == missing.end()) expected.insert(RunCsv(i));
   }
@@ -80,14 +80,16 @@ TEST(RunOutputsTest, SigtermWithThreadsKeepsTheFinishedRuns) {
   InterruptAndCheck(SIGTERM, "SIGTERM", 2, "direct_run0.csv");
 }
 
-// Writes files named like an earlier run's outputs (and one that is not) into a fresh folder.
-fs::path UsedFolder(const std::string& name) {
+// Writes files named like an earlier run's outputs (and one that is not) into a fresh folder,
+// with hpomdp's marker when `marked` (a folder hpomdp run made).
+fs::path UsedFolder(const std::string& name, bool marked = true) {
   const fs::path out = FreshFolder(name) / "out";
   fs::create_directories(out);
   for (const char* file : {"summary.json", "direct_run0.csv", "direct_run5.csv", "direct.svg",
                            ".direct_run3.csv.tmp", "notes.txt"}) {
     std::ofstream(out / file) << "earlier\n";
   }
+  if (marked) std::ofstream(out / ".hpomdp-output") << "earlier\n";
   return out;
 }
 
@@ -111,13 +113,49 @@ TEST(RunOutputsTest, OverwriteLeavesNoStaleFile) {
                     "overwrite");
   ASSERT_EQ(result.status, 0) << result.err;
   EXPECT_EQ(FileNames(out),
-            (std::set<std::string>{"direct.svg", "direct_run0.csv", "notes.txt", "summary.json"}));
+            (std::set<std::string>{".hpomdp-output", "direct.svg", "direct_run0.csv", "notes.txt",
+                                   "summary.json"}));
   EXPECT_EQ(ReadText(out / "notes.txt"), "earlier\n");
   EXPECT_EQ(ReadText(out / "direct_run0.csv"),
             ReadText(fs::path(HPOMDP_GOLDEN) / "direct_run0.csv"));
   const auto summary = nlohmann::json::parse(ReadText(out / "summary.json"));
   EXPECT_EQ(summary["runs"], 1);
   EXPECT_EQ(summary["interrupted"], false);
+}
+
+// --overwrite deletes only in a folder hpomdp run made (its marker file is there): a folder of
+// someone else's files that happen to be named like outputs is refused, and nothing is touched.
+TEST(RunOutputsTest, OverwriteRefusesAFolderHpomdpDidNotMake) {
+  const fs::path out = UsedFolder("not_ours", /*marked=*/false);
+  const ToolResult result = test::RunTool({"run", "walled", "--planner", "direct", "--runs", "1",
+                                           "--out", out.string(), "--overwrite", "--no-progress"},
+                                          "not_ours");
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_NE(result.err.find("but no .hpomdp-output file: hpomdp run did not make it, and "
+                            "--overwrite deletes only in folders it made"),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(FileNames(out),
+            (std::set<std::string>{".direct_run3.csv.tmp", "direct.svg", "direct_run0.csv",
+                                   "direct_run5.csv", "notes.txt", "summary.json"}));
+  EXPECT_EQ(ReadText(out / "summary.json"), "earlier\n");
+}
+
+// A scenario whose name is a path (issue 26: it wrote hpomdp-out/../../etc/x y/) is bad input,
+// and nothing is written anywhere.
+TEST(RunOutputsTest, AScenarioNamedLikeAPathWritesNothing) {
+  const fs::path dir = FreshFolder("path_name");
+  std::string text = ReadText(fs::path(HPOMDP_SCENARIOS) / "walled.yaml");
+  text.replace(text.find("name: walled"), 12, "name: \"../../escaped x\"");
+  std::ofstream(dir / "bad.yaml") << text;
+  const ToolResult result = test::RunTool(
+      {"run", (dir / "bad.yaml").string(), "--planner", "direct", "--runs", "1"}, "path_name");
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_NE(result.err.find("bad.yaml:6:7: name: '../../escaped x' holds a path separator '/'"),
+            std::string::npos)
+      << result.err;
+  EXPECT_FALSE(fs::exists(fs::current_path() / "hpomdp-out/../../escaped x"));
+  EXPECT_FALSE(fs::exists(fs::current_path().parent_path().parent_path() / "escaped x"));
 }
 
 }  // namespace
