@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "hpomdp/estimators/hybrid_belief_estimator.h"
+#include "hpomdp/estimators/imm_belief_estimator.h"
 
 namespace hpomdp {
 
@@ -13,6 +14,12 @@ const std::vector<EstimatorKind>& EstimatorKinds() {
        [](HybridModel model, HybridBelief initial, const BeliefEstimatorOptions& options) {
          return std::make_unique<HybridBeliefEstimator>(std::move(model), std::move(initial),
                                                         options);
+       }},
+      {"imm",
+       "one Gaussian per mode hypothesis, the walls in the prediction, mixed through eq. (4) (the "
+       "interacting multiple model filter)",
+       [](HybridModel model, HybridBelief initial, const BeliefEstimatorOptions& options) {
+         return std::make_unique<ImmBeliefEstimator>(std::move(model), initial, options);
        }},
   };
   return kinds;

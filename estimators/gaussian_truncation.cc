@@ -77,6 +77,13 @@ Violation MarginalViolation(double lower, double upper, double mean, double var)
   const double sd = std::sqrt(var);
   const double a = (lower - mean) / sd, b = (upper - mean) / sd;
   Violation v;
+  // Both bounds more than 9 standard deviations out: less than 1e-18 outside, far below the
+  // tolerance, whatever erfc would say (the same decision without its cost).
+  if (a < -9.0 && b > 9.0) {
+    v.outside = 0.0;
+    v.log_inside = 0.0;
+    return v;
+  }
   v.outside = 0.5 * std::erfc(b / std::numbers::sqrt2) + 0.5 * std::erfc(-a / std::numbers::sqrt2);
   v.log_inside =
       v.outside < 0.5 ? std::log1p(-v.outside) : StandardTruncatedNormalMoments(a, b).log_mass;
@@ -211,6 +218,49 @@ int TruncateGaussianToBox(const Eigen::VectorXd& lower, const Eigen::VectorXd& u
     }
   }
   return applied;
+}
+
+double TruncateGaussianToHalfSpace(const Eigen::VectorXd& a, double beta, Eigen::VectorXd* mean,
+                                   Eigen::MatrixXd* cov, Eigen::VectorXd* scratch) {
+  const Eigen::Index n = mean->size();
+  if (a.size() != n || cov->rows() != n || cov->cols() != n) {
+    throw std::invalid_argument("TruncateGaussianToHalfSpace: sizes disagree (mean " +
+                                std::to_string(n) + ", normal " + std::to_string(a.size()) + ")");
+  }
+  scratch->resize(n);
+  scratch->noalias() = cov->lazyProduct(a);  // Sigma a
+  const double var = a.dot(*scratch), center = a.dot(*mean);
+  const double scale = std::fmax(1.0, std::abs(center));
+  if (!(var > kPointVariance * scale * scale)) {
+    return center <= beta ? 0.0 : -kInf;  // a'x is known: inside or not
+  }
+  const double sd = std::sqrt(var);
+  const TruncatedNormalMoments t = StandardTruncatedNormalMoments(-kInf, (beta - center) / sd);
+  if (!std::isfinite(t.log_mass)) return t.log_mass;
+  *mean += *scratch * (t.mean / sd);
+  // Sigma - (Sigma a)(Sigma a)' (1 - ratio) / var, written symmetric.
+  const double gain = (1.0 - t.variance) / var;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i) {
+      const double v = (*cov)(i, j) - gain * (*scratch)(i) * (*scratch)(j);
+      (*cov)(i, j) = v;
+      (*cov)(j, i) = v;
+    }
+  }
+  return t.log_mass;
+}
+
+void TruncateGaussianCoordinate(int i, double lower, double upper, Eigen::VectorXd* mean,
+                                Eigen::MatrixXd* cov) {
+  if (i < 0 || i >= mean->size() || cov->rows() != mean->size() || cov->cols() != mean->size()) {
+    throw std::invalid_argument("TruncateGaussianCoordinate: coordinate " + std::to_string(i) +
+                                " of a Gaussian of " + std::to_string(mean->size()) + " states");
+  }
+  if (!(lower < upper)) {
+    throw std::invalid_argument("TruncateGaussianCoordinate: need lower < upper");
+  }
+  if (IsPoint((*mean)(i), (*cov)(i, i))) return;
+  TruncateCoordinate(i, lower, upper, mean, cov);
 }
 
 }  // namespace hpomdp
