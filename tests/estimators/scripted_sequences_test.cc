@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "hpomdp/diagrams/closed_loop.h"
-#include "hpomdp/diagrams/scenario_file.h"
-#include "hpomdp/diagrams/scenario_start.h"
+#include "hpomdp/scenario/scenario_file.h"
+#include "hpomdp/scenario/scenario_start.h"
 #include "tests/estimators/consistency_harness.h"
 
 namespace hpomdp::testing {
