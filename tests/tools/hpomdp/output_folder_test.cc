@@ -5,13 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 namespace hpomdp {
 namespace {
@@ -40,8 +40,8 @@ std::set<std::string> FileNames(const fs::path& dir) {
 }
 
 TEST(OutputFolderTest, OutputNamesAreOnePlainFileName) {
-  for (const char* name : {"summary.json", "direct_run0.csv", "hierarchical.svg",
-                           ".direct_run3.csv.tmp"}) {
+  for (const char* name :
+       {"summary.json", "direct_run0.csv", "hierarchical.svg", ".direct_run3.csv.tmp"}) {
     EXPECT_TRUE(IsRunOutputName(name)) << name;
   }
   for (const char* name : {"../summary.json", "a/direct_run0.csv", "..", ".", "", "/etc/x.svg",
