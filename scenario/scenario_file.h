@@ -5,6 +5,7 @@
 /// Scenario with every problem reported as "file:line:column: field.path: reason". The writer is
 /// scenario_writer.h, the built-in scenarios built_in_scenarios.h.
 
+#include <cstddef>
 #include <string>
 
 #include "hpomdp/scenario/scenario.h"
@@ -22,8 +23,14 @@ inline constexpr int kScenarioFormatVersion = 1;
 /// most likely mode is the goal mode, an option out of range. Nothing is planned or run.
 Scenario ParseScenario(const std::string& text, const std::string& file);
 
-/// Reads the scenario file at `path` (messages name the path as given). A file that cannot be
-/// read is an std::invalid_argument naming it.
+/// The largest scenario file LoadScenarioFile reads, in bytes (16 MiB; the shipped ones are under
+/// 10 KiB).
+inline constexpr std::size_t kMaxScenarioFileBytes = std::size_t{16} << 20;
+
+/// Reads the scenario file at `path` (messages name the path as given). Only a regular file of at
+/// most kMaxScenarioFileBytes is read: a missing file, a directory, a device or FIFO (/dev/zero,
+/// a pipe, never opened), a larger file or one that cannot be opened is an std::invalid_argument
+/// naming the path and the reason.
 Scenario LoadScenarioFile(const std::string& path);
 
 }  // namespace hpomdp

@@ -3,6 +3,8 @@
 // report follows the rules of docs/outputs.md. Runs the tool as a child process; only the last
 // test plans (three runs of the direct planner, a few seconds).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -50,6 +52,36 @@ TEST(HpomdpCliTest, ABadOutputFolderIsBadInputNamingThePath) {
   std::ofstream(file) << "x\n";
   ExpectBadInput({"run", "walled", "--out", (file / "sub").string()},
                  "--out: cannot use '" + (file / "sub").string() + "' as the output folder");
+}
+
+// Only a regular file of at most 16 MiB is read (issue 26, point 3: /dev/zero and /dev/urandom
+// ended in std::bad_alloc after seconds, a FIFO blocked for ever).
+TEST(HpomdpCliTest, OnlyARegularFileOfBoundedSizeIsRead) {
+  const fs::path dir = test::FreshFolder("cli_unbounded");
+  const std::string cannot = ": cannot read the scenario file: ";
+  ExpectBadInput({"check", "/dev/zero"}, "/dev/zero" + cannot + "is not a regular file");
+  ExpectBadInput({"plan", "/dev/urandom"}, "/dev/urandom" + cannot + "is not a regular file");
+  const fs::path fifo = dir / "fifo.yaml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  ExpectBadInput({"check", fifo.string()}, fifo.string() + cannot + "is not a regular file");
+  ExpectBadInput({"check", dir.string()}, dir.string() + cannot + "is a directory");
+  ExpectBadInput({"run", (dir / "none.yaml").string()},
+                 (dir / "none.yaml").string() + cannot + "no such file");
+  const fs::path big = dir / "big.yaml";
+  {
+    std::ofstream out(big, std::ios::binary);
+    const std::string line(1023, '#');
+    for (int i = 0; i < 16 * 1024 + 1; ++i) out << line << '\n';
+  }
+  ExpectBadInput({"check", big.string()}, big.string() + cannot +
+                                              "holds 16778240 bytes, more than a scenario file may "
+                                              "(16777216 bytes, 16 MiB)");
+  if (geteuid() != 0) {
+    const fs::path locked = dir / "locked.yaml";
+    std::ofstream(locked) << "name: locked\n";
+    fs::permissions(locked, fs::perms::none);
+    ExpectBadInput({"check", locked.string()}, locked.string() + cannot + "Permission denied");
+  }
 }
 
 TEST(HpomdpCliTest, OtherBadInputs) {
