@@ -35,13 +35,20 @@ std::string RunCsv(int i) { return "direct_run" + std::to_string(i) + ".csv"; }
 // Starts the golden experiment (20 runs), signals it once `wait_for` exists, and checks what it
 // leaves: the exit status, a summary that says which runs are missing, and for exactly the
 // finished runs a CSV equal to the golden one.
-void InterruptAndCheck(int signal, const char* signal_name, int threads, const char* wait_for) {
+// With `again`, the same signal comes a second time once the first was caught, and must not end
+// the process before its summary is written.
+void InterruptAndCheck(int signal, const char* signal_name, int threads, const char* wait_for,
+                       bool again = false) {
   const fs::path out = FreshFolder(std::string("interrupt_") + signal_name) / "out";
   ToolProcess tool({"run", "walled", "--planner", "direct", "--runs", "20", "--seed", "1",
                     "--threads", std::to_string(threads), "--out", out.string(), "--no-progress"},
                    out.parent_path());
   ASSERT_TRUE(test::WaitForFile(out / wait_for, 300)) << "no " << wait_for;
   tool.Signal(signal);
+  if (again) {
+    ASSERT_TRUE(tool.WaitForErr(std::string("hpomdp: ") + signal_name + ": stopping", 60));
+    tool.Signal(signal);
+  }
   const ToolResult result = tool.Wait();
   EXPECT_EQ(result.status, 128 + signal) << result.err;
   EXPECT_NE(result.err.find(std::string("interrupted by ") + signal_name), std::string::npos)
@@ -68,6 +75,13 @@ void InterruptAndCheck(int signal, const char* signal_name, int threads, const c
     if (name.rfind("direct_run", 0) != 0) continue;
     EXPECT_EQ(ReadText(out / name), ReadText(fs::path(HPOMDP_GOLDEN) / name)) << name;
   }
+  if (again) {
+    EXPECT_NE(result.err.find("hpomdp: already stopping; writing the finished runs and "
+                              "summary.json, then exiting"),
+              std::string::npos)
+        << result.err;
+    EXPECT_NE(result.out.find("summary.json"), std::string::npos) << "no table: " << result.out;
+  }
 }
 
 // Ctrl-C after two runs, one thread: runs 0 and 1 (at least) are complete, the rest missing.
@@ -78,6 +92,18 @@ TEST(RunOutputsTest, SigintKeepsTheFinishedRunsAndSaysWhichAreMissing) {
 // SIGTERM with two threads: the finished runs need not be a prefix; status 143.
 TEST(RunOutputsTest, SigtermWithThreadsKeepsTheFinishedRuns) {
   InterruptAndCheck(SIGTERM, "SIGTERM", 2, "direct_run0.csv");
+}
+
+// SIGHUP (a closed terminal, a dropped ssh connection) is an interruption like SIGTERM: status 129
+// and a summary, instead of the default action's death without one.
+TEST(RunOutputsTest, SighupIsAnInterruptionWithASummary) {
+  InterruptAndCheck(SIGHUP, "SIGHUP", 1, "direct_run0.csv");
+}
+
+// A second Ctrl-C (twice under `timeout --foreground`, or an impatient user) does not end the
+// process before the finished runs' summary and table are written.
+TEST(RunOutputsTest, ASecondSigintStillWritesTheSummary) {
+  InterruptAndCheck(SIGINT, "SIGINT", 2, "direct_run0.csv", /*again=*/true);
 }
 
 // Writes files named like an earlier run's outputs (and one that is not) into a fresh folder,

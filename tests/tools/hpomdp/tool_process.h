@@ -77,6 +77,16 @@ class ToolProcess {
 
   void Signal(int signal) const { kill(pid_, signal); }
 
+  /// Waits until what the process printed on stderr holds `text` (true) or `seconds` pass.
+  bool WaitForErr(const std::string& text, double seconds) const {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (ReadText(err_).find(text) == std::string::npos) {
+      if (std::chrono::steady_clock::now() > end) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return true;
+  }
+
   ToolResult Wait() {
     int raw = 0;
     waitpid(pid_, &raw, 0);
