@@ -70,7 +70,7 @@ TEST(ScriptedSequencesTest, TheEstimatorStartsAsInTheClosedLoop) {
   EXPECT_EQ(ours.domain_upper, loop.domain_upper);
   EXPECT_EQ(ours.has_measurement_valid_input, loop.has_measurement_valid_input);
   const HybridBelief a = SequenceStartBelief(s);
-  const HybridBelief b = InitialBelief(scenario);
+  const HybridBelief b = StartBelief(scenario);
   ASSERT_EQ(a.num_components(), b.num_components());
   EXPECT_EQ(a.mean(0), b.mean(0));
   EXPECT_EQ(a.covariance(0), b.covariance(0));
