@@ -20,6 +20,21 @@ std::string Join(const std::vector<std::string>& names) {
   return out;
 }
 
+// `text` for a message: a control character (a NUL would end the printed line) as \xNN.
+std::string Printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+    } else {
+      constexpr char kHex[] = "0123456789ABCDEF";
+      out += std::string("\\x") + kHex[byte >> 4] + kHex[byte & 15];
+    }
+  }
+  return out;
+}
+
 // What a node is, for messages ("got a map").
 std::string Describe(const YAML::Node& node) {
   if (node.IsMap()) return "a map";
@@ -29,39 +44,57 @@ std::string Describe(const YAML::Node& node) {
   return "'" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "'";
 }
 
-// YAML 1.2 core schema numbers: decimal, exponent, .inf/-.inf/.nan (any case of the letters).
-std::optional<double> ParseNumber(std::string s) {
-  if (s.empty()) return std::nullopt;
+// How ParseNumber failed.
+enum class NumberText { kNumber, kNotANumber, kOutOfRange };
+
+// YAML 1.2 core schema numbers: decimal, exponent, .inf/-.inf/.nan (any case of the letters). A
+// number beyond a double's range (1e400) is kOutOfRange, not infinity.
+NumberText ParseNumber(std::string s, double* value) {
+  if (s.empty()) return NumberText::kNotANumber;
   bool negative = false;
   if (s[0] == '+' || s[0] == '-') {
     negative = s[0] == '-';
     s.erase(0, 1);
   }
   if (s == ".inf" || s == ".Inf" || s == ".INF") {
-    return negative ? -std::numeric_limits<double>::infinity()
-                    : std::numeric_limits<double>::infinity();
+    *value = negative ? -std::numeric_limits<double>::infinity()
+                      : std::numeric_limits<double>::infinity();
+    return NumberText::kNumber;
   }
-  if (s == ".nan" || s == ".NaN" || s == ".NAN") return std::numeric_limits<double>::quiet_NaN();
+  if (s == ".nan" || s == ".NaN" || s == ".NAN") {
+    *value = std::numeric_limits<double>::quiet_NaN();
+    return NumberText::kNumber;
+  }
   if (s.empty() || !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '.')) {
-    return std::nullopt;
+    return NumberText::kNotANumber;
   }
-  double value = 0;
-  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (error != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return negative ? -value : value;
+  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), *value);
+  if (end != s.data() + s.size()) return NumberText::kNotANumber;
+  if (error == std::errc::result_out_of_range) {
+    // from_chars leaves a tiny number (1e-400) out of range too: that one is 0.
+    const std::size_t exponent = s.find_first_of("eE");
+    if (exponent == std::string::npos || s.find('-', exponent) == std::string::npos) {
+      return NumberText::kOutOfRange;
+    }
+    *value = 0;
+  } else if (error != std::errc()) {
+    return NumberText::kNotANumber;
+  }
+  if (negative) *value = -*value;
+  return NumberText::kNumber;
 }
 
 }  // namespace
 
 YamlFileError::YamlFileError(const std::string& file, int line, int column,
                              const std::string& field, const std::string& reason)
-    : std::invalid_argument(Position(file, line, column) + ": " +
-                            (field.empty() ? "" : field + ": ") + reason),
+    : std::invalid_argument(Printable(Position(file, line, column) + ": " +
+                                      (field.empty() ? "" : field + ": ") + reason)),
       file_(file),
       line_(line),
       column_(column),
-      field_(field),
-      reason_(reason) {}
+      field_(Printable(field)),
+      reason_(Printable(reason)) {}
 
 YamlField::YamlField(YAML::Node node, YAML::Mark mark, std::string path,
                      std::shared_ptr<const std::string> file)
@@ -151,12 +184,21 @@ YamlField YamlField::Item(int i) const {
 
 double YamlField::NumberOrFail(const std::string& what, bool allow_infinite) const {
   if (!node_.IsScalar()) Fail("expected " + what + ", got " + Describe(node_));
-  const std::optional<double> value = ParseNumber(node_.Scalar());
-  if (!value) Fail("expected " + what + ", got " + Describe(node_));
-  if (std::isnan(*value)) Fail("expected " + what + ", got NaN");
-  if (std::isinf(*value) && !allow_infinite)
-    Fail("expected a finite number, got " + node_.Scalar());
-  return *value;
+  double value = 0;
+  const NumberText parsed = ParseNumber(node_.Scalar(), &value);
+  if (parsed == NumberText::kOutOfRange) {
+    Fail("expected " + what + ", got " + Describe(node_) +
+         ", beyond a double's range (magnitude at most 1.8e308)");
+  }
+  if (parsed == NumberText::kNotANumber) Fail("expected " + what + ", got " + Describe(node_));
+  // A quoted scalar is text in YAML ("10" is not 10); yaml-cpp tags it "!".
+  if (node_.Tag() == "!") {
+    Fail("expected " + what + ", got the quoted text " + Describe(node_) +
+         " (a number is written without quotes)");
+  }
+  if (std::isnan(value)) Fail("expected " + what + ", got NaN");
+  if (std::isinf(value) && !allow_infinite) Fail("expected a finite number, got " + node_.Scalar());
+  return value;
 }
 
 double YamlField::Double(bool allow_infinite) const {
@@ -165,8 +207,11 @@ double YamlField::Double(bool allow_infinite) const {
 
 int YamlField::Int() const {
   const double value = NumberOrFail("an integer", false);
-  if (value != std::floor(value) || std::abs(value) > std::numeric_limits<int>::max()) {
-    Fail("expected an integer, got " + node_.Scalar());
+  if (value != std::floor(value)) Fail("expected an integer, got " + node_.Scalar());
+  if (std::abs(value) > std::numeric_limits<int>::max()) {
+    Fail("expected an integer from -" + std::to_string(std::numeric_limits<int>::max()) + " to " +
+         std::to_string(std::numeric_limits<int>::max()) + ", got " + node_.Scalar() +
+         " (out of range)");
   }
   return static_cast<int>(value);
 }

@@ -186,6 +186,34 @@ TEST(ScenarioFileTest, GapsWithoutDefaultModeAreErrors) {
   }
 }
 
+// The messages say what is wrong (issue 26, point 8): an integer or a number out of range is not
+// "expected an integer", a quoted number is text, and a control character is shown, not printed
+// (a NUL cut the line short).
+TEST(ScenarioFileTest, MessagesSayWhatIsWrong) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "max_steps: 200", "max_steps: 9223372036854775807"), "9223372036854775807",
+              "goal.max_steps",
+              "expected an integer from -2147483647 to 2147483647, got 9223372036854775807 (out of "
+              "range)");
+  ExpectError(Replace(w, "Q_T: 1e4", "Q_T: 1e400"), "1e400", "planner.Q_T",
+              "expected a number, got '1e400', beyond a double's range (magnitude at most "
+              "1.8e308)");
+  ExpectError(Replace(w, "Q_T: 1e4", "Q_T: -1e400"), "-1e400", "planner.Q_T", "beyond a double's");
+  ExpectError(Replace(w, "R: 10", "R: \"10\""), "\"10\"", "planner.R",
+              "got the quoted text '10' (a number is written without quotes)");
+  ExpectError(Replace(w, "horizon: 20", "horizon: '20'"), "'20'", "planner.horizon",
+              "got the quoted text '20'");
+  std::string nul = Replace(w, "horizon: 20", "horizon: \"2\\0x\"");
+  try {
+    ParseScenario(nul, "test.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const YamlFileError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\0'), std::string::npos);
+    EXPECT_NE(what.find("'2\\x00x'"), std::string::npos) << what;
+  }
+}
+
 TEST(ScenarioFileTest, OptionsOutOfRange) {
   const std::string w = WalledText();
   ExpectError(Replace(w, "segments: 5", "segments: 3"), "horizon: 20", "planner.horizon",

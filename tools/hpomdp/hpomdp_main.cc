@@ -9,6 +9,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <regex>
 #include <stdexcept>
 #include <string>
 
@@ -431,6 +432,26 @@ std::string UnknownSubcommand(CLI::App& app, int argc, char** argv) {
   return std::string("unknown subcommand '") + argv[1] + "' (" + known + "; see hpomdp --help)";
 }
 
+// CLI11's message for a bad command line, in the tool's words: the option first, then what is
+// wrong with it (CLI11 says "--seed: At Most 1 required but received 2", "Could not convert:
+// --runs = 99999999999"). A message of another form is passed on as it is.
+std::string CommandLineError(const std::string& cli11) {
+  static const std::vector<std::pair<std::regex, std::string>> rewrites = {
+      {std::regex(R"((\S+): At Most 1 required but received (\d+))"),
+       "$1 given $2 times; give it once"},
+      {std::regex(R"(Could not convert: (\S+) = (.*))"),
+       "$1: '$2' is not an integer from -2147483648 to 2147483647"},
+      {std::regex(R"((\S+): (.*) not in \{(.*)\})"), "$1: '$2' is not one of {$3}"},
+      {std::regex(R"((\S+): 1 required \S+ missing)"), "$1 needs a value"},
+      {std::regex(R"((\S+) is required)"), "the $1 argument is missing (see --help)"},
+      {std::regex(R"(The following arguments? (?:was|were) not expected: (.*))"),
+       "unexpected argument(s) $1 (see --help)"}};
+  for (const auto& [pattern, format] : rewrites) {
+    if (std::regex_match(cli11, pattern)) return std::regex_replace(cli11, pattern, format);
+  }
+  return cli11;
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"hpomdp: hierarchical POMDP planning under uncertainty with hybrid dynamics"};
   app.require_subcommand(1);
@@ -497,7 +518,7 @@ int Main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "hpomdp: %s\n", e.what());
+    std::fprintf(stderr, "hpomdp: %s\n", CommandLineError(e.what()).c_str());
     return 2;
   }
 

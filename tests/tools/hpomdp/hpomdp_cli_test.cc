@@ -98,6 +98,21 @@ TEST(HpomdpCliTest, OtherBadInputs) {
   ExpectBadInput({"plan", "walled", "--threads", "0"}, "--threads must be at least 1");
 }
 
+// CLI11's own texts in the tool's words (issue 26, point 8): the option, then what is wrong.
+TEST(HpomdpCliTest, CommandLineErrorsInTheToolsWords) {
+  ExpectBadInput({"run", "walled", "--seed", "1", "--seed", "2"},
+                 "hpomdp: --seed given 2 times; give it once");
+  ExpectBadInput({"run", "walled", "--runs", "99999999999"},
+                 "hpomdp: --runs: '99999999999' is not an integer from -2147483648 to 2147483647");
+  ExpectBadInput({"run", "walled", "--threads", "x"}, "hpomdp: --threads: 'x' is not an integer");
+  ExpectBadInput({"run", "walled", "--planner", "random"},
+                 "hpomdp: --planner: 'random' is not one of {hierarchical,direct,both}");
+  ExpectBadInput({"run", "walled", "--runs"}, "hpomdp: --runs needs a value");
+  ExpectBadInput({"run"}, "hpomdp: the scenario argument is missing (see --help)");
+  ExpectBadInput({"check"}, "hpomdp: the file argument is missing (see --help)");
+  ExpectBadInput({"run", "walled", "extra"}, "hpomdp: unexpected argument(s) extra (see --help)");
+}
+
 TEST(HpomdpCliTest, HelpShowsTheDefaults) {
   const ToolResult result = RunTool({"run", "--help"}, "help");
   EXPECT_EQ(result.status, 0);
