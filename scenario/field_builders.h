@@ -7,6 +7,7 @@
 /// absent key keeps the member's value (the struct's default, or what an earlier field derived).
 
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -43,9 +44,10 @@ typename Table::Field NumberField(FieldDoc doc, Get get, Read read) {
           .same = [get](const T& a, const T& b) { return SameValue(get(a), get(b)); }};
 }
 
-/// An integer of at least `least`.
+/// An integer of at least `least` and at most `most` (a limit of scenario_limits.h when given).
 template <class Table, class Get>
-typename Table::Field IntegerField(FieldDoc doc, Get get, int least) {
+typename Table::Field IntegerField(FieldDoc doc, Get get, int least,
+                                   int most = std::numeric_limits<int>::max()) {
   using T = typename Table::Value;
   using Reading = typename Table::ReadingType;
   const T defaults{};
@@ -55,8 +57,8 @@ typename Table::Field IntegerField(FieldDoc doc, Get get, int least) {
       .default_text = doc.default_text.empty() ? std::to_string(get(defaults)) : doc.default_text,
       .example = std::move(doc.example),
       .read =
-          [get, least](const YamlField* v, const YamlField*, Reading* r) {
-            if (v) get(*r) = ReadIntAtLeast(*v, least);
+          [get, least, most](const YamlField* v, const YamlField*, Reading* r) {
+            if (v) get(*r) = ReadIntWithin(*v, least, most);
           },
       .write = [get](const T& t, YAML::Emitter* out) { *out << get(t); },
       .same = [get](const T& a, const T& b) { return get(a) == get(b); }};

@@ -75,6 +75,15 @@ int ReadIntAtLeast(const YamlField& f, int least) {
   return v;
 }
 
+int ReadIntWithin(const YamlField& f, int least, int most) {
+  const int v = ReadIntAtLeast(f, least);
+  if (v > most) {
+    f.Fail("at most " + std::to_string(most) + " (the limit of what plan and run can do, " +
+           "docs/scenario-format.md), got " + std::to_string(v));
+  }
+  return v;
+}
+
 std::uint64_t ReadSeed(const YamlField& f) {
   const double v = f.Double();
   if (v < 0 || v != std::floor(v) || v > 9007199254740992.0) {

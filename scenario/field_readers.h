@@ -25,6 +25,9 @@ inline constexpr int kMaxDimension = 64;
 double ReadPositive(const YamlField& f);
 double ReadNonNegative(const YamlField& f);
 int ReadIntAtLeast(const YamlField& f, int least);
+/// An integer from `least` to `most`, `most` being one of the limits of scenario_limits.h (the
+/// message says so).
+int ReadIntWithin(const YamlField& f, int least, int most);
 /// An integer in [0, 2^53] (a seed: every such integer is a double exactly).
 std::uint64_t ReadSeed(const YamlField& f);
 

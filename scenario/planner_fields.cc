@@ -8,6 +8,7 @@
 #include "hpomdp/scenario/field_builders.h"
 #include "hpomdp/scenario/field_readers.h"
 #include "hpomdp/scenario/region_mass_fields.h"
+#include "hpomdp/scenario/scenario_limits.h"
 
 namespace hpomdp {
 
@@ -83,10 +84,10 @@ ScenarioTable::Field PlannerSection() {
                     &DirectProblemOptions::Lambda),
        IntegerField<ScenarioTable>(
            {"horizon", "steps planned", "", "25"},
-           [](auto& s) -> auto& { return s.planner.horizon; }, 1),
+           [](auto& s) -> auto& { return s.planner.horizon; }, 1, kMaxScenarioHorizon),
        IntegerField<ScenarioTable>(
            {"segments", "direct-transcription segments (`horizon` a multiple of it)", "", "4"},
-           [](auto& s) -> auto& { return s.planner.num_segments; }, 1),
+           [](auto& s) -> auto& { return s.planner.num_segments; }, 1, kMaxScenarioSegments),
        NumberField<ScenarioTable>(
            {"replan_threshold",
             "replan when the belief deviates from the plan by more than this (the paper's "
@@ -293,10 +294,11 @@ ScenarioTable::Field HierarchicalSection() {
   return SectionField<ScenarioTable>(
       "hierarchical", "the hierarchical planner's settings (below)",
       {IntegerField<ScenarioTable>({"leg_horizon", "horizon of a leg (0: the planner's)", "", "9"},
-                                   h([](auto& o) -> auto& { return o.leg_horizon; }), 0),
+                                   h([](auto& o) -> auto& { return o.leg_horizon; }), 0,
+                                   kMaxScenarioHorizon),
        IntegerField<ScenarioTable>(
            {"leg_segments", "segments of a leg (0: the planner's)", "", "2"},
-           h([](auto& o) -> auto& { return o.leg_segments; }), 0),
+           h([](auto& o) -> auto& { return o.leg_segments; }), 0, kMaxScenarioSegments),
        IntegerField<ScenarioTable>(
            {"max_candidates", "at most this many candidate mode sequences (shortest first)", "",
             "64"},

@@ -15,6 +15,7 @@
 #include "hpomdp/scenario/plant_fields.h"
 #include "hpomdp/scenario/region_mass_fields.h"
 #include "hpomdp/scenario/scenario_file.h"
+#include "hpomdp/scenario/scenario_limits.h"
 #include "hpomdp/scenario/scenario_start.h"
 #include "hpomdp/scenario/start_fields.h"
 
@@ -119,17 +120,12 @@ Field DimensionsField() {
               [](const YamlField* v, const YamlField* map, ScenarioReading* r) {
                 const YamlField& f = RequiredValue(v, map, "dimensions");
                 f.ExpectKeys({"states", "inputs", "outputs"});
-                auto read = [&](const char* key) {
-                  const YamlField d = f.Get(key);
-                  const int size = ReadIntAtLeast(d, 1);
-                  if (size > kMaxDimension) {
-                    d.Fail("at most " + std::to_string(kMaxDimension) + " supported");
-                  }
-                  return size;
+                auto read = [&](const char* key, int most) {
+                  return ReadIntWithin(f.Get(key), 1, most);
                 };
-                r->states = read("states");
-                r->inputs = read("inputs");
-                r->outputs = read("outputs");
+                r->states = read("states", kMaxScenarioStates);
+                r->inputs = read("inputs", kMaxScenarioInputs);
+                r->outputs = read("outputs", kMaxScenarioOutputs);
               },
           .write =
               [](const Scenario& s, YAML::Emitter* out) {
@@ -314,7 +310,7 @@ Field GoalSection() {
            [](auto& s) -> auto& { return s.max_covariance; }, ReadPositive),
        IntegerField<ScenarioTable>(
            {"max_steps", "the step limit of a run", "", "150"},
-           [](auto& s) -> auto& { return s.max_steps; }, 1)},
+           [](auto& s) -> auto& { return s.max_steps; }, 1, kMaxScenarioRunSteps)},
       true);
 }
 

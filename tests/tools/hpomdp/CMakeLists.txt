@@ -53,3 +53,10 @@ if(HPOMDP_WITH_MPI)
     HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1")
   add_dependencies(mpi_runs_test hpomdp)
 endif()
+# check accepts exactly what plan can do: every accepted shipped and test scenario plans with each
+# planner, and a file past a limit is refused alike by check, plan and run (child processes of
+# hpomdp; about 6 s for the direct planner and 13 s for the hierarchical in the release build).
+hpomdp_add_test(check_plans_test SOURCES check_plans_test.cc)
+target_compile_definitions(check_plans_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
+  HPOMDP_SOURCE="${PROJECT_SOURCE_DIR}")
+add_dependencies(check_plans_test hpomdp)
