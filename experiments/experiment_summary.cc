@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
+#include <string>
 
 #include "hpomdp/experiments/version.h"
 
@@ -138,16 +139,20 @@ nlohmann::json PlannerJson(const PlannerSummary& s) {
   pj["success_rate"] = s.success_rate;
   pj["terminated"] = s.terminated;
   pj["errors"] = s.errors;
-  pj["plan_time_s"] = StatsJson(s.plan_time_s);
-  pj["total_time_s"] = StatsJson(s.total_time_s);
+  // Without a finished run there is nothing to summarize: null, never a figure of 0.
+  const bool data = s.runs > 0;
+  const auto stats = [data](const SummaryStats& x) { return data ? StatsJson(x) : nullptr; };
+  if (!data) pj["success_rate"] = nullptr;
+  pj["plan_time_s"] = stats(s.plan_time_s);
+  pj["total_time_s"] = stats(s.total_time_s);
   const Eigen::VectorXd& e = s.final_error_mean;
-  pj["final_error"] = {{"mean", ToVector(e)},
-                       {"mean_norm", s.final_error_norm.mean},
-                       {"norm", StatsJson(s.final_error_norm)}};
-  pj["final_max_cov_eig"] = StatsJson(s.final_max_cov_eig);
-  pj["replans"] = StatsJson(s.replans);
-  pj["failed_replans"] = StatsJson(s.failed_replans);
-  pj["steps"] = StatsJson(s.steps);
+  pj["final_error"] = {{"mean", data ? nlohmann::json(ToVector(e)) : nullptr},
+                       {"mean_norm", data ? nlohmann::json(s.final_error_norm.mean) : nullptr},
+                       {"norm", stats(s.final_error_norm)}};
+  pj["final_max_cov_eig"] = stats(s.final_max_cov_eig);
+  pj["replans"] = stats(s.replans);
+  pj["failed_replans"] = stats(s.failed_replans);
+  pj["steps"] = stats(s.steps);
   pj["mode_sequence"] = s.mode_sequence;
   if (!s.chosen_sequences.empty()) pj["chosen_sequences"] = s.chosen_sequences;
   pj["missing_runs"] = s.missing_runs;
@@ -218,7 +223,9 @@ std::string MeanSd(const char* format, const SummaryStats& s) {
 // When two planners ran, the ratio of a figure of the second to the first's (`--planner both`:
 // direct/hierarchical, the paper's comparison), otherwise empty.
 std::string Ratio(const ExperimentSummary& summary, double (*f)(const PlannerSummary&)) {
-  if (summary.planners.size() != 2 || f(summary.planners[0]) == 0.0) return "";
+  if (summary.planners.size() != 2) return "";
+  if (summary.planners[0].runs == 0 || summary.planners[1].runs == 0) return "no data";
+  if (f(summary.planners[0]) == 0.0) return "";
   return Format("%.2f", f(summary.planners[1]) / f(summary.planners[0]));
 }
 
@@ -246,7 +253,9 @@ std::string ResultsTable(const ExperimentSummary& summary) {
     std::snprintf(line, sizeof line, "%-36s", label);
     out << line;
     for (const S& s : summary.planners) {
-      std::snprintf(line, sizeof line, " %20s", cell(s).c_str());
+      // A planner without a finished run has no figures: "no data", never 0.000 +- 0.000.
+      const bool data = s.runs > 0 || std::string(label) == "runs";
+      std::snprintf(line, sizeof line, " %20s", data ? cell(s).c_str() : "no data");
       out << line;
     }
     if (ratios && ratio != nullptr) out << "   " << Ratio(summary, ratio);

@@ -154,6 +154,37 @@ TEST(ExperimentSummaryTest, AnInterruptedExperimentListsItsMissingRuns) {
   const std::string table = ResultsTable(summary);
   EXPECT_NE(table.find("interrupted by SIGINT"), std::string::npos) << table;
   EXPECT_NE(table.find("(direct 3 of 5, hierarchical 0 of 5)"), std::string::npos) << table;
+  // A planner without a finished run has no figures (issue 26, point 7: 0.000 +- 0.000 and a
+  // ratio 0.00 read as perfect): "no data" in the table, null in summary.json.
+  // The hierarchical column is the last but for the ratio rows, whose ratio is "no data" too.
+  auto count = [](const std::string& row) {
+    int n = 0;
+    for (std::size_t at = row.find("no data"); at != std::string::npos;
+         at = row.find("no data", at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  for (const char* label :
+       {"successes", "final error, mean", "steps", "replans", "failed replans"}) {
+    const std::string row = Row(table, label);
+    EXPECT_EQ(row.substr(row.size() - 7), "no data") << row;
+    EXPECT_EQ(count(row), 1) << row;
+  }
+  for (const char* label : {"total planning time per run (s)", "first plan time, median (s)",
+                            "final error norm", "final max belief uncertainty"}) {
+    const std::string row = Row(table, label);
+    EXPECT_EQ(row.substr(row.size() - 7), "no data") << row;
+    EXPECT_EQ(count(row), 2) << row;
+  }
+  EXPECT_NE(Row(table, "runs").find("0"), std::string::npos) << table;
+  EXPECT_NE(Row(table, "steps").find("11.0 +- 1.0"), std::string::npos) << "direct's figures";
+  const auto& h = j["planners"]["hierarchical"];
+  EXPECT_TRUE(h["success_rate"].is_null());
+  EXPECT_TRUE(h["steps"].is_null());
+  EXPECT_TRUE(h["final_error"]["mean"].is_null());
+  EXPECT_TRUE(h["final_error"]["norm"].is_null());
+  EXPECT_EQ(j["planners"]["direct"]["steps"]["mean"].get<double>(), 11.0);
 }
 
 // The table and summary.json render the same struct: a value set in the summary shows in both.
