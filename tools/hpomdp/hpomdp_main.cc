@@ -1,6 +1,7 @@
 // The hpomdp command-line tool; see `hpomdp --help` and the README.
 // Exit status: 0 success, 2 bad input (one line on stderr), 1 internal failure.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -83,6 +84,31 @@ std::function<void(const std::string&, int, const EpisodeResult&)> RunWriter(
     }
     progress->Finished(i, r);
   };
+}
+
+// The line naming what `hpomdp run` wrote, from the files it did write: per planner its CSV logs
+// and figure, or why there is no figure (its run did not finish; a scenario without one).
+std::string WroteLine(const OutputFolder& folder, const ExperimentSummary& summary,
+                      int figure_run) {
+  const std::vector<std::string> written = folder.written();
+  std::string line = "wrote " + folder.path().string() + "/summary.json";
+  for (const PlannerSummary& p : summary.planners) {
+    const std::string prefix = p.planner + "_run";
+    const auto logs = std::count_if(written.begin(), written.end(), [&](const std::string& n) {
+      return n.rfind(prefix, 0) == 0 && n.size() > 4 && n.compare(n.size() - 4, 4, ".csv") == 0;
+    });
+    line += "; " + p.planner + ": " + std::to_string(logs) + " CSV log" + (logs == 1 ? "" : "s");
+    const std::string svg = p.planner + ".svg";
+    const auto& missing = p.missing_runs;
+    if (std::find(written.begin(), written.end(), svg) != written.end()) {
+      line += " and " + svg;
+    } else if (std::find(missing.begin(), missing.end(), figure_run) != missing.end()) {
+      line += ", no figure (run " + std::to_string(figure_run) + " did not finish)";
+    } else {
+      line += ", no figure (figures are drawn for 2-D scenarios and the insertion)";
+    }
+  }
+  return line + "\n";
 }
 
 // The command line as a shell would take it back: arguments with spaces or quotes single-quoted.
@@ -181,8 +207,7 @@ int RunDistributed(RunDistribution& distribution, const Scenario& scenario,
   summary.failed_ranks = runs.failures();
   folder->Write("summary.json", SummaryJson(summary));
   std::cout << ResultsTable(summary);
-  std::cout << "wrote " << folder->path().string()
-            << "/summary.json, per-run CSV logs and figures\n";
+  std::cout << WroteLine(*folder, summary, figure_run);
   const GatherStats& g = runs.gather();
   std::fprintf(stderr, "hpomdp: %d ranks; rank 0 gathered %d runs (%.3f MB) in %.4f s\n",
                summary.ranks, g.messages, g.bytes / 1e6, g.seconds);
@@ -270,7 +295,7 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   summary.command_line = command_line;
   folder->Write("summary.json", SummaryJson(summary));
   std::cout << ResultsTable(summary);
-  std::cout << "wrote " << out_dir << "/summary.json, per-run CSV logs and figures\n";
+  std::cout << WroteLine(*folder, summary, figure_run);
   if (summary.interrupted) {
     std::fprintf(stderr,
                  "hpomdp: interrupted by %s: the finished runs are written, "

@@ -70,6 +70,14 @@ void InterruptAndCheck(int signal, const char* signal_name, int threads, const c
     if (std::find(missing.begin(), missing.end(), i) == missing.end()) expected.insert(RunCsv(i));
   }
   if (expected.count(RunCsv(0))) expected.insert("direct.svg");  // the figure draws run 0
+  // The last line says what was written, not more (issue 26, point 9).
+  const std::string wrote =
+      "wrote " + out.string() + "/summary.json; direct: " + std::to_string(finished) + " CSV log" +
+      (finished == 1 ? "" : "s") +
+      (expected.count("direct.svg") ? " and direct.svg" : ", no figure (run 0 did not finish)") +
+      "\n";
+  EXPECT_EQ(result.out.substr(result.out.size() - std::min(result.out.size(), wrote.size())),
+            wrote);
   EXPECT_EQ(FileNames(out), expected) << "exactly the finished runs' files, no temporary ones";
   for (const std::string& name : expected) {
     if (name.rfind("direct_run", 0) != 0) continue;
@@ -104,6 +112,23 @@ TEST(RunOutputsTest, SighupIsAnInterruptionWithASummary) {
 // process before the finished runs' summary and table are written.
 TEST(RunOutputsTest, ASecondSigintStillWritesTheSummary) {
   InterruptAndCheck(SIGINT, "SIGINT", 2, "direct_run0.csv", /*again=*/true);
+}
+
+// A 3-D scenario has no figure: the last line says so instead of claiming figures (issue 26,
+// point 9), and the folder holds what it names.
+TEST(RunOutputsTest, TheLastLineNamesWhatWasWritten) {
+  const fs::path out = FreshFolder("wrote_3d") / "out";
+  const ToolResult result = test::RunTool({"run", "room3d", "--planner", "direct", "--runs", "1",
+                                           "--out", out.string(), "--no-progress"},
+                                          "wrote_3d");
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.out.find("wrote " + out.string() +
+                            "/summary.json; direct: 1 CSV log, no figure (figures are drawn for "
+                            "2-D scenarios and the insertion)\n"),
+            std::string::npos)
+      << result.out;
+  EXPECT_EQ(FileNames(out),
+            (std::set<std::string>{".hpomdp-output", "direct_run0.csv", "summary.json"}));
 }
 
 // Writes files named like an earlier run's outputs (and one that is not) into a fresh folder,
