@@ -32,8 +32,10 @@ std::string Clock(double seconds) {
 std::string RunProgress::RunLine(const std::string& planner, int run, int runs,
                                  const EpisodeResult& r) {
   char text[256];
-  std::snprintf(text, sizeof text, "%s run %d/%d: %s after %d steps, final error %.3f, %d replans",
-                planner.c_str(), run + 1, runs,
+  // Runs are numbered from 0, as the CSV logs, summary.json and --figure-run number them.
+  std::snprintf(text, sizeof text,
+                "%s run %d (of 0-%d): %s after %d steps, final error %.3f, %d replans",
+                planner.c_str(), run, runs - 1,
                 r.success ? "success" : (r.terminated ? "terminated off goal" : "step limit"),
                 r.steps, r.final_error.norm(), r.replans);
   return text;

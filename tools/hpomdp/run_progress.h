@@ -31,8 +31,8 @@ class RunProgress {
   /// still held back (runs finished after a missing one) or ends the bar's line.
   void Finish();
 
-  /// The line of one finished run, e.g. "direct run 3/20: success after 25 steps, final error
-  /// 0.032, 4 replans".
+  /// The line of one finished run, numbered from 0 as the files are, e.g. "direct run 3 (of
+  /// 0-19): success after 25 steps, final error 0.032, 4 replans" (direct_run3.csv).
   static std::string RunLine(const std::string& planner, int run, int runs,
                              const EpisodeResult& result);
   /// The bar: planner, a 24-character bar, runs done, elapsed time and the estimate of the time

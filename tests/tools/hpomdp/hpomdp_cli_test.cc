@@ -141,7 +141,8 @@ TEST(HpomdpCliTest, ProgressLinesInRunOrderWhenNotATerminal) {
                                     "progress");
   ASSERT_EQ(result.status, 0) << result.err;
   const std::regex lines(
-      "direct run 1/3: [^\n]+\ndirect run 2/3: [^\n]+\ndirect run 3/3: [^\n]+\n");
+      "direct run 0 \\(of 0-2\\): [^\n]+\ndirect run 1 \\(of 0-2\\): [^\n]+\ndirect run 2 \\(of "
+      "0-2\\): [^\n]+\n");
   EXPECT_TRUE(std::regex_match(result.err, lines)) << result.err;
   EXPECT_EQ(result.err.find('\r'), std::string::npos) << "no bar outside a terminal";
   const ToolResult quiet = RunTool({"run", "walled", "--planner", "direct", "--runs", "1", "--out",

@@ -38,14 +38,14 @@ TEST(RunProgressTest, LinesComeInRunOrder) {
   EXPECT_EQ(Contents(file), "");
   progress.Finished(0, Result(10));
   EXPECT_EQ(Contents(file),
-            "direct run 1/4: success after 10 steps, final error 0.050, 2 replans\n");
+            "direct run 0 (of 0-3): success after 10 steps, final error 0.050, 2 replans\n");
   progress.Finished(3, Result(13));
   progress.Finished(1, Result(11));
   progress.Finish();
   const std::string text = Contents(file);
-  EXPECT_NE(text.find("run 2/4: success after 11 steps"), std::string::npos) << text;
-  EXPECT_LT(text.find("run 2/4"), text.find("run 3/4")) << text;
-  EXPECT_LT(text.find("run 3/4"), text.find("run 4/4")) << text;
+  EXPECT_NE(text.find("run 1 (of 0-3): success after 11 steps"), std::string::npos) << text;
+  EXPECT_LT(text.find("run 1 (of 0-3)"), text.find("run 2 (of 0-3)")) << text;
+  EXPECT_LT(text.find("run 2 (of 0-3)"), text.find("run 3 (of 0-3)")) << text;
   std::fclose(file);
 }
 
@@ -58,9 +58,9 @@ TEST(RunProgressTest, FinishPrintsTheRunsAfterAMissingOne) {
   progress.Finished(2, Result(12));
   progress.Finish();
   const std::string text = Contents(file);
-  EXPECT_NE(text.find("run 1/3"), std::string::npos) << text;
-  EXPECT_EQ(text.find("run 2/3"), std::string::npos) << text;
-  EXPECT_NE(text.find("run 3/3"), std::string::npos) << text;
+  EXPECT_NE(text.find("run 0 (of 0-2)"), std::string::npos) << text;
+  EXPECT_EQ(text.find("run 1 (of 0-2)"), std::string::npos) << text;
+  EXPECT_NE(text.find("run 2 (of 0-2)"), std::string::npos) << text;
   std::fclose(file);
 }
 
