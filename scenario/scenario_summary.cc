@@ -73,7 +73,16 @@ std::string ScenarioSummary(const Scenario& s) {
       << "\n";
   out << "goal: " << FormatVector(s.goal) << " in mode " << s.hierarchical.goal_mode << ", radius "
       << FormatNumber(s.goal_radius) << ", max covariance " << FormatNumber(s.max_covariance)
-      << ", at most " << s.max_steps << " steps\n";
+      << ", success within " << FormatNumber(s.goal_tolerance) << " of the goal, at most "
+      << s.max_steps << " steps\n";
+  const Eigen::VectorXd& u_lower = s.planner.u_lower;
+  const Eigen::VectorXd& u_upper = s.planner.u_upper;
+  out << "controls: "
+      << (u_lower.size() == 0 && u_upper.size() == 0
+              ? std::string("unbounded")
+              : (u_lower.size() ? FormatVector(u_lower) : std::string("unbounded below")) + " to " +
+                    (u_upper.size() ? FormatVector(u_upper) : std::string("unbounded above")))
+      << "\n";
   out << "hierarchical planner: " << candidates.sequences.size()
       << " candidate mode sequences from the start"
       << (candidates.capped ? " (capped by max_candidates)" : "") << "\n";

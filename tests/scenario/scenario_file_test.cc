@@ -428,6 +428,15 @@ planner:
   region_mass: {method: fixed_samples, samples: 40, seed: 9}
 )";
 
+// check's summary states the goal tolerance and the control bounds (issue 26, point 10).
+TEST(ScenarioFileTest, SummaryShowsTheToleranceAndTheControlBounds) {
+  const std::string corridor = ScenarioSummary(MakeScenario("corridor"));
+  EXPECT_NE(corridor.find("success within 0.3 of the goal"), std::string::npos) << corridor;
+  EXPECT_NE(corridor.find("controls: [-1.5, -1.5] to [1.5, 1.5]\n"), std::string::npos) << corridor;
+  const std::string walled = ScenarioSummary(MakeScenario("walled"));
+  EXPECT_NE(walled.find("controls: unbounded\n"), std::string::npos) << walled;
+}
+
 TEST(ScenarioFileTest, RoundTripOfEveryNewField) {
   const Scenario first = ParseScenario(kEveryNewField, "every.yaml");
   const std::string summary = ScenarioSummary(first);

@@ -25,9 +25,9 @@ target_compile_definitions(run_outputs_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:h
 add_dependencies(run_outputs_test hpomdp)
 # The command line's errors, help, version and progress lines (child processes of hpomdp; about
 # 5 s in the release build).
-hpomdp_add_test(hpomdp_cli_test SOURCES hpomdp_cli_test.cc)
+hpomdp_add_test(hpomdp_cli_test SOURCES hpomdp_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(hpomdp_cli_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
-  HPOMDP_VERSION="${PROJECT_VERSION}")
+  HPOMDP_VERSION="${PROJECT_VERSION}" HPOMDP_README="${PROJECT_SOURCE_DIR}/README.md")
 add_dependencies(hpomdp_cli_test hpomdp)
 hpomdp_add_test(run_progress_test SOURCES run_progress_test.cc LIBS hpomdp_tool)
 # What the output folder lets the tool write and delete (files in a temporary folder).

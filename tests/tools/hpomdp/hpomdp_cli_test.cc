@@ -8,7 +8,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -111,6 +114,61 @@ TEST(HpomdpCliTest, CommandLineErrorsInTheToolsWords) {
   ExpectBadInput({"run"}, "hpomdp: the scenario argument is missing (see --help)");
   ExpectBadInput({"check"}, "hpomdp: the file argument is missing (see --help)");
   ExpectBadInput({"run", "walled", "extra"}, "hpomdp: unexpected argument(s) extra (see --help)");
+}
+
+// `hpomdp plan --json` has the fields docs/outputs.md lists: H + 1 means and largest
+// eigenvalues, H controls; a candidate's score is its hellinger plus the length penalty per
+// intermediate mode (issue 26, point 10).
+TEST(HpomdpCliTest, PlanJsonHasTheDocumentedFields) {
+  const ToolResult direct = RunTool({"plan", "walled", "--json"}, "plan_json");
+  ASSERT_EQ(direct.status, 0) << direct.err;
+  const auto j = nlohmann::json::parse(direct.out);
+  std::set<std::string> keys;
+  for (const auto& [key, value] : j.items()) keys.insert(key);
+  EXPECT_EQ(keys, (std::set<std::string>{"scenario", "planner", "cost", "status", "iterations",
+                                         "wall_time_s", "mode_sequence", "means", "max_cov_eig",
+                                         "controls"}));
+  EXPECT_EQ(j["means"].size(), 21u);  // walled's horizon is 20
+  EXPECT_EQ(j["max_cov_eig"].size(), 21u);
+  EXPECT_EQ(j["controls"].size(), 20u);
+  // walled with a length penalty (the default is 0, and then score is hellinger).
+  const fs::path file = test::FreshFolder("plan_json") / "penalty.yaml";
+  std::string text =
+      test::ReadText(fs::path(HPOMDP_README).parent_path() / "scenarios/walled.yaml");
+  const std::string leg = "  leg_horizon: 12";
+  text.replace(text.find(leg), leg.size(), leg + "\n  length_penalty: 0.1");
+  std::ofstream(file) << text;
+  const ToolResult hierarchical =
+      RunTool({"plan", file.string(), "--planner", "hierarchical", "--json"}, "plan_json");
+  ASSERT_EQ(hierarchical.status, 0) << hierarchical.err;
+  const auto h = nlohmann::json::parse(hierarchical.out)["hierarchical"];
+  for (const char* key :
+       {"chosen_sequence", "leg_starts", "leg_goals", "mode_goals_time_s", "legs_solved",
+        "legs_time_s", "ranking_time_s", "mode_goals", "candidates"}) {
+    EXPECT_TRUE(h.contains(key)) << key;
+  }
+  const double penalty = 0.1;
+  for (const auto& c : h["candidates"]) {
+    if (!c["feasible"].get<bool>()) continue;
+    EXPECT_NEAR(c["score"].get<double>(),
+                c["hellinger"].get<double>() + penalty * (c["legs"].get<int>() - 1), 1e-12)
+        << c.dump();
+  }
+}
+
+// Every built-in scenario `hpomdp scenarios` lists is named in the README (issue 26, point 10:
+// insertion-paper-noise was not).
+TEST(HpomdpCliTest, TheReadmeNamesEveryBuiltInScenario) {
+  const ToolResult result = RunTool({"scenarios"}, "scenarios");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const std::string readme = test::ReadText(HPOMDP_README);
+  std::istringstream lines(result.out);
+  int names = 0;
+  for (std::string line; std::getline(lines, line); ++names) {
+    const std::string name = line.substr(0, line.find('\t'));
+    EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << name;
+  }
+  EXPECT_GE(names, 7);
 }
 
 TEST(HpomdpCliTest, HelpShowsTheDefaults) {
