@@ -166,7 +166,8 @@ std::string GuardSet::Describe() const {
       }
       break;
     case GuardKind::kPolytope:
-      os << "polytope with " << A_.rows() << " half-spaces in R^" << dimension_;
+      os << "polytope with " << A_.rows() << (A_.rows() == 1 ? " half-space" : " half-spaces")
+         << " in R^" << dimension_;
       break;
     case GuardKind::kPredicate:
       os << "predicate '" << description_ << "' in R^" << dimension_;

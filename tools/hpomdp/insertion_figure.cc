@@ -87,7 +87,8 @@ std::string InsertionFigureSvg(const Scenario& scenario, const std::string& plan
   const double legend = Y(kLo.y()) + 20;
   out << "<text x='" << kMargin << "' y='" << legend << "'>" << scenario.name << ", " << planner
       << " planner, run seed " << run.seed << ": " << (run.success ? "seated" : "not seated")
-      << " after " << run.steps << " steps, " << run.replans << " replans; 1 unit = 1 cm</text>\n";
+      << " after " << run.steps << " steps, " << run.replans
+      << (run.replans == 1 ? " replan" : " replans") << "; 1 unit = 1 cm</text>\n";
   out << "<text x='" << kMargin << "' y='" << legend + 18
       << "'><tspan fill='#1f4e99'>- - first plan</tspan>   <tspan fill='#2e8b57'>belief "
          "mean</tspan>   <tspan fill='#c0392b'>tip (dotted: above the wing, to the "

@@ -92,21 +92,39 @@ void Path(std::ostream& out, const Canvas& c, const Points& points, const std::s
 // A tick value as text, without the "-0" that rounding leaves near zero.
 double TickValue(double v, double step) { return std::abs(v) < 1e-9 * step ? 0.0 : v; }
 
-// The axes: the frame of the plot, ticks and their values, grid lines, the axis titles.
-void Axes(std::ostream& out, const Canvas& c) {
-  const double step = TickStep(std::max(c.hi()(0) - c.lo()(0), c.hi()(1) - c.lo()(1)));
+// The grid lines, drawn first so that the regions, the walls and the runs lie over them.
+void Grid(std::ostream& out, const Canvas& c, double step) {
   const double x0 = c.X(c.lo()(0)), x1 = c.X(c.hi()(0)), y0 = c.Y(c.lo()(1)), y1 = c.Y(c.hi()(1));
-  out << "<g font-size='11' fill='#333'>\n";
+  out << "<g stroke='#ddd'>\n";
   for (double v = std::ceil(c.lo()(0) / step) * step; v <= c.hi()(0) + 1e-9; v += step) {
     out << "<line x1='" << c.X(v) << "' y1='" << y1 << "' x2='" << c.X(v) << "' y2='" << y0
-        << "' stroke='#ddd'/><line x1='" << c.X(v) << "' y1='" << y0 << "' x2='" << c.X(v)
-        << "' y2='" << y0 + 5 << "' stroke='black'/><text x='" << c.X(v) << "' y='" << y0 + 18
-        << "' text-anchor='middle'>" << TickValue(v, step) << "</text>\n";
+        << "'/>\n";
   }
   for (double v = std::ceil(c.lo()(1) / step) * step; v <= c.hi()(1) + 1e-9; v += step) {
     out << "<line x1='" << x0 << "' y1='" << c.Y(v) << "' x2='" << x1 << "' y2='" << c.Y(v)
-        << "' stroke='#ddd'/><line x1='" << x0 - 5 << "' y1='" << c.Y(v) << "' x2='" << x0
-        << "' y2='" << c.Y(v) << "' stroke='black'/><text x='" << x0 - 8 << "' y='" << c.Y(v) + 4
+        << "'/>\n";
+  }
+  out << "</g>\n";
+}
+
+// The tick spacing of both axes.
+double AxesStep(const Canvas& c) {
+  return TickStep(std::max(c.hi()(0) - c.lo()(0), c.hi()(1) - c.lo()(1)));
+}
+
+// The axes: the frame of the plot, ticks and their values, the axis titles (the grid is Grid's).
+void Axes(std::ostream& out, const Canvas& c) {
+  const double step = AxesStep(c);
+  const double x0 = c.X(c.lo()(0)), x1 = c.X(c.hi()(0)), y0 = c.Y(c.lo()(1)), y1 = c.Y(c.hi()(1));
+  out << "<g font-size='11' fill='#333'>\n";
+  for (double v = std::ceil(c.lo()(0) / step) * step; v <= c.hi()(0) + 1e-9; v += step) {
+    out << "<line x1='" << c.X(v) << "' y1='" << y0 << "' x2='" << c.X(v) << "' y2='" << y0 + 5
+        << "' stroke='black'/><text x='" << c.X(v) << "' y='" << y0 + 18
+        << "' text-anchor='middle'>" << TickValue(v, step) << "</text>\n";
+  }
+  for (double v = std::ceil(c.lo()(1) / step) * step; v <= c.hi()(1) + 1e-9; v += step) {
+    out << "<line x1='" << x0 - 5 << "' y1='" << c.Y(v) << "' x2='" << x0 << "' y2='" << c.Y(v)
+        << "' stroke='black'/><text x='" << x0 - 8 << "' y='" << c.Y(v) + 4
         << "' text-anchor='end'>" << TickValue(v, step) << "</text>\n";
   }
   out << "</g>\n<rect x='" << x0 << "' y='" << y1 << "' width='" << c.width() << "' height='"
@@ -187,7 +205,8 @@ void Trajectories(std::ostream& out, const Canvas& c, const Scenario& scenario,
   Path(out, c, means, std::string("stroke='") + kBelief + "' stroke-width='1.5'");
   Path(out, c, truth, std::string("stroke='") + kTruth + "' stroke-width='2'");
   out << "<circle cx='" << c.X(scenario.goal(0)) << "' cy='" << c.Y(scenario.goal(1)) << "' r='"
-      << scenario.goal_radius * c.scale() << "' fill='none' stroke='black' stroke-width='1.5'/>\n";
+      << scenario.goal_radius * c.scale()
+      << "' fill='none' stroke='black' stroke-width='1' stroke-dasharray='3,2'/>\n";
   // The run's own true start (a scenario may draw one per run).
   const Eigen::VectorXd& start =
       run.trajectory.empty() ? scenario.true_start : run.trajectory.front().true_state;
@@ -209,9 +228,11 @@ double Legend(std::ostream& out, double x, const Scenario& scenario, const Episo
   line(stroke(kTruth, "stroke-width='2'"), "true state (dot: start)");
   line(stroke(kBelief, "stroke-width='1.5'"), "belief mean, 1-sigma ellipses");
   line(stroke(kPlan, "stroke-width='2' stroke-dasharray='6,4'"), "first plan, 1-sigma ellipses");
+  const std::size_t replans = run.plans.size() > 0 ? run.plans.size() - 1 : 0;
   line(stroke(kPlan, "stroke-width='1.5' stroke-opacity='0.35'"),
-       std::to_string(run.plans.size() > 0 ? run.plans.size() - 1 : 0) + " replans' plans");
-  line("<circle cx='13' cy='0' r='6' fill='none' stroke='black'/>", "goal radius");
+       replans == 1 ? std::string("1 replan's plan") : std::to_string(replans) + " replans' plans");
+  line("<circle cx='13' cy='0' r='6' fill='none' stroke='black' stroke-dasharray='3,2'/>",
+       "goal radius");
   if (!run.first_plan.hierarchical.leg_starts.empty()) {
     line(std::string("<text x='8' y='5' fill='") + kLegs + "'>x []</text>",
          "mode goal, leg start (" +
@@ -243,6 +264,7 @@ std::string TrajectoryFigureSvg(const Scenario& scenario, const std::string& pla
   body << "<defs><clipPath id='plot'><rect x='" << kLeft << "' y='" << kTop << "' width='"
        << c.width() << "' height='" << c.height() << "'/></clipPath></defs>\n";
   body << "<g clip-path='url(#plot)'>\n";
+  Grid(body, c, AxesStep(c));
   Domain(body, c, scenario);
   Trajectories(body, c, scenario, run);
   body << "</g>\n";
@@ -251,7 +273,7 @@ std::string TrajectoryFigureSvg(const Scenario& scenario, const std::string& pla
   body << "<text x='" << kLeft << "' y='24' font-size='14'>" << scenario.name << ", " << planner
        << " planner, run " << run.run << " (seed " << run.seed
        << "): " << (run.success ? "success" : "no success") << " in " << run.steps << " steps, "
-       << run.replans << " replans</text>\n";
+       << run.replans << (run.replans == 1 ? " replan" : " replans") << "</text>\n";
   // Whole pixels, so that a renderer's image has exactly this size.
   const double width = std::ceil(kLeft + c.width() + 24 + kLegend);
   const double height = std::ceil(std::max(kTop + c.height() + kBottom, legend_end + 10));

@@ -62,7 +62,8 @@ TEST(SvgFigureTest, ScalesHasAxesAndALegendOutsideThePlot) {
   EXPECT_NE(svg.find("x0 (state units)"), std::string::npos);
   EXPECT_NE(svg.find("x1 (state units)"), std::string::npos);
   EXPECT_NE(svg.find("run 3 (seed 42)"), std::string::npos) << "the chosen run is named";
-  EXPECT_NE(svg.find("1 replans' plans"), std::string::npos);
+  EXPECT_NE(svg.find("1 replan's plan<"), std::string::npos) << "singular for one";
+  EXPECT_NE(svg.find("in 4 steps, 1 replan<"), std::string::npos);
   // The view is fitted to the run (x from about -2.5 to 1.5): x ticks 0 and -2 appear (the wall
   // at x = -2 is in view), the domain's far corner 15 does not.
   EXPECT_NE(svg.find("'middle'>-2</text>"), std::string::npos);
@@ -107,6 +108,33 @@ std::string Render(const std::string& svg, const std::string& name) {
 // rsvg-convert renders the figure at its size, and it is not blank: its PNG is many times the
 // size of a white image of the same size (a blank PNG compresses to almost nothing; a figure
 // whose marks all fell off the canvas would too).
+// The layers (issue 26, point 11): the grid lies under the regions and the walls (its lines over
+// the walls' stroke made them look doubled), and the goal circle is a thin dashed line, through
+// which the goal region's fill shows.
+TEST(SvgFigureTest, TheGridLiesUnderTheWallsAndTheGoalRegionShows) {
+  const std::string svg = TrajectoryFigureSvg(test::MakeWalledScenario(), "direct", CornerRun());
+  const std::size_t grid = svg.find("<g stroke='#ddd'>");
+  const std::size_t walls = svg.find("<title>domain walls</title>");
+  const std::size_t region = svg.find("<title>goal</title>");
+  ASSERT_NE(grid, std::string::npos);
+  ASSERT_NE(walls, std::string::npos);
+  ASSERT_NE(region, std::string::npos);
+  EXPECT_LT(grid, region);
+  EXPECT_LT(grid, walls);
+  EXPECT_EQ(svg.find("#ddd", grid + 20), std::string::npos) << "one grid, under everything";
+  EXPECT_TRUE(
+      std::regex_search(svg, std::regex("<circle [^>]*fill='none' stroke='black' stroke-width='1' "
+                                        "stroke-dasharray='3,2'/>")))
+      << svg;
+  EXPECT_EQ(std::regex_search(svg, std::regex("<circle [^>]*stroke-width='1.5'")), false);
+  EpisodeResult two = CornerRun();
+  two.plans.push_back(two.plans.back());
+  two.replans = 2;
+  const std::string svg2 = TrajectoryFigureSvg(test::MakeWalledScenario(), "direct", two);
+  EXPECT_NE(svg2.find("2 replans' plans<"), std::string::npos);
+  EXPECT_NE(svg2.find("2 replans<"), std::string::npos);
+}
+
 TEST(SvgFigureTest, RendersToANonBlankPng) {
   const std::string svg = TrajectoryFigureSvg(test::MakeWalledScenario(), "direct", CornerRun());
   const std::string png = Render(svg, "figure");
