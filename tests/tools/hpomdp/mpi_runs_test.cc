@@ -195,8 +195,9 @@ TEST(MpiRunsTest, ARankThatThrowsIsReportedWithItsMissingRuns) {
   std::vector<int> finished;
   for (const auto& record : direct["run_records"]) finished.push_back(record["run"]);
   EXPECT_EQ(finished, (std::vector<int>{0, 1, 2, 4}));
-  EXPECT_EQ(FileNames(out), (std::set<std::string>{"direct.svg", RunCsv(0), RunCsv(1), RunCsv(2),
-                                                   RunCsv(4), "summary.json"}));
+  EXPECT_EQ(FileNames(out),
+            (std::set<std::string>{".hpomdp-output", "direct.svg", RunCsv(0), RunCsv(1), RunCsv(2),
+                                   RunCsv(4), "summary.json"}));
   ExpectGoldenCsvs(out, {0, 1, 2, 4});
   // The partial summary is the one-process summary of the same runs.
   const auto single = nlohmann::json::parse(ReadText(SingleProcessOutputs() / "summary.json"));
@@ -233,7 +234,7 @@ TEST(MpiRunsTest, ARankThatDiesLeavesAPartialSummary) {
   EXPECT_EQ(direct["runs"], static_cast<int>(finished.size()));
   for (int i : {3, 5}) EXPECT_NE(std::find(missing.begin(), missing.end(), i), missing.end()) << i;
   EXPECT_NE(std::find(finished.begin(), finished.end(), 1), finished.end());
-  std::set<std::string> files{"summary.json"};
+  std::set<std::string> files{".hpomdp-output", "summary.json"};
   for (int i : finished) files.insert(RunCsv(i));
   if (files.count(RunCsv(0))) files.insert("direct.svg");
   EXPECT_EQ(FileNames(out), files) << "exactly the finished runs' files, no temporary ones";
