@@ -53,10 +53,22 @@ if(HPOMDP_WITH_MPI)
     HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1")
   add_dependencies(mpi_runs_test hpomdp)
 endif()
-# check accepts exactly what plan can do: every accepted shipped and test scenario plans with each
-# planner, and a file past a limit is refused alike by check, plan and run (child processes of
-# hpomdp; about 6 s for the direct planner and 13 s for the hierarchical in the release build).
-hpomdp_add_test(check_plans_test SOURCES check_plans_test.cc)
-target_compile_definitions(check_plans_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
-  HPOMDP_SOURCE="${PROJECT_SOURCE_DIR}")
-add_dependencies(check_plans_test hpomdp)
+# check accepts exactly what plan can do: every accepted shipped and test scenario plans, and a
+# file past a limit is refused alike by check, plan and run (child processes of hpomdp). With the
+# direct planner about 6 s in the release build; with the hierarchical one about 14 s on an idle
+# machine but minutes on a loaded one, so labelled long.
+foreach(variant direct:check_plans_test hierarchical:check_plans_long_test)
+  string(REPLACE ":" ";" variant ${variant})
+  list(GET variant 0 planner)
+  list(GET variant 1 name)
+  if(planner STREQUAL hierarchical)
+    hpomdp_add_test(${name} SOURCES check_plans_test.cc LABELS long)
+    target_compile_definitions(${name} PRIVATE HPOMDP_LIMITS_TEST=0)
+  else()
+    hpomdp_add_test(${name} SOURCES check_plans_test.cc)
+    target_compile_definitions(${name} PRIVATE HPOMDP_LIMITS_TEST=1)
+  endif()
+  target_compile_definitions(${name} PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
+    HPOMDP_SOURCE="${PROJECT_SOURCE_DIR}" HPOMDP_PLANNER="${planner}")
+  add_dependencies(${name} hpomdp)
+endforeach()

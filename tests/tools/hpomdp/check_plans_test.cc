@@ -70,8 +70,14 @@ TEST_P(CheckPlansTest, EveryFileCheckAcceptsPlans) {
   EXPECT_GE(planned, 13);  // 15 accepted files, two of them walled-two-starts for direct
 }
 
-INSTANTIATE_TEST_SUITE_P(Planners, CheckPlansTest, ::testing::Values("direct", "hierarchical"));
+// HPOMDP_PLANNER: check_plans_test plans with the direct planner (a few seconds), and
+// check_plans_long_test, in the long label, with the hierarchical one (14 s on an idle machine,
+// minutes on a loaded one).
+INSTANTIATE_TEST_SUITE_P(Planners, CheckPlansTest, ::testing::Values(HPOMDP_PLANNER));
 
+// The limits' test is check_plans_test's alone (HPOMDP_LIMITS_TEST), so that the two
+// executables of this file register no test twice.
+#if HPOMDP_LIMITS_TEST
 // `text` with `from` (which must be there) replaced by `to`.
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
@@ -113,6 +119,8 @@ TEST(CheckLimitsTest, APastLimitIsRefusedByCheckPlanAndRunAtItsField) {
   ExpectRefusedAlike(Replace(walled, "leg_horizon: 12", "leg_horizon: 12000"),
                      "63:16: hierarchical.leg_horizon: at most 10000" + limit + ", got 12000");
 }
+
+#endif  // HPOMDP_LIMITS_TEST
 
 }  // namespace
 }  // namespace hpomdp
