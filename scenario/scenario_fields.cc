@@ -1,5 +1,6 @@
 #include "hpomdp/scenario/scenario_fields.h"
 
+#include <cctype>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,7 @@
 #include "hpomdp/scenario/plant_fields.h"
 #include "hpomdp/scenario/region_mass_fields.h"
 #include "hpomdp/scenario/scenario_file.h"
+#include "hpomdp/scenario/scenario_limits.h"
 #include "hpomdp/scenario/scenario_start.h"
 #include "hpomdp/scenario/start_fields.h"
 
@@ -29,6 +31,37 @@ std::string ScenarioNameOf(const std::string& file) {
   std::string name = file.substr(file.find_last_of('/') + 1);
   const std::size_t dot = name.find_last_of('.');
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+constexpr std::size_t kMaxScenarioNameLength = 64;
+constexpr const char* kScenarioNameRule =
+    "a name is 1 to 64 letters, digits, '.', '_' or '-', starting with a letter or digit, without "
+    "'..' (it names the output folder)";
+
+// The reason `name` cannot be a scenario's name, or "" when it can: it names the output folder
+// (hpomdp-out/<name>), so it must be one plain folder name, never a path.
+std::string NameProblem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name.size() > kMaxScenarioNameLength) {
+    return "is " + std::to_string(name.size()) + " characters long; at most " +
+           std::to_string(kMaxScenarioNameLength) + " allowed";
+  }
+  for (const char c : name) {
+    const bool allowed =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+    if (!allowed) {
+      const std::string shown = c == '/' || c == '\\' ? std::string("a path separator '") + c + "'"
+                                : std::isprint(static_cast<unsigned char>(c))
+                                    ? std::string("'") + c + "'"
+                                    : "a control character";
+      return "holds " + shown + "; " + kScenarioNameRule;
+    }
+  }
+  if (!std::isalnum(static_cast<unsigned char>(name[0]))) {
+    return "starts with '" + name.substr(0, 1) + "'; " + kScenarioNameRule;
+  }
+  if (name.find("..") != std::string::npos) return "holds '..'; " + std::string(kScenarioNameRule);
+  return "";
 }
 
 // ---- top level ----
@@ -51,13 +84,18 @@ Field NameField() {
   return {.key = "name",
           .meaning =
               "the scenario's name (output folder `hpomdp-out/<name>`, summary.json's "
-              "`scenario`)",
+              "`scenario`): 1 to 64 letters, digits, '.', '_' or '-', starting with a letter or "
+              "digit, no '..'",
           .default_text = "the file name without folder and extension",
           .example = "other-name",
           .read =
-              [](const YamlField* v, const YamlField*, ScenarioReading* r) {
+              [](const YamlField* v, const YamlField* map, ScenarioReading* r) {
                 r->name = v != nullptr ? v->String() : ScenarioNameOf(r->file);
-                if (r->name.empty() && v != nullptr) v->Fail("must not be empty");
+                const std::string problem = NameProblem(r->name);
+                if (problem.empty()) return;
+                if (v != nullptr) v->Fail("'" + r->name + "' " + problem);
+                map->Fail("name: the file name gives the scenario name '" + r->name + "', which " +
+                          problem + "; give the scenario a `name`");
               },
           .write = [](const Scenario& s, YAML::Emitter* out) { *out << s.name; },
           .same = [](const Scenario& a, const Scenario& b) { return a.name == b.name; }};
@@ -83,17 +121,12 @@ Field DimensionsField() {
               [](const YamlField* v, const YamlField* map, ScenarioReading* r) {
                 const YamlField& f = RequiredValue(v, map, "dimensions");
                 f.ExpectKeys({"states", "inputs", "outputs"});
-                auto read = [&](const char* key) {
-                  const YamlField d = f.Get(key);
-                  const int size = ReadIntAtLeast(d, 1);
-                  if (size > kMaxDimension) {
-                    d.Fail("at most " + std::to_string(kMaxDimension) + " supported");
-                  }
-                  return size;
+                auto read = [&](const char* key, int most) {
+                  return ReadIntWithin(f.Get(key), 1, most);
                 };
-                r->states = read("states");
-                r->inputs = read("inputs");
-                r->outputs = read("outputs");
+                r->states = read("states", kMaxScenarioStates);
+                r->inputs = read("inputs", kMaxScenarioInputs);
+                r->outputs = read("outputs", kMaxScenarioOutputs);
               },
           .write =
               [](const Scenario& s, YAML::Emitter* out) {
@@ -294,7 +327,7 @@ Field GoalSection() {
            [](auto& s) -> auto& { return s.max_covariance; }, ReadPositive),
        IntegerField<ScenarioTable>(
            {"max_steps", "the step limit of a run", "", "150"},
-           [](auto& s) -> auto& { return s.max_steps; }, 1)},
+           [](auto& s) -> auto& { return s.max_steps; }, 1, kMaxScenarioRunSteps)},
       true);
 }
 

@@ -186,6 +186,34 @@ TEST(ScenarioFileTest, GapsWithoutDefaultModeAreErrors) {
   }
 }
 
+// The messages say what is wrong (issue 26, point 8): an integer or a number out of range is not
+// "expected an integer", a quoted number is text, and a control character is shown, not printed
+// (a NUL cut the line short).
+TEST(ScenarioFileTest, MessagesSayWhatIsWrong) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "max_steps: 200", "max_steps: 9223372036854775807"), "9223372036854775807",
+              "goal.max_steps",
+              "expected an integer from -2147483647 to 2147483647, got 9223372036854775807 (out of "
+              "range)");
+  ExpectError(Replace(w, "Q_T: 1e4", "Q_T: 1e400"), "1e400", "planner.Q_T",
+              "expected a number, got '1e400', beyond a double's range (magnitude at most "
+              "1.8e308)");
+  ExpectError(Replace(w, "Q_T: 1e4", "Q_T: -1e400"), "-1e400", "planner.Q_T", "beyond a double's");
+  ExpectError(Replace(w, "R: 10", "R: \"10\""), "\"10\"", "planner.R",
+              "got the quoted text '10' (a number is written without quotes)");
+  ExpectError(Replace(w, "horizon: 20", "horizon: '20'"), "'20'", "planner.horizon",
+              "got the quoted text '20'");
+  std::string nul = Replace(w, "horizon: 20", "horizon: \"2\\0x\"");
+  try {
+    ParseScenario(nul, "test.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const YamlFileError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\0'), std::string::npos);
+    EXPECT_NE(what.find("'2\\x00x'"), std::string::npos) << what;
+  }
+}
+
 TEST(ScenarioFileTest, OptionsOutOfRange) {
   const std::string w = WalledText();
   ExpectError(Replace(w, "segments: 5", "segments: 3"), "horizon: 20", "planner.horizon",
@@ -199,6 +227,41 @@ TEST(ScenarioFileTest, OptionsOutOfRange) {
               9);
   ExpectError(Replace(w, "upper: [15, 15]", "upper: [15, -2]"), "[15, -2]", "domain.upper",
               "upper[1] = -2 is not above lower[1] = -2");
+}
+
+// A name is the output folder's (hpomdp-out/<name>): never a path, whatever the file says.
+TEST(ScenarioFileTest, ANameCannotChooseAPath) {
+  const std::string w = WalledText();
+  ExpectError(Replace(w, "name: walled", "name: \"../../etc/x y\""), "\"../../etc", "name",
+              "'../../etc/x y' holds a path separator '/'");
+  ExpectError(Replace(w, "name: walled", "name: a\\b"), "a\\b", "name",
+              "holds a path separator '\\'");
+  ExpectError(Replace(w, "name: walled", "name: x y"), "x y", "name", "holds ' '");
+  ExpectError(Replace(w, "name: walled", "name: \"..\""), "\"..\"", "name", "starts with '.'");
+  ExpectError(Replace(w, "name: walled", "name: a..b"), "a..b", "name", "holds '..'");
+  ExpectError(Replace(w, "name: walled", "name: -rf"), "-rf", "name", "starts with '-'");
+  ExpectError(Replace(w, "name: walled", "name: \"a\\tb\""), "\"a", "name",
+              "holds a control character");
+  ExpectError(Replace(w, "name: walled", "name: \"\""), "\"\"", "name", "must not be empty");
+  ExpectError(Replace(w, "name: walled", "name: " + std::string(65, 'a')), "aaa", "name",
+              "is 65 characters long; at most 64 allowed");
+  EXPECT_EQ(
+      ParseScenario(Replace(w, "name: walled", "name: " + std::string(64, 'a')), "t.yaml").name,
+      std::string(64, 'a'));
+  EXPECT_EQ(ParseScenario(Replace(w, "name: walled", "name: Walled_2.v-3"), "t.yaml").name,
+            "Walled_2.v-3");
+  // Without a `name`, the file's name must be one too.
+  const std::string unnamed = Replace(w, "name: walled\n", "");
+  EXPECT_EQ(ParseScenario(unnamed, "some/dir/my-walled.yaml").name, "my-walled");
+  try {
+    ParseScenario(unnamed, "some dir/x y.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const YamlFileError& e) {
+    EXPECT_EQ(e.file(), "some dir/x y.yaml");
+    EXPECT_NE(e.reason().find("the file name gives the scenario name 'x y', which holds ' '"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ScenarioFileTest, MixtureStartErrors) {
@@ -372,6 +435,15 @@ planner:
   R: 10
   region_mass: {method: fixed_samples, samples: 40, seed: 9}
 )";
+
+// check's summary states the goal tolerance and the control bounds (issue 26, point 10).
+TEST(ScenarioFileTest, SummaryShowsTheToleranceAndTheControlBounds) {
+  const std::string corridor = ScenarioSummary(MakeScenario("corridor"));
+  EXPECT_NE(corridor.find("success within 0.3 of the goal"), std::string::npos) << corridor;
+  EXPECT_NE(corridor.find("controls: [-1.5, -1.5] to [1.5, 1.5]\n"), std::string::npos) << corridor;
+  const std::string walled = ScenarioSummary(MakeScenario("walled"));
+  EXPECT_NE(walled.find("controls: unbounded\n"), std::string::npos) << walled;
+}
 
 TEST(ScenarioFileTest, RoundTripOfEveryNewField) {
   const Scenario first = ParseScenario(kEveryNewField, "every.yaml");

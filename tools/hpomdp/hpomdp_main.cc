@@ -1,6 +1,7 @@
 // The hpomdp command-line tool; see `hpomdp --help` and the README.
 // Exit status: 0 success, 2 bad input (one line on stderr), 1 internal failure.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <regex>
 #include <stdexcept>
 #include <string>
 
@@ -71,18 +74,41 @@ uint64_t ParseSeed(const std::string& text) {
 // scenario does, atomically (output_folder.h), and reports it. The runs are kept as records only
 // (ExperimentOptions::keep_records_only), so this is where each run is seen whole.
 std::function<void(const std::string&, int, const EpisodeResult&)> RunWriter(
-    const Scenario& scenario, const std::filesystem::path& out_dir, int figure_run,
-    RunProgress* progress) {
-  return [&scenario, out_dir, figure_run, progress](const std::string& planner, int i,
-                                                    const EpisodeResult& r) {
-    WriteFileAtomically(out_dir / (planner + "_run" + std::to_string(i) + ".csv"),
-                        TrajectoryCsv(scenario, r));
+    const Scenario& scenario, OutputFolder* folder, int figure_run, RunProgress* progress) {
+  return [&scenario, folder, figure_run, progress](const std::string& planner, int i,
+                                                   const EpisodeResult& r) {
+    folder->Write(planner + "_run" + std::to_string(i) + ".csv", TrajectoryCsv(scenario, r));
     if (i == figure_run) {
       const std::string figure = RunFigureSvg(scenario, planner, r);
-      if (!figure.empty()) WriteFileAtomically(out_dir / (planner + ".svg"), figure);
+      if (!figure.empty()) folder->Write(planner + ".svg", figure);
     }
     progress->Finished(i, r);
   };
+}
+
+// The line naming what `hpomdp run` wrote, from the files it did write: per planner its CSV logs
+// and figure, or why there is no figure (its run did not finish; a scenario without one).
+std::string WroteLine(const OutputFolder& folder, const ExperimentSummary& summary,
+                      int figure_run) {
+  const std::vector<std::string> written = folder.written();
+  std::string line = "wrote " + folder.path().string() + "/summary.json";
+  for (const PlannerSummary& p : summary.planners) {
+    const std::string prefix = p.planner + "_run";
+    const auto logs = std::count_if(written.begin(), written.end(), [&](const std::string& n) {
+      return n.rfind(prefix, 0) == 0 && n.size() > 4 && n.compare(n.size() - 4, 4, ".csv") == 0;
+    });
+    line += "; " + p.planner + ": " + std::to_string(logs) + " CSV log" + (logs == 1 ? "" : "s");
+    const std::string svg = p.planner + ".svg";
+    const auto& missing = p.missing_runs;
+    if (std::find(written.begin(), written.end(), svg) != written.end()) {
+      line += " and " + svg;
+    } else if (std::find(missing.begin(), missing.end(), figure_run) != missing.end()) {
+      line += ", no figure (run " + std::to_string(figure_run) + " did not finish)";
+    } else {
+      line += ", no figure (figures are drawn for 2-D scenarios and the insertion)";
+    }
+  }
+  return line + "\n";
 }
 
 // The command line as a shell would take it back: arguments with spaces or quotes single-quoted.
@@ -142,7 +168,7 @@ RankRuns MakeRankRuns(const Scenario& scenario, std::shared_ptr<const BeliefPlan
 // and summary.json's `ranks` and `failed_ranks`.
 int RunDistributed(RunDistribution& distribution, const Scenario& scenario,
                    const std::vector<std::shared_ptr<const BeliefPlanner>>& planners,
-                   ExperimentOptions options, int figure_run, const std::filesystem::path& out_dir,
+                   ExperimentOptions options, int figure_run, OutputFolder* folder,
                    ProgressStyle progress_style, const std::string& command_line) {
   const bool writer = distribution.rank() == 0;
   const InterruptCatcher interrupt;
@@ -160,10 +186,10 @@ int RunDistributed(RunDistribution& distribution, const Scenario& scenario,
       continue;
     }
     rank_runs.push_back(MakeRankRuns(scenario, planners[k], figure_run));
-    writers.push_back([name, &out_dir, &progress](const RunMessage& m) {
+    writers.push_back([name, folder, &progress](const RunMessage& m) {
       const int i = m.record.run;
-      WriteFileAtomically(out_dir / (name + "_run" + std::to_string(i) + ".csv"), m.csv);
-      if (!m.figure_svg.empty()) WriteFileAtomically(out_dir / (name + ".svg"), m.figure_svg);
+      folder->Write(name + "_run" + std::to_string(i) + ".csv", m.csv);
+      if (!m.figure_svg.empty()) folder->Write(name + ".svg", m.figure_svg);
       progress.Finished(i, m.record);
     });
     progress.Start(name, options.runs);
@@ -179,9 +205,9 @@ int RunDistributed(RunDistribution& distribution, const Scenario& scenario,
   summary.command_line = command_line;
   summary.ranks = distribution.size();
   summary.failed_ranks = runs.failures();
-  WriteFileAtomically(out_dir / "summary.json", SummaryJson(summary));
+  folder->Write("summary.json", SummaryJson(summary));
   std::cout << ResultsTable(summary);
-  std::cout << "wrote " << out_dir.string() << "/summary.json, per-run CSV logs and figures\n";
+  std::cout << WroteLine(*folder, summary, figure_run);
   const GatherStats& g = runs.gather();
   std::fprintf(stderr, "hpomdp: %d ranks; rank 0 gathered %d runs (%.3f MB) in %.4f s\n",
                summary.ranks, g.messages, g.bytes / 1e6, g.seconds);
@@ -218,9 +244,10 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   }
   const std::vector<std::string> kinds = PlannersOf(planner_kind);
   if (out_dir.empty()) out_dir = "hpomdp-out/" + scenario.name;
+  std::optional<OutputFolder> folder;
   if (distribution.rank() == 0) {
     try {
-      PrepareOutputFolder(out_dir, overwrite);
+      folder.emplace(OutputFolder::Prepare(out_dir, overwrite));
     } catch (...) {
       distribution.Agree(false);
       throw;
@@ -235,8 +262,8 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
     options.runs = runs;
     options.seed = seed;
     options.threads = threads;
-    return RunDistributed(distribution, scenario, planners, options, figure_run, out_dir,
-                          progress_style, command_line);
+    return RunDistributed(distribution, scenario, planners, options, figure_run,
+                          folder ? &*folder : nullptr, progress_style, command_line);
   }
 
   const InterruptCatcher interrupt;
@@ -246,7 +273,7 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   options.threads = threads;
   options.stop = &interrupt.requested();
   RunProgress progress(stderr, progress_style);
-  options.on_run = RunWriter(scenario, out_dir, figure_run, &progress);
+  options.on_run = RunWriter(scenario, &*folder, figure_run, &progress);
   options.keep_records_only = true;
   std::vector<PlannerRuns> results;
   for (const auto& planner : planners) {
@@ -266,9 +293,9 @@ int Run(const std::string& name, const std::string& planner_kind, int runs, uint
   summary.signal = interrupt.signal_name();
   summary.threads = threads;
   summary.command_line = command_line;
-  WriteFileAtomically(std::filesystem::path(out_dir) / "summary.json", SummaryJson(summary));
+  folder->Write("summary.json", SummaryJson(summary));
   std::cout << ResultsTable(summary);
-  std::cout << "wrote " << out_dir << "/summary.json, per-run CSV logs and figures\n";
+  std::cout << WroteLine(*folder, summary, figure_run);
   if (summary.interrupted) {
     std::fprintf(stderr,
                  "hpomdp: interrupted by %s: the finished runs are written, "
@@ -430,6 +457,26 @@ std::string UnknownSubcommand(CLI::App& app, int argc, char** argv) {
   return std::string("unknown subcommand '") + argv[1] + "' (" + known + "; see hpomdp --help)";
 }
 
+// CLI11's message for a bad command line, in the tool's words: the option first, then what is
+// wrong with it (CLI11 says "--seed: At Most 1 required but received 2", "Could not convert:
+// --runs = 99999999999"). A message of another form is passed on as it is.
+std::string CommandLineError(const std::string& cli11) {
+  static const std::vector<std::pair<std::regex, std::string>> rewrites = {
+      {std::regex(R"((\S+): At Most 1 required but received (\d+))"),
+       "$1 given $2 times; give it once"},
+      {std::regex(R"(Could not convert: (\S+) = (.*))"),
+       "$1: '$2' is not an integer from -2147483648 to 2147483647"},
+      {std::regex(R"((\S+): (.*) not in \{(.*)\})"), "$1: '$2' is not one of {$3}"},
+      {std::regex(R"((\S+): 1 required \S+ missing)"), "$1 needs a value"},
+      {std::regex(R"((\S+) is required)"), "the $1 argument is missing (see --help)"},
+      {std::regex(R"(The following arguments? (?:was|were) not expected: (.*))"),
+       "unexpected argument(s) $1 (see --help)"}};
+  for (const auto& [pattern, format] : rewrites) {
+    if (std::regex_match(cli11, pattern)) return std::regex_replace(cli11, pattern, format);
+  }
+  return cli11;
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"hpomdp: hierarchical POMDP planning under uncertainty with hybrid dynamics"};
   app.require_subcommand(1);
@@ -496,7 +543,7 @@ int Main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "hpomdp: %s\n", e.what());
+    std::fprintf(stderr, "hpomdp: %s\n", CommandLineError(e.what()).c_str());
     return 2;
   }
 

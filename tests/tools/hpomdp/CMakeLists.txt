@@ -20,15 +20,18 @@ endforeach()
 # a few runs of the direct planner, about 10 s in the release build).
 hpomdp_add_test(run_outputs_test SOURCES run_outputs_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(run_outputs_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
-  HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1")
+  HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1"
+  HPOMDP_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 add_dependencies(run_outputs_test hpomdp)
 # The command line's errors, help, version and progress lines (child processes of hpomdp; about
 # 5 s in the release build).
-hpomdp_add_test(hpomdp_cli_test SOURCES hpomdp_cli_test.cc)
+hpomdp_add_test(hpomdp_cli_test SOURCES hpomdp_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(hpomdp_cli_test PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
-  HPOMDP_VERSION="${PROJECT_VERSION}")
+  HPOMDP_VERSION="${PROJECT_VERSION}" HPOMDP_README="${PROJECT_SOURCE_DIR}/README.md")
 add_dependencies(hpomdp_cli_test hpomdp)
 hpomdp_add_test(run_progress_test SOURCES run_progress_test.cc LIBS hpomdp_tool)
+# What the output folder lets the tool write and delete (files in a temporary folder).
+hpomdp_add_test(output_folder_test SOURCES output_folder_test.cc LIBS hpomdp_tool)
 # The SVG figure's layout, and that rsvg-convert (librsvg2-bin) renders it to a non-blank PNG.
 hpomdp_add_test(svg_figure_test SOURCES svg_figure_test.cc LIBS hpomdp_tool)
 # Runs over MPI ranks (docs/scaling.md). The message a rank sends and the one-process transport of
@@ -50,3 +53,22 @@ if(HPOMDP_WITH_MPI)
     HPOMDP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/walled_seed1")
   add_dependencies(mpi_runs_test hpomdp)
 endif()
+# check accepts exactly what plan can do: every accepted shipped and test scenario plans, and a
+# file past a limit is refused alike by check, plan and run (child processes of hpomdp). With the
+# direct planner about 6 s in the release build; with the hierarchical one about 14 s on an idle
+# machine but minutes on a loaded one, so labelled long.
+foreach(variant direct:check_plans_test hierarchical:check_plans_long_test)
+  string(REPLACE ":" ";" variant ${variant})
+  list(GET variant 0 planner)
+  list(GET variant 1 name)
+  if(planner STREQUAL hierarchical)
+    hpomdp_add_test(${name} SOURCES check_plans_test.cc LABELS long)
+    target_compile_definitions(${name} PRIVATE HPOMDP_LIMITS_TEST=0)
+  else()
+    hpomdp_add_test(${name} SOURCES check_plans_test.cc)
+    target_compile_definitions(${name} PRIVATE HPOMDP_LIMITS_TEST=1)
+  endif()
+  target_compile_definitions(${name} PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
+    HPOMDP_SOURCE="${PROJECT_SOURCE_DIR}" HPOMDP_PLANNER="${planner}")
+  add_dependencies(${name} hpomdp)
+endforeach()
