@@ -56,7 +56,9 @@ endif()
 # check accepts exactly what plan can do: every accepted shipped and test scenario plans, and a
 # file past a limit is refused alike by check, plan and run (child processes of hpomdp). With the
 # direct planner about 6 s in the release build; with the hierarchical one about 14 s on an idle
-# machine but minutes on a loaded one, so labelled long.
+# machine but minutes on a loaded one. Both are labelled long: the sanitizer pass would plan every
+# scenario again in an instrumented tool for little more than the release pass shows (the loader's
+# refusals are also in scenario_file_test, which both passes run).
 foreach(variant direct:check_plans_test hierarchical:check_plans_long_test)
   string(REPLACE ":" ";" variant ${variant})
   list(GET variant 0 planner)
@@ -65,7 +67,7 @@ foreach(variant direct:check_plans_test hierarchical:check_plans_long_test)
     hpomdp_add_test(${name} SOURCES check_plans_test.cc LABELS long)
     target_compile_definitions(${name} PRIVATE HPOMDP_LIMITS_TEST=0)
   else()
-    hpomdp_add_test(${name} SOURCES check_plans_test.cc)
+    hpomdp_add_test(${name} SOURCES check_plans_test.cc LABELS long)
     target_compile_definitions(${name} PRIVATE HPOMDP_LIMITS_TEST=1)
   endif()
   target_compile_definitions(${name} PRIVATE HPOMDP_TOOL="$<TARGET_FILE:hpomdp>"
