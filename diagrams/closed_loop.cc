@@ -81,6 +81,14 @@ std::unique_ptr<BeliefEstimator> MakeEstimator(const Scenario& scenario,
       .make(scenario.estimator_model, StartBelief(scenario), options);
 }
 
+HybridBelief FirstPlanBelief(const Scenario& scenario) {
+  const double T = FindPlantKind(scenario.plant.kind).period(scenario);
+  const std::unique_ptr<BeliefEstimator> estimator =
+      MakeEstimator(scenario, MakeEstimatorOptions(scenario, T));
+  const std::unique_ptr<Context> context = estimator->CreateDefaultContext();
+  return estimator->GetBelief(*context);
+}
+
 TrackingLoop AddTrackingLoop(const Scenario& scenario, DiagramBuilder* builder,
                              const ClosedLoopFaults& faults) {
   const PlantKind& kind = FindPlantKind(scenario.plant.kind);

@@ -79,6 +79,12 @@ BeliefEstimatorOptions MakeEstimatorOptions(const Scenario& scenario, double per
 std::unique_ptr<BeliefEstimator> MakeEstimator(const Scenario& scenario,
                                                const BeliefEstimatorOptions& options);
 
+/// The belief the closed loop's first plan starts from: the scenario's estimator's belief before
+/// its first update (gpb1: the start belief; imm: its hypotheses' summary, the start belief's
+/// components truncated to the estimator's limits, one per mode). `hpomdp plan` plans from it, so
+/// that it shows a run's first plan.
+HybridBelief FirstPlanBelief(const Scenario& scenario);
+
 /// Adds the TrackingLoop's blocks to *builder (named "blqr", the plant kind's, "sensor",
 /// "estimator") and connects them to each other: controller -> plant -> sensor -> estimator ->
 /// controller. The controller's "plan" and "plan_step" inputs are left to the caller

@@ -380,7 +380,7 @@ int Plan(const std::string& name, const std::string& planner_kind, int threads, 
   Scenario scenario = ResolveScenario(name);
   scenario.hierarchical.threads = threads;
   auto planner = MakePlanner(scenario, planner_kind);
-  const BeliefPlan plan = planner->Plan(StartBelief(scenario), scenario.goal, nullptr, 0);
+  const BeliefPlan plan = planner->Plan(FirstPlanBelief(scenario), scenario.goal, nullptr, 0);
   const auto modes = PlanModeSequence(plan);
   const auto* hierarchical = dynamic_cast<const HierarchicalPlanner*>(planner.get());
   if (json) {

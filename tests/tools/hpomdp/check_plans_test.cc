@@ -35,15 +35,6 @@ std::vector<fs::path> ScenarioFiles() {
   return files;
 }
 
-// Files that check accepts and `planner` cannot plan today, each a known bug: the test fails when
-// one of them plans (take it off the list) as when another file does not.
-bool KnownNotToPlan(const fs::path& file, const std::string& planner) {
-  // The first direct plan from the two-component start fails (Ipopt: maximum iterations, the
-  // update of mode wall_left lost all precision) on main too since the one-loop merge; the
-  // README's figures for it predate that.
-  return planner == "direct" && file.filename() == "walled-two-starts.yaml";
-}
-
 class CheckPlansTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CheckPlansTest, EveryFileCheckAcceptsPlans) {
@@ -58,16 +49,12 @@ TEST_P(CheckPlansTest, EveryFileCheckAcceptsPlans) {
       continue;
     }
     const ToolResult plan = RunTool({"plan", file.string(), "--planner", planner}, "check_plans");
-    if (KnownNotToPlan(file, planner)) {
-      EXPECT_NE(plan.status, 0) << file << " plans now: take it off KnownNotToPlan";
-      continue;
-    }
     EXPECT_EQ(plan.status, 0) << file << " passes check but does not plan:\n" << plan.err;
     ++planned;
   }
   // Only the example's rail.yaml, whose plant kind only its own program registers.
   EXPECT_EQ(refused, (std::set<std::string>{"rail.yaml"}));
-  EXPECT_GE(planned, 13);  // 15 accepted files, two of them walled-two-starts for direct
+  EXPECT_GE(planned, 15);  // the 15 accepted files
 }
 
 // HPOMDP_PLANNER: check_plans_test plans with the direct planner (a few seconds), and
