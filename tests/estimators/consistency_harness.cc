@@ -187,7 +187,9 @@ HybridBelief SequenceStartBelief(const ScriptedSequence& s) {
   return HybridBelief::Gaussian(s.start_mean, s.start_covariance, masses / masses.sum());
 }
 
-double Nees(const Eigen::VectorXd& error, const Eigen::MatrixXd& covariance) {
+double Nees(const Eigen::VectorXd& error, const Eigen::MatrixXd& covariance, int* dof) {
+  int counted = 0;
+  if (dof != nullptr) *dof = static_cast<int>(error.size());
   std::vector<int> active;
   for (int i = 0; i < error.size(); ++i) {
     if (covariance(i, i) > 0) {
@@ -197,7 +199,10 @@ double Nees(const Eigen::VectorXd& error, const Eigen::MatrixXd& covariance) {
     }
   }
   const int a = static_cast<int>(active.size());
-  if (a == 0) return 0.0;
+  if (a == 0) {
+    if (dof != nullptr) *dof = 0;
+    return 0.0;
+  }
   Eigen::VectorXd scaled(a);
   Eigen::MatrixXd correlation(a, a);
   for (int i = 0; i < a; ++i) {
@@ -215,10 +220,12 @@ double Nees(const Eigen::VectorXd& error, const Eigen::MatrixXd& covariance) {
     const double lambda = eigen.eigenvalues()(j);
     if (lambda > 1e-14) {
       nees += p * p / lambda;
+      ++counted;
     } else if (std::abs(p) > 1e-6) {
       return kInf;
     }
   }
+  if (dof != nullptr) *dof = counted;
   return nees;
 }
 

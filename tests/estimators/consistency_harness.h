@@ -60,8 +60,10 @@ HybridBelief SequenceStartBelief(const ScriptedSequence& sequence);
 /// NEES (x - mean)' covariance^-1 (x - mean), computed on the correlation scale so that a variance
 /// of 1e-30 beside one of 10 is still inverted accurately. A coordinate of variance <= 0 adds 0 if
 /// the truth's error along it is within 1e-12, else +inf; so does a direction of the correlation
-/// matrix with eigenvalue <= 1e-14 for errors within 1e-6 of the other coordinates' sds.
-double Nees(const Eigen::VectorXd& error, const Eigen::MatrixXd& covariance);
+/// matrix with eigenvalue <= 1e-14 for errors within 1e-6 of the other coordinates' sds. `dof`, if
+/// given, receives the NEES's degrees of freedom: the directions that count (the error's size for
+/// +inf).
+double Nees(const Eigen::VectorXd& error, const Eigen::MatrixXd& covariance, int* dof = nullptr);
 
 /// The chi-square 99 % quantile with n = 1, 2 or 3 degrees of freedom (std::invalid_argument
 /// otherwise).

@@ -1,4 +1,5 @@
-hpomdp_add_test(closed_loop_test SOURCES closed_loop_test.cc LIBS hpomdp::experiments LABELS long)
+hpomdp_add_test(closed_loop_test SOURCES closed_loop_test.cc LIBS hpomdp::experiments
+  hpomdp_estimator_references LABELS long)
 hpomdp_add_test(experiment_test SOURCES experiment_test.cc LIBS hpomdp::experiments)
 hpomdp_add_test(experiment_summary_test SOURCES experiment_summary_test.cc LIBS hpomdp::experiments
   nlohmann_json::nlohmann_json)
@@ -24,7 +25,8 @@ set_tests_properties(PlanTimeThreadsTest PROPERTIES LABELS long RUN_SERIAL TRUE 
 # Faults in the closed loop (docs/faults.md): dropout, kidnapping, failed solves; a few runs each.
 hpomdp_add_test(fault_test SOURCES fault_test.cc LIBS hpomdp::experiments)
 # Many-seed fault sweeps (dropout length, model mismatch): 8 tests of 10 runs, labelled long.
-hpomdp_add_test(fault_long_test SOURCES fault_long_test.cc LIBS hpomdp::experiments LABELS long)
+hpomdp_add_test(fault_long_test SOURCES fault_long_test.cc LIBS hpomdp::experiments
+  hpomdp_estimator_references LABELS long)
 # Scenario fields the closed loop uses: mixture start, drawn true start, region-mass estimators,
 # plant walls apart from the estimator's limits.
 hpomdp_add_test(scenario_start_test SOURCES scenario_start_test.cc LIBS hpomdp::experiments)

@@ -9,7 +9,8 @@
 #include <Eigen/Dense>
 
 #include <cmath>
-#include <limits>
+
+#include "tests/estimators/consistency_harness.h"
 
 namespace hpomdp::testing {
 
@@ -18,24 +19,13 @@ struct StepNees {
   int dof = 0;
 };
 
-// (x - m)' P^+ (x - m) over the range of P (eigenvalues above 1e-12 of the largest, or of 1),
-// infinite when the error has a component beyond 1e-9 off it.
+// The NEES of the truth against N(mean, covariance) with its degrees of freedom: the consistency
+// harness's (tests/estimators/consistency_harness.h: on the correlation scale, a coordinate of
+// variance 0 counting only if the error lies off it, then infinitely).
 inline StepNees Nees(const Eigen::VectorXd& truth, const Eigen::VectorXd& mean,
                      const Eigen::MatrixXd& covariance) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(covariance);
-  const Eigen::VectorXd e = truth - mean;
-  const double tol = 1e-12 * std::max(1.0, eig.eigenvalues().cwiseAbs().maxCoeff());
   StepNees n;
-  for (int i = 0; i < e.size(); ++i) {
-    const double along = eig.eigenvectors().col(i).dot(e);
-    const double lambda = eig.eigenvalues()(i);
-    if (lambda > tol) {
-      n.value += along * along / lambda;
-      ++n.dof;
-    } else if (std::abs(along) > 1e-9 * (1.0 + truth.cwiseAbs().maxCoeff())) {
-      return {std::numeric_limits<double>::infinity(), static_cast<int>(e.size())};
-    }
-  }
+  n.value = Nees(truth - mean, covariance, &n.dof);
   return n;
 }
 
